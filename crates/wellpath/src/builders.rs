@@ -30,6 +30,13 @@ impl ProfileBuilder {
         Ok(ProfileBuilder { step: positive("station step", step)?, stations: vec![Station { md: 0.0, inc: 0.0, azi: 0.0 }] })
     }
 
+    /// Starts at MD 0 in direction (`inc`, `azi`) rad with stations every `step` m.
+    pub fn starting(step: f64, inc: f64, azi: f64) -> Result<Self, SurveyError> {
+        let mut b = Self::new(step)?;
+        b.stations[0] = Station { md: 0.0, inc, azi };
+        Ok(b)
+    }
+
     fn last(&self) -> Station {
         self.stations[self.stations.len() - 1]
     }
@@ -38,7 +45,7 @@ impl ProfileBuilder {
     /// direction `l` m into it.
     fn section(&mut self, length: f64, at: impl Fn(f64) -> (f64, f64)) {
         let start = self.last().md;
-        let n = (length / self.step).ceil().max(1.0) as usize;
+        let n = (length / self.step - 1e-9).ceil().max(1.0) as usize;
         for k in 1..=n {
             let l = (k as f64 * self.step).min(length);
             let (inc, azi) = at(l);

@@ -1,0 +1,261 @@
+//! The string laid along the trajectory from the bit at a given depth and cut
+//! into elements, each knowing its component, hole section, clearance,
+//! friction, weights and geometry.
+
+use crate::error::ModelError;
+use crate::fluid::Fluid;
+use crate::hole::Hole;
+use crate::string::DrillString;
+use wellpath::trajectory::Side;
+use wellpath::{Position, Trajectory, Vec3};
+
+/// Options of the discretisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshOptions {
+    /// Element length, m (default 1 m). Nodes also sit at component,
+    /// tool-joint, hole-section and survey-station boundaries.
+    pub step: f64,
+    /// Put a node at every tool joint of jointed pipe (default true); needed
+    /// for the per-joint wall-force report.
+    pub joint_nodes: bool,
+}
+
+impl Default for MeshOptions {
+    fn default() -> Self {
+        MeshOptions { step: 1.0, joint_nodes: true }
+    }
+}
+
+/// Geometry of the trajectory at a node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Node {
+    /// Measured depth, m.
+    pub md: f64,
+    /// Position, m.
+    pub position: Position,
+    /// Unit tangent (towards the bit).
+    pub tangent: Vec3,
+    /// Curvature vector κn from the shallower side, 1/m.
+    pub curvature_above: Vec3,
+    /// Curvature vector κn from the deeper side, 1/m.
+    pub curvature_below: Vec3,
+}
+
+/// One element between node `i` (top) and node `i + 1` (bottom).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Element {
+    /// Index of the component in the string (bit = 0).
+    pub component: usize,
+    /// Joint number inside the component, counted from its bottom, for
+    /// jointed pipe.
+    pub joint: Option<usize>,
+    /// Index of the hole section.
+    pub section: usize,
+    /// Length, m.
+    pub length: f64,
+    /// Weight in air per length, N/m.
+    pub w_air: f64,
+    /// Buoyed weight per length, N/m.
+    pub w_buoyed: f64,
+    /// Bending stiffness, N·m².
+    pub ei: f64,
+    /// Steel area of the body, m².
+    pub area_body: f64,
+    /// Outer (displacement) area, m².
+    pub area_outer: f64,
+    /// Bore area, m².
+    pub area_inner: f64,
+    /// Radius at which the string touches the wall (tool joint, blade or body), m.
+    pub contact_radius: f64,
+    /// Radial clearance between the contact diameter and the wall, m
+    /// (zero or negative means the component fills the hole).
+    pub clearance: f64,
+    /// Axial friction factor.
+    pub mu_axial: f64,
+    /// Rotational friction factor.
+    pub mu_rotational: f64,
+    /// True inside casing.
+    pub cased: bool,
+}
+
+/// The discretised string in the hole, nodes ordered from the top of the
+/// string (surface) to the bit.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    /// Nodes, top to bit.
+    pub nodes: Vec<Node>,
+    /// Elements, `elements[i]` between `nodes[i]` and `nodes[i + 1]`.
+    pub elements: Vec<Element>,
+    /// Bit depth, m.
+    pub bit_depth: f64,
+    /// The fluid.
+    pub fluid: Fluid,
+    /// Length of string above the top of the trajectory (on the rig floor), m.
+    pub string_above_surface: f64,
+    /// The string's components (elements refer to them by index).
+    pub components: Vec<crate::component::Component>,
+}
+
+fn sorted_unique(mut v: Vec<f64>, tol: f64) -> Vec<f64> {
+    v.sort_by(f64::total_cmp);
+    v.dedup_by(|a, b| (*a - *b).abs() < tol);
+    v
+}
+
+impl Mesh {
+    /// Lays `string` from the bit at `bit_depth` m up to the top of the
+    /// trajectory (string above it is cut off and reported).
+    pub fn build(traj: &dyn Trajectory, string: &DrillString, hole: &Hole, fluid: &Fluid, bit_depth: f64, options: &MeshOptions) -> Result<Mesh, ModelError> {
+        fluid.validate()?;
+        if !(options.step.is_finite() && options.step > 0.0) {
+            return Err(ModelError::NotPositive { item: "mesh".into(), field: "step", value: options.step });
+        }
+        let (start, end) = traj.md_range();
+        if !bit_depth.is_finite() || bit_depth <= start {
+            return Err(ModelError::Invalid { item: "bit depth".into(), message: format!("{bit_depth} m must be below the top of the trajectory ({start} m)") });
+        }
+        if bit_depth > end + 1e-6 {
+            return Err(ModelError::DeeperThanHole { bit_m: bit_depth, what: "trajectory", limit_m: end });
+        }
+        if bit_depth > hole.depth() + 1e-6 {
+            return Err(ModelError::DeeperThanHole { bit_m: bit_depth, what: "hole", limit_m: hole.depth() });
+        }
+        let top_of_string = bit_depth - string.length();
+        if top_of_string > start + 1e-6 {
+            return Err(ModelError::StringTooShort { string_m: string.length(), bit_m: bit_depth });
+        }
+        let top = start;
+        let inside = |m: f64| m > top && m < bit_depth;
+
+        // Boundaries that must be nodes.
+        let mut hard = vec![top, bit_depth];
+        for (i, c) in string.components().iter().enumerate() {
+            let bottom = bit_depth - string.offset(i);
+            hard.push(bottom);
+            if let (true, Some(jl)) = (options.joint_nodes, c.spec.joint_length) {
+                let n = (c.spec.length / jl).floor() as usize;
+                hard.extend((1..=n).map(|k| bottom - k as f64 * jl));
+            }
+        }
+        hard.extend(hole.sections().iter().map(|s| s.bottom_md));
+        let breakpoints = traj.breakpoints();
+        hard.extend(breakpoints.iter().copied());
+        hard.retain(|&m| m == top || m == bit_depth || inside(m));
+        let hard = sorted_unique(hard, 1e-6);
+        // Grid points every `step` from MD 0, dropped where a boundary is close.
+        let mut mds = Vec::with_capacity(((bit_depth - top) / options.step) as usize + hard.len() + 2);
+        let first_k = (top / options.step).floor() as i64 + 1;
+        let mut h = 0;
+        let mut k = first_k;
+        loop {
+            let g = k as f64 * options.step;
+            if g >= bit_depth {
+                break;
+            }
+            while h < hard.len() && hard[h] <= g {
+                mds.push(hard[h]);
+                h += 1;
+            }
+            let near = |x: f64| (x - g).abs() < 1e-3 * options.step;
+            let prev_close = mds.last().is_some_and(|&m| near(m));
+            let next_close = hard.get(h).is_some_and(|&m| near(m));
+            if !prev_close && !next_close {
+                mds.push(g);
+            }
+            k += 1;
+        }
+        mds.extend_from_slice(&hard[h..]);
+
+        let mut nodes = Vec::with_capacity(mds.len());
+        for &md in &mds {
+            let below = traj.point_at(md, Side::Below)?;
+            let is_break = breakpoints.binary_search_by(|b| b.total_cmp(&md)).is_ok();
+            let above_curv = if is_break { traj.point_at(md, Side::Above)?.curvature } else { below.curvature };
+            nodes.push(Node { md, position: below.position, tangent: below.tangent, curvature_above: above_curv, curvature_below: below.curvature });
+        }
+
+        let mut elements = Vec::with_capacity(nodes.len() - 1);
+        for w in nodes.windows(2) {
+            let mid = 0.5 * (w[0].md + w[1].md);
+            let above_bit = bit_depth - mid;
+            let ci = string.component_at(above_bit);
+            let c = &string.components()[ci];
+            let si = hole.section_at(mid);
+            let s = &hole.sections()[si];
+            let joint = c.spec.joint_length.map(|jl| ((above_bit - string.offset(ci)) / jl).floor().max(0.0) as usize);
+            elements.push(Element {
+                component: ci,
+                joint,
+                section: si,
+                length: w[1].md - w[0].md,
+                w_air: c.weight_per_length,
+                w_buoyed: c.buoyed_weight_per_length(fluid.inside_density, fluid.annulus_density),
+                ei: c.ei,
+                area_body: c.area_body,
+                area_outer: c.area_outer,
+                area_inner: c.area_inner,
+                contact_radius: c.contact_od / 2.0,
+                clearance: (s.diameter - c.contact_od) / 2.0,
+                mu_axial: s.mu_axial,
+                mu_rotational: s.mu_rotational,
+                cased: s.kind == crate::hole::HoleKind::Cased,
+            });
+        }
+        Ok(Mesh { nodes, elements, bit_depth, fluid: *fluid, string_above_surface: (start - top_of_string).max(0.0), components: string.components().to_vec() })
+    }
+
+    /// Number of elements.
+    pub fn len(&self) -> usize {
+        self.elements.len()
+    }
+
+    /// True when the mesh has no elements.
+    pub fn is_empty(&self) -> bool {
+        self.elements.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::component::{ComponentKind, ComponentSpec};
+    use crate::hole::HoleSection;
+    use wellpath::{builders, MinCurve};
+
+    fn setup() -> (MinCurve, DrillString, Hole) {
+        let traj = MinCurve::new(&builders::build_hold(500.0, 3f64.to_radians() / 30.0, 0.8, 0.0, 2000.0, 30.0).unwrap());
+        let string = DrillString::new(vec![
+            ComponentSpec::pipe(ComponentKind::DrillCollar, "dc", 0.165, 0.057, 100.5, 1300.0),
+            ComponentSpec::pipe(ComponentKind::DrillPipe, "dp", 0.127, 0.1086, 2000.0, 284.6),
+        ])
+        .unwrap();
+        let hole = Hole::new(vec![HoleSection::cased(800.25, 0.2244, 0.2), HoleSection::open(2000.0, 0.2159, 0.3)]).unwrap();
+        (traj, string, hole)
+    }
+
+    #[test]
+    fn nodes_at_every_boundary_and_string_cut_at_surface() {
+        let (traj, string, hole) = setup();
+        let mesh = Mesh::build(&traj, &string, &hole, &Fluid::uniform(1200.0), 1900.0, &MeshOptions::default()).unwrap();
+        let has = |m: f64| mesh.nodes.iter().any(|n| (n.md - m).abs() < 1e-9);
+        assert!(has(0.0) && has(1900.0) && has(1900.0 - 100.5) && has(800.25) && has(510.0));
+        assert!(mesh.elements.iter().all(|e| e.length > 0.0 && e.length <= 1.0 + 1e-9));
+        assert!((mesh.string_above_surface - (2100.5 - 1900.0)).abs() < 1e-9);
+        let total: f64 = mesh.elements.iter().map(|e| e.length).sum();
+        assert!((total - 1900.0).abs() < 1e-9);
+        let e = mesh.elements.last().unwrap();
+        assert_eq!(e.component, 0);
+        assert!((e.clearance - (0.2159 - 0.165) / 2.0).abs() < 1e-12 && e.mu_axial == 0.3);
+    }
+
+    #[test]
+    fn rejects_impossible_layouts() {
+        let (traj, string, hole) = setup();
+        let f = Fluid::uniform(1200.0);
+        let o = MeshOptions::default();
+        assert!(matches!(Mesh::build(&traj, &string, &hole, &f, 2100.0, &o), Err(ModelError::DeeperThanHole { .. })));
+        let short = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillPipe, "dp", 0.127, 0.1086, 100.0, 284.6)]).unwrap();
+        assert!(matches!(Mesh::build(&traj, &short, &hole, &f, 1500.0, &o), Err(ModelError::StringTooShort { .. })));
+        assert!(Mesh::build(&traj, &string, &hole, &f, 1500.0, &MeshOptions { step: 0.0, ..o }).is_err());
+    }
+}
