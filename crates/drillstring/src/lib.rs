@@ -43,6 +43,6 @@ pub mod prelude {
     pub use crate::hole::{Hole, HoleKind, HoleSection};
     pub use crate::material::Material;
     pub use crate::mesh::{Mesh, MeshOptions};
-    pub use crate::soft_string::{self, LoadCase, OperationKind, SoftStringOptions, SoftStringResult};
+    pub use crate::soft_string::{self, LoadCase, NodeResult, OperationKind, SoftStringModel, SoftStringOptions, SoftStringResult};
     pub use crate::string::DrillString;
 }

@@ -362,7 +362,7 @@ fn neutral_points(nodes: &[NodeResult]) -> Vec<f64> {
         .windows(2)
         .filter_map(|w| {
             let (a, b) = (w[0].effective_tension, w[1].effective_tension);
-            if a.is_finite() && b.is_finite() && a != b && ((a > 0.0 && b <= 0.0) || (a < 0.0 && b >= 0.0)) {
+            if a.is_finite() && b.is_finite() && ((a > 0.0 && b < 0.0) || (a < 0.0 && b > 0.0)) {
                 Some(w[0].md + (w[1].md - w[0].md) * a / (a - b))
             } else {
                 None

@@ -1,0 +1,109 @@
+//! Command-line arguments.
+
+use crate::display::UnitSystem;
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+/// Drillstring mechanics: well trajectories, torque & drag, buckling, stresses.
+#[derive(Debug, Parser)]
+#[command(name = "drillstring", version, about, long_about = None)]
+pub struct Cli {
+    /// The command to run.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Compute a survey's trajectory (minimum curvature): table, CSV, JSON, plots.
+    Survey(SurveyArgs),
+    /// Validate a case and print a summary of string, hole and warnings.
+    Check(CaseArgs),
+    /// Run the case's operations with the soft-string torque & drag model.
+    Td(TdArgs),
+    /// Hookload and torque vs bit depth for every friction pair (broomstick chart).
+    Broomstick(BroomstickArgs),
+    /// Print the embedded example case (seed 001 extended-reach well) as TOML.
+    Example,
+}
+
+/// Output options shared by the commands.
+#[derive(Debug, Args)]
+pub struct OutputArgs {
+    /// Print JSON (SI units, unit in every key) to stdout instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    /// Units of tables and plots.
+    #[arg(long, value_enum, default_value_t = UnitSystem::Field)]
+    pub units: UnitSystem,
+    /// Directory for CSV, JSON and plot files.
+    #[arg(long, default_value = "drillstring-out")]
+    pub out: PathBuf,
+    /// Do not write plots.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// `survey` arguments.
+#[derive(Debug, Args)]
+pub struct SurveyArgs {
+    /// Survey CSV with a header naming columns and units (md_ft,inc_deg,azi_deg or MD (m),Inc (deg),Azi (deg)).
+    pub file: PathBuf,
+    /// Vertical-section azimuth, degrees.
+    #[arg(long, default_value_t = 0.0)]
+    pub vs_azimuth_deg: f64,
+    /// Output options.
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// Which case to use.
+#[derive(Debug, Args)]
+pub struct CaseSource {
+    /// Case file (TOML, or JSON with a .json extension).
+    #[arg(required_unless_present = "example")]
+    pub case: Option<PathBuf>,
+    /// Use the embedded example (seed 001 field case 1) instead of a file.
+    #[arg(long, conflicts_with = "case")]
+    pub example: bool,
+}
+
+/// `check` arguments.
+#[derive(Debug, Args)]
+pub struct CaseArgs {
+    /// The case.
+    #[command(flatten)]
+    pub source: CaseSource,
+    /// Units of the summary.
+    #[arg(long, value_enum, default_value_t = UnitSystem::Field)]
+    pub units: UnitSystem,
+}
+
+/// `td` arguments.
+#[derive(Debug, Args)]
+pub struct TdArgs {
+    /// The case.
+    #[command(flatten)]
+    pub source: CaseSource,
+    /// Output options.
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// `broomstick` arguments.
+#[derive(Debug, Args)]
+pub struct BroomstickArgs {
+    /// The case.
+    #[command(flatten)]
+    pub source: CaseSource,
+    /// Measured points CSV to overlay (depth_ft, hookload_klbf, torque_kft.lbf, operation).
+    #[arg(long)]
+    pub measured: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Output options.
+    #[command(flatten)]
+    pub output: OutputArgs,
+}

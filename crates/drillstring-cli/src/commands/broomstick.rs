@@ -1,0 +1,117 @@
+//! `drillstring broomstick CASE`: trip schedules over bit depth for every
+//! friction pair, with measured points overlaid.
+
+use super::{load_case, out_dir, write_file};
+use crate::case::measured_points;
+use crate::cli::BroomstickArgs;
+use crate::display::Display;
+use crate::plot::{self, Chart, Series, Style};
+use anyhow::Result;
+use drillstring::schedule::{self, Schedule};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde_json::json;
+use std::fmt::Write;
+use std::io::IsTerminal;
+
+pub fn run(a: &BroomstickArgs) -> Result<()> {
+    let case = load_case(&a.source)?;
+    let Some(b) = case.broomstick.as_ref() else {
+        anyhow::bail!("{}: broomstick: the case has no [broomstick] table (depth_step, friction pairs, operations)", case.file);
+    };
+    let mut measured = b.measured.clone();
+    if let Some(p) = &a.measured {
+        let name = p.display().to_string();
+        let text = std::fs::read_to_string(p).map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
+        measured.extend(measured_points(&text, &name)?);
+    }
+    let ops: Vec<_> = b.operations.iter().map(|&i| case.operations[i].clone()).collect();
+    let sched = Schedule { bit_depths: schedule::depths(b.depth_step, case.bit_depth)?, friction: b.friction.clone(), operations: ops.clone() };
+    let bar = if !a.output.json && std::io::stderr().is_terminal() && sched.bit_depths.len() > 20 {
+        let pb = ProgressBar::new(sched.bit_depths.len() as u64);
+        pb.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} depths {eta}").expect("valid template"));
+        Some(pb)
+    } else {
+        None
+    };
+    let tick = || {
+        if let Some(pb) = &bar {
+            pb.inc(1);
+        }
+    };
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build()?;
+    let points = pool.install(|| schedule::run(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, &case.soft, &sched, &tick))?;
+    if let Some(pb) = bar {
+        pb.finish_and_clear();
+    }
+    let d = Display::new(a.output.units);
+    let (l, f, t) = (d.length.0, d.force.0, d.torque.0);
+    let doc = json!({
+        "title": case.title,
+        "points": points.iter().map(|p| json!({
+            "bit_depth_m": p.bit_depth, "operation": ops[p.operation].name, "kind": ops[p.operation].kind.name(),
+            "friction_cased": b.friction[p.friction].cased, "friction_open": b.friction[p.friction].open,
+            "hookload_n": p.summary.hookload, "surface_torque_n_m": p.summary.surface_torque, "wob_n": p.summary.wob, "locked": p.summary.locked,
+        })).collect::<Vec<_>>(),
+    });
+    out_dir(&a.output.out)?;
+    write_file(&a.output.out.join("broomstick.json"), &serde_json::to_string(&doc)?)?;
+    let mut csv = format!("bit_depth_{l},operation,friction_cased,friction_open,hookload_{f},surface_torque_{t},wob_{f},locked\n");
+    for p in &points {
+        let fr = b.friction[p.friction];
+        writeln!(csv, "{:.2},{},{},{},{:.4},{:.4},{:.4},{}", d.len(p.bit_depth), ops[p.operation].name, fr.cased, fr.open, d.force(p.summary.hookload), d.torque(p.summary.surface_torque), d.force(p.summary.wob), p.summary.locked)?;
+    }
+    write_file(&a.output.out.join("broomstick.csv"), &csv)?;
+    if !a.output.no_plots {
+        let mut hook = Vec::new();
+        let mut torque = Vec::new();
+        for (oi, op) in ops.iter().enumerate() {
+            for (fi, fr) in b.friction.iter().enumerate() {
+                let pts: Vec<_> = points.iter().filter(|p| p.operation == oi && p.friction == fi).collect();
+                let label = format!("{} μ {:.2}/{:.2}", op.name, fr.cased, fr.open);
+                let style = if fi % 2 == 0 { Style::Line } else { Style::Dashed };
+                hook.push(Series { label: label.clone(), points: pts.iter().map(|p| (d.force(p.summary.hookload), d.len(p.bit_depth))).collect(), style, color: oi });
+                if op.rpm > 0.0 {
+                    torque.push(Series { label, points: pts.iter().map(|p| (d.torque(p.summary.surface_torque), d.len(p.bit_depth))).collect(), style, color: oi });
+                }
+            }
+        }
+        let mut groups: Vec<Option<String>> = measured.iter().map(|m| m.operation.clone()).collect();
+        groups.sort();
+        groups.dedup();
+        for g in groups {
+            let hk: Vec<_> = measured.iter().filter(|m| m.operation == g).filter_map(|m| m.hookload.map(|h| (d.force(h), d.len(m.bit_depth)))).collect();
+            if !hk.is_empty() {
+                let color = g.as_ref().and_then(|name| ops.iter().position(|o| &o.name == name)).unwrap_or(plot::BLACK_INDEX);
+                hook.push(Series { label: format!("measured {}", g.as_deref().unwrap_or("")).trim_end().to_string(), points: hk, style: Style::Points, color });
+            }
+        }
+        let tq: Vec<_> = measured.iter().filter_map(|m| m.torque.map(|h| (d.torque(h), d.len(m.bit_depth)))).collect();
+        if !tq.is_empty() {
+            torque.push(Series { label: "measured".into(), points: tq, style: Style::Points, color: plot::BLACK_INDEX });
+        }
+        plot::write(&a.output.out.join("broomstick_hookload"), &Chart { title: "Broomstick: hookload vs bit depth".into(), x_label: format!("Hookload ({f})"), y_label: format!("Bit depth ({l})"), series: hook, y_down: true, equal_axes: false }).map_err(anyhow::Error::msg)?;
+        if !torque.is_empty() {
+            plot::write(&a.output.out.join("broomstick_torque"), &Chart { title: "Broomstick: surface torque vs bit depth".into(), x_label: format!("Surface torque ({t})"), y_label: format!("Bit depth ({l})"), series: torque, y_down: true, equal_axes: false }).map_err(anyhow::Error::msg)?;
+        }
+    }
+    if a.output.json {
+        println!("{}", serde_json::to_string_pretty(&doc)?);
+        return Ok(());
+    }
+    println!("broomstick: {} depths × {} friction pairs × {} operations = {} runs", sched.bit_depths.len(), b.friction.len(), ops.len(), points.len());
+    println!("at bit depth {:.1} {l}:", d.len(case.bit_depth));
+    println!("{:<22} {:>12} {:>12} {:>12} {:>8}", "operation", "μ cased/open", format!("HL {f}"), format!("ST {t}"), "locked");
+    for p in points.iter().filter(|p| (p.bit_depth - case.bit_depth).abs() < 1e-6) {
+        let fr = b.friction[p.friction];
+        println!("{:<22} {:>12} {:>12.1} {:>12.2} {:>8}", ops[p.operation].name, format!("{:.2}/{:.2}", fr.cased, fr.open), d.force(p.summary.hookload), d.torque(p.summary.surface_torque), if p.summary.locked { "yes" } else { "" });
+    }
+    let locked: Vec<_> = points.iter().filter(|p| p.summary.locked).collect();
+    if let Some(first) = locked.iter().min_by(|a, b| a.bit_depth.total_cmp(&b.bit_depth)) {
+        println!("lock-up: {} at μ {:.2}/{:.2} from bit depth {:.0} {l} ({} of {} runs lock)", ops[first.operation].name, b.friction[first.friction].cased, b.friction[first.friction].open, d.len(first.bit_depth), locked.len(), points.len());
+    }
+    if !measured.is_empty() {
+        println!("{} measured points overlaid", measured.len());
+    }
+    println!("CSV, JSON and charts in {}", a.output.out.display());
+    Ok(())
+}

@@ -1,0 +1,187 @@
+//! `drillstring td CASE`: every operation of the case at its bit depth.
+
+use super::{load_case, out_dir, write_file};
+use crate::case::Case;
+use crate::cli::TdArgs;
+use crate::display::Display;
+use crate::plot::{self, Chart, Series, Style};
+use anyhow::Result;
+use drillstring::prelude::*;
+use drillstring::soft_string::BucklingState;
+use rayon::prelude::*;
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+fn state_name(s: BucklingState) -> &'static str {
+    match s {
+        BucklingState::None => "none",
+        BucklingState::Sinusoidal => "sinusoidal",
+        BucklingState::Helical => "helical",
+    }
+}
+
+/// JSON of one result (SI, unit in every key).
+pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
+    let comp = |i: usize| case.string.components()[i].spec.name.clone();
+    json!({
+        "name": r.load.name,
+        "kind": r.load.kind.name(),
+        "hookload_n": r.hookload_n,
+        "top_tension_n": r.top_tension_n,
+        "surface_torque_n_m": r.surface_torque_n_m,
+        "wob_n": r.load.wob,
+        "bit_torque_n_m": r.load.bit_torque,
+        "rpm": r.load.rpm,
+        "axial_speed_m_per_s": r.load.axial_speed,
+        "neutral_points_md_m": r.neutral_points_md,
+        "max_wall_force_n_per_m": r.max_wall_force.0,
+        "max_wall_force_md_m": r.max_wall_force.1,
+        "buckled": r.buckled.iter().map(|b| json!({"top_md_m": b.top_md, "bottom_md_m": b.bottom_md, "mode": state_name(b.state)})).collect::<Vec<_>>(),
+        "lowest_safety_factor": r.worst.as_ref().map(|w| w.safety_factor),
+        "lowest_safety_factor_md_m": r.worst.as_ref().map(|w| w.md),
+        "lowest_safety_factor_component": r.worst.as_ref().map(|w| w.component.clone()),
+        "max_percent_yield": r.worst.as_ref().map(|w| w.percent_yield),
+        "lockup": r.lockup.as_ref().map(|l| json!({"md_m": l.md, "requested_wob_n": l.requested_wob, "max_wob_n": l.max_wob, "message": l.message})),
+        "joints": r.joints.iter().map(|j| json!({"component": comp(j.component), "joint": j.joint + 1, "top_md_m": j.top_md, "bottom_md_m": j.bottom_md, "wall_force_n": j.wall_force})).collect::<Vec<_>>(),
+        "profile": r.nodes.iter().map(|n| json!({
+            "md_m": n.md, "tvd_m": n.tvd, "component": comp(n.component),
+            "effective_tension_n": n.effective_tension, "true_tension_n": n.true_tension, "torque_n_m": n.torque,
+            "wall_force_n_per_m": n.wall_force_per_length, "wall_force_node_n": n.wall_force_node,
+            "sinusoidal_onset_n": n.limits.sinusoidal, "helical_onset_n": n.limits.helical, "buckling": state_name(n.buckling),
+            "axial_stress_pa": n.stress.axial, "bending_stress_pa": n.stress.bending, "bending_magnification": n.stress.magnification,
+            "shear_stress_pa": n.stress.shear, "von_mises_pa": n.stress.von_mises, "percent_yield": n.stress.percent_yield,
+            "safety_factor": n.stress.safety_factor,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+fn intervals(r: &SoftStringResult, d: &Display) -> String {
+    if r.buckled.is_empty() {
+        return "none".into();
+    }
+    let mut parts: Vec<String> = r.buckled.iter().take(3).map(|b| format!("{} {:.0}–{:.0}", &state_name(b.state)[..3], d.len(b.top_md), d.len(b.bottom_md))).collect();
+    if r.buckled.len() > 3 {
+        parts.push(format!("+{} more", r.buckled.len() - 3));
+    }
+    parts.join("; ")
+}
+
+fn slug(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect()
+}
+
+pub fn run(a: &TdArgs) -> Result<()> {
+    let case = load_case(&a.source)?;
+    if case.operations.is_empty() {
+        anyhow::bail!("{}: operations: the case lists no operations; add [[operations]] tables", case.file);
+    }
+    let mesh = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
+    let model = SoftStringModel::new(&mesh, &case.soft)?;
+    let results: Vec<SoftStringResult> = case.operations.par_iter().map(|op| model.solve(op)).collect::<Result<_, _>>()?;
+    let d = Display::new(a.output.units);
+    let (l, f, t, lf) = (d.length.0, d.force.0, d.torque.0, d.line_force.0);
+    let doc = json!({
+        "title": case.title, "bit_depth_m": case.bit_depth, "trajectory_model": case.trajectory.name(),
+        "block_weight_n": case.soft.block_weight, "elements": mesh.len(),
+        "operations": results.iter().map(|r| result_json(&case, r)).collect::<Vec<_>>(),
+    });
+    out_dir(&a.output.out)?;
+    write_file(&a.output.out.join("td.json"), &serde_json::to_string(&doc)?)?;
+    for r in &results {
+        let mut csv = format!("md_{l},tvd_{l},effective_tension_{f},true_tension_{f},torque_{t},wall_force_{lf},sinusoidal_onset_{f},helical_onset_{f},buckling,von_mises_{s},percent_yield,safety_factor\n", lf = lf.replace('/', "_per_"), s = d.stress.0);
+        for n in &r.nodes {
+            writeln!(
+                csv,
+                "{:.3},{:.3},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.4},{:.3},{:.4}",
+                d.len(n.md),
+                d.len(n.tvd),
+                d.force(n.effective_tension),
+                d.force(n.true_tension),
+                d.torque(n.torque),
+                d.line(n.wall_force_per_length),
+                d.force(n.limits.sinusoidal),
+                d.force(n.limits.helical),
+                state_name(n.buckling),
+                d.stress(n.stress.von_mises),
+                n.stress.percent_yield,
+                n.stress.safety_factor
+            )?;
+        }
+        write_file(&a.output.out.join(format!("profile_{}.csv", slug(&r.load.name))), &csv)?;
+    }
+    if !a.output.no_plots {
+        plots(&case, &results, &d, &a.output.out)?;
+    }
+    if a.output.json {
+        println!("{}", serde_json::to_string_pretty(&doc)?);
+        return Ok(());
+    }
+    println!("{} — bit at {:.1} {l} MD, {} elements, {} trajectory", if case.title.is_empty() { &case.file } else { &case.title }, d.len(case.bit_depth), mesh.len(), case.trajectory.name());
+    println!("{:<22} {:>10} {:>10} {:>9} {:>14} {:>18} {:>24} {:>16}", "operation", format!("HL {f}"), format!("ST {t}"), format!("WOB {f}"), format!("neutral {l}"), format!("max wall {lf} @{l}"), "buckled", "min SF @");
+    for r in &results {
+        let np = r.neutral_points_md.first().map_or("-".to_string(), |m| format!("{:.0}{}", d.len(*m), if r.neutral_points_md.len() > 1 { "+" } else { "" }));
+        let worst = r.worst.as_ref().map_or("-".into(), |w| format!("{:.2} @{:.0}", w.safety_factor, d.len(w.md)));
+        println!(
+            "{:<22} {:>10.1} {:>10.2} {:>9.1} {:>14} {:>18} {:>24} {:>16}",
+            r.load.name,
+            d.force(r.hookload_n),
+            d.torque(r.surface_torque_n_m),
+            d.force(r.load.wob),
+            np,
+            format!("{:.0} @{:.0}", d.line(r.max_wall_force.0), d.len(r.max_wall_force.1)),
+            intervals(r, &d),
+            worst
+        );
+        if let Some(lock) = &r.lockup {
+            println!("  {}", lock.message);
+        }
+        if let Some(w) = &r.worst {
+            if w.safety_factor < 1.0 {
+                println!("  warning: {} exceeds yield at {:.0} {l} ({} , {:.0}% of yield)", r.load.name, d.len(w.md), w.component, w.percent_yield);
+            }
+        }
+    }
+    for w in &case.warnings {
+        println!("warning: {w}");
+    }
+    println!("profiles, JSON and plots in {}", a.output.out.display());
+    Ok(())
+}
+
+fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path::Path) -> Result<()> {
+    let l = d.length.0;
+    let by_op = |map: &dyn Fn(&NodeResult) -> f64| -> Vec<Series> {
+        results.iter().enumerate().map(|(i, r)| Series { label: r.load.name.clone(), points: r.nodes.iter().map(|n| (map(n), d.len(n.md))).collect(), style: Style::Line, color: i }).collect()
+    };
+    let mut tension = by_op(&|n| d.force(n.effective_tension));
+    if let Some(r) = results.first() {
+        tension.push(Series { label: "sinusoidal onset".into(), points: r.nodes.iter().map(|x| (-d.force(x.limits.sinusoidal.min(1e12)), d.len(x.md))).filter(|p| p.0 > -1e6).collect(), style: Style::Dashed, color: plot::GREY_INDEX });
+        tension.push(Series { label: "helical onset".into(), points: r.nodes.iter().map(|x| (-d.force(x.limits.helical.min(1e12)), d.len(x.md))).filter(|p| p.0 > -1e6).collect(), style: Style::Dashed, color: plot::BLACK_INDEX });
+    }
+    let title = |s: &str| format!("{s} — {}", if case.title.is_empty() { &case.file } else { &case.title });
+    let charts = [
+        ("tension", Chart { title: title("Effective tension"), x_label: format!("Effective tension ({})", d.force.0), y_label: format!("MD ({l})"), series: tension, y_down: true, equal_axes: false }),
+        ("torque", Chart { title: title("Torque"), x_label: format!("Torque ({})", d.torque.0), y_label: format!("MD ({l})"), series: by_op(&|n| d.torque(n.torque)), y_down: true, equal_axes: false }),
+        ("wall_force", Chart { title: title("Wall force per length"), x_label: format!("Wall force ({})", d.line_force.0), y_label: format!("MD ({l})"), series: by_op(&|n| d.line(n.wall_force_per_length)), y_down: true, equal_axes: false }),
+        ("stress", Chart { title: title("Von Mises stress"), x_label: "% of yield".into(), y_label: format!("MD ({l})"), series: by_op(&|n| n.stress.percent_yield), y_down: true, equal_axes: false }),
+        (
+            "wall_force_per_joint",
+            Chart {
+                title: title("Wall force per joint"),
+                x_label: format!("Wall force per joint ({})", if d.field { "lbf" } else { "N" }),
+                y_label: format!("MD ({l})"),
+                series: results
+                    .iter()
+                    .enumerate()
+                    .map(|(i, r)| Series { label: r.load.name.clone(), points: r.joints.iter().map(|j| (j.wall_force / if d.field { 4.448_221_615_260_5 } else { 1.0 }, d.len(0.5 * (j.top_md + j.bottom_md)))).collect(), style: Style::Points, color: i })
+                    .collect(),
+                y_down: true,
+                equal_axes: false,
+            },
+        ),
+    ];
+    for (name, chart) in charts {
+        plot::write(&out.join(name), &chart).map_err(anyhow::Error::msg)?;
+    }
+    Ok(())
+}

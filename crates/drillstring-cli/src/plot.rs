@@ -1,0 +1,158 @@
+//! Line charts written as PNG and SVG with an embedded font (no system font
+//! libraries needed).
+
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+use std::path::Path;
+use std::sync::Once;
+
+static FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
+static REGISTER: Once = Once::new();
+
+fn register_font() {
+    REGISTER.call_once(|| {
+        // The bytes are a valid TrueType font shipped with the crate.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Style {
+    /// Solid line.
+    Line,
+    /// Dashed line.
+    Dashed,
+    /// Markers only.
+    Points,
+}
+
+/// One series.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend label.
+    pub label: String,
+    /// (x, y) points.
+    pub points: Vec<(f64, f64)>,
+    /// Drawing style.
+    pub style: Style,
+    /// Palette index.
+    pub color: usize,
+}
+
+/// A chart.
+#[derive(Debug, Clone)]
+pub struct Chart {
+    /// Title.
+    pub title: String,
+    /// X-axis label.
+    pub x_label: String,
+    /// Y-axis label.
+    pub y_label: String,
+    /// Series.
+    pub series: Vec<Series>,
+    /// Draw the y axis growing downwards (depth plots).
+    pub y_down: bool,
+    /// Keep x and y scales equal (plan views).
+    pub equal_axes: bool,
+}
+
+/// Palette index of black (for limits and reference lines).
+pub const BLACK_INDEX: usize = 8;
+/// Palette index of dark grey.
+pub const GREY_INDEX: usize = 9;
+
+const PALETTE: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
+    RGBColor(188, 189, 34),
+    RGBColor(0, 0, 0),
+    RGBColor(110, 110, 110),
+];
+
+fn bounds(chart: &Chart) -> ((f64, f64), (f64, f64)) {
+    let pts = chart.series.iter().flat_map(|s| s.points.iter()).filter(|p| p.0.is_finite() && p.1.is_finite());
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for &(x, y) in pts {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    if !x0.is_finite() {
+        return ((0.0, 1.0), (0.0, 1.0));
+    }
+    let pad = |a: f64, b: f64| {
+        let d = if b - a > 0.0 { (b - a) * 0.04 } else { a.abs().max(1.0) * 0.05 };
+        (a - d, b + d)
+    };
+    let (mut xr, mut yr) = (pad(x0, x1), pad(y0, y1));
+    if chart.equal_axes {
+        let span = (xr.1 - xr.0).max(yr.1 - yr.0);
+        let (cx, cy) = (0.5 * (xr.0 + xr.1), 0.5 * (yr.0 + yr.1));
+        xr = (cx - span / 2.0, cx + span / 2.0);
+        yr = (cy - span / 2.0, cy + span / 2.0);
+    }
+    (xr, yr)
+}
+
+fn draw<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, chart: &Chart) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let ((x0, x1), (y0, y1)) = bounds(chart);
+    let (ya, yb) = if chart.y_down { (y1, y0) } else { (y0, y1) };
+    let mut ctx = ChartBuilder::on(&root)
+        .caption(&chart.title, ("sans-serif", 24))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x0..x1, ya..yb)
+        .map_err(e)?;
+    ctx.configure_mesh()
+        .x_desc(chart.x_label.as_str())
+        .y_desc(chart.y_label.as_str())
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(e)?;
+    for s in &chart.series {
+        let color = PALETTE[s.color % PALETTE.len()];
+        let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        let legend_style = color.stroke_width(2);
+        match s.style {
+            Style::Line => {
+                ctx.draw_series(LineSeries::new(pts, color.stroke_width(2))).map_err(e)?.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+            }
+            Style::Dashed => {
+                ctx.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2))).map_err(e)?.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+            }
+            Style::Points => {
+                ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled()))).map_err(e)?.label(s.label.as_str()).legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+            }
+        }
+    }
+    if chart.series.len() > 1 {
+        ctx.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).label_font(("sans-serif", 13)).position(SeriesLabelPosition::UpperRight).draw().map_err(e)?;
+    }
+    root.present().map_err(e)?;
+    Ok(())
+}
+
+/// Writes `<base>.png` and `<base>.svg`.
+pub fn write(base: &Path, chart: &Chart) -> Result<(), String> {
+    register_font();
+    let png = base.with_extension("png");
+    let svg = base.with_extension("svg");
+    draw(BitMapBackend::new(&png, (1100, 800)).into_drawing_area(), chart).map_err(|m| format!("{}: {m}", png.display()))?;
+    draw(SVGBackend::new(&svg, (1100, 800)).into_drawing_area(), chart).map_err(|m| format!("{}: {m}", svg.display()))?;
+    Ok(())
+}
