@@ -432,10 +432,17 @@ pub fn measured_points(text: &str, file: &str) -> Result<Vec<MeasuredPoint>, Inp
                 Err(err(format!("row {row}, column '{}': not finite", &headers[i])))
             }
         };
+        // An empty cell is a value that was not measured.
+        let optional = |col: Option<(usize, f64)>| -> Result<Option<f64>, InputError> {
+            match col {
+                Some((i, k)) if !rec.get(i).unwrap_or("").is_empty() => num(i, k).map(Some),
+                _ => Ok(None),
+            }
+        };
         out.push(MeasuredPoint {
             bit_depth: num(di, dk)?,
-            hookload: hook.map(|(i, k)| num(i, k)).transpose()?,
-            torque: torque.map(|(i, k)| num(i, k)).transpose()?,
+            hookload: optional(hook)?,
+            torque: optional(torque)?,
             operation: op.and_then(|i| rec.get(i)).map(str::to_string),
         });
     }

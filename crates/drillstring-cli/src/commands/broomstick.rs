@@ -100,14 +100,23 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
     }
     println!("broomstick: {} depths × {} friction pairs × {} operations = {} runs", sched.bit_depths.len(), b.friction.len(), ops.len(), points.len());
     println!("at bit depth {:.1} {l}:", d.len(case.bit_depth));
-    println!("{:<22} {:>12} {:>12} {:>12} {:>8}", "operation", "μ cased/open", format!("HL {f}"), format!("ST {t}"), "locked");
+    println!("{:<22} {:>12} {:>12} {:>12} {:>8}", "operation", "μ cased/open", format!("HL {f}"), format!("ST {t}"), "limited");
     for p in points.iter().filter(|p| (p.bit_depth - case.bit_depth).abs() < 1e-6) {
         let fr = b.friction[p.friction];
-        println!("{:<22} {:>12} {:>12.1} {:>12.2} {:>8}", ops[p.operation].name, format!("{:.2}/{:.2}", fr.cased, fr.open), d.force(p.summary.hookload), d.torque(p.summary.surface_torque), if p.summary.locked { "yes" } else { "" });
+        let num = |v: f64, decimals: usize| if v.is_finite() { format!("{v:.decimals$}") } else { "locked".into() };
+        println!("{:<22} {:>12} {:>12} {:>12} {:>8}", ops[p.operation].name, format!("{:.2}/{:.2}", fr.cased, fr.open), num(d.force(p.summary.hookload), 1), num(d.torque(p.summary.surface_torque), 2), if p.summary.locked { "yes" } else { "" });
     }
     let locked: Vec<_> = points.iter().filter(|p| p.summary.locked).collect();
     if let Some(first) = locked.iter().min_by(|a, b| a.bit_depth.total_cmp(&b.bit_depth)) {
-        println!("lock-up: {} at μ {:.2}/{:.2} from bit depth {:.0} {l} ({} of {} runs lock)", ops[first.operation].name, b.friction[first.friction].cased, b.friction[first.friction].open, d.len(first.bit_depth), locked.len(), points.len());
+        println!(
+            "{} of {} runs cannot carry the requested load (lock-up, or a string too light for the WOB); the shallowest: {} at μ {:.2}/{:.2}, bit depth {:.0} {l}",
+            locked.len(),
+            points.len(),
+            ops[first.operation].name,
+            b.friction[first.friction].cased,
+            b.friction[first.friction].open,
+            d.len(first.bit_depth)
+        );
     }
     if !measured.is_empty() {
         println!("{} measured points overlaid", measured.len());

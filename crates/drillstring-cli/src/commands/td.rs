@@ -41,7 +41,7 @@ pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
         "lowest_safety_factor_md_m": r.worst.as_ref().map(|w| w.md),
         "lowest_safety_factor_component": r.worst.as_ref().map(|w| w.component.clone()),
         "max_percent_yield": r.worst.as_ref().map(|w| w.percent_yield),
-        "lockup": r.lockup.as_ref().map(|l| json!({"md_m": l.md, "requested_wob_n": l.requested_wob, "max_wob_n": l.max_wob, "message": l.message})),
+        "lockup": r.lockup.as_ref().map(|l| json!({"md_m": l.md, "cause": format!("{:?}", l.cause).to_lowercase(), "requested_wob_n": l.requested_wob, "max_wob_n": l.max_wob, "message": l.message})),
         "joints": r.joints.iter().map(|j| json!({"component": comp(j.component), "joint": j.joint + 1, "top_md_m": j.top_md, "bottom_md_m": j.bottom_md, "wall_force_n": j.wall_force})).collect::<Vec<_>>(),
         "profile": r.nodes.iter().map(|n| json!({
             "md_m": n.md, "tvd_m": n.tvd, "component": comp(n.component),

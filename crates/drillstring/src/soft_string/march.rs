@@ -8,7 +8,7 @@
 
 use super::buckling::{self, BucklingLimits, BucklingState};
 use super::operation::LoadCase;
-use super::result::{BuckledInterval, JointForce, LockUp, NodeResult, SoftStringResult, Summary, WorstPoint};
+use super::result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, Summary, WorstPoint};
 use super::stress::{self, Section};
 use super::SoftStringOptions;
 use crate::error::ModelError;
@@ -262,19 +262,25 @@ impl<'a> SoftStringModel<'a> {
     }
 
     fn lockup(&self, load: &LoadCase, wob: f64, march: &March, nodes: &[NodeResult]) -> LockUp {
-        let md = match march.runaway {
-            Some(i) => self.mesh.nodes[i + 1].md,
-            None => nodes.iter().filter(|n| n.effective_tension.is_finite()).fold((f64::INFINITY, 0.0), |a, n| if n.effective_tension < a.0 { (n.effective_tension, n.md) } else { a }).1,
+        let helical = nodes.iter().any(|n| n.buckling == BucklingState::Helical);
+        let (md, cause) = match march.runaway {
+            Some(i) => (self.mesh.nodes[i + 1].md, LockUpCause::Runaway),
+            None => {
+                let most_compressed = nodes.iter().filter(|n| n.effective_tension.is_finite()).fold((f64::INFINITY, 0.0), |a, n| if n.effective_tension < a.0 { (n.effective_tension, n.md) } else { a }).1;
+                (most_compressed, if helical { LockUpCause::Friction } else { LockUpCause::StringWeight })
+            }
+        };
+        let what = match cause {
+            LockUpCause::Runaway => format!("the compression of helically buckled pipe runs away at {md:.1} m MD"),
+            LockUpCause::Friction => format!("friction of the compressed, buckled string takes the weight; the string locks at {md:.1} m MD"),
+            LockUpCause::StringWeight => format!("the string's weight is too small (most compressed at {md:.1} m MD)"),
         };
         let message = if load.wob > 0.0 {
-            format!(
-                "lock-up: {} cannot deliver the requested WOB of {:.1} kN; at most {:.1} kN reaches the bit before the hookload falls to zero; the string locks at {:.1} m MD",
-                load.name, load.wob / 1e3, wob / 1e3, md
-            )
+            format!("lock-up: {} cannot deliver the requested WOB of {:.1} kN; at most {:.1} kN reaches the bit with the hookload at zero: {what}", load.name, load.wob / 1e3, wob / 1e3)
         } else {
-            format!("lock-up: {} cannot move the string: friction of the compressed string exceeds its weight; it locks at {:.1} m MD", load.name, md)
+            format!("lock-up: {} cannot move the string down: {what}", load.name)
         };
-        LockUp { md, requested_wob: load.wob, max_wob: wob, message }
+        LockUp { md, cause, requested_wob: load.wob, max_wob: wob, message }
     }
 
     fn node_results(&self, m: &March) -> Vec<NodeResult> {

@@ -12,7 +12,7 @@ pub mod stress;
 pub use buckling::{BucklingCriteria, BucklingLimits, BucklingState};
 pub use march::SoftStringModel;
 pub use operation::{LoadCase, OperationKind};
-pub use result::{BuckledInterval, JointForce, LockUp, NodeResult, SoftStringResult, Summary, WorstPoint};
+pub use result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, Summary, WorstPoint};
 
 use crate::error::ModelError;
 use crate::mesh::Mesh;

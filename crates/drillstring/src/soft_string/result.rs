@@ -57,12 +57,27 @@ pub struct BuckledInterval {
     pub state: BucklingState,
 }
 
+/// Why the requested load could not be carried.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LockUpCause {
+    /// The compression of helically buckled pipe grows without bound (the
+    /// march from the bit cannot continue).
+    Runaway,
+    /// Friction of buckled pipe takes the weight: the hookload would have to
+    /// be negative.
+    Friction,
+    /// No buckling, but the string is too light for the WOB asked for.
+    StringWeight,
+}
+
 /// The requested load could not be carried.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LockUp {
     /// MD where the string locks (most compressed point, or where the
     /// buckled compression runs away), m.
     pub md: f64,
+    /// Why.
+    pub cause: LockUpCause,
     /// The WOB asked for, N.
     pub requested_wob: f64,
     /// The largest WOB this operation can deliver, N (the results are for it).

@@ -1,0 +1,174 @@
+//! End-to-end tests of the `drillstring` binary: outputs, JSON keys, and one
+//! clear error line with exit code 2 for every kind of bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_drillstring"))
+}
+
+fn data(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name)
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("drillstring-cli-test-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().unwrap()
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    assert!(out.status.success(), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn survey_json_has_stations_with_units_in_keys() {
+    let out_dir = tmp("survey");
+    let out = run(&["survey", data("survey_ft.csv").to_str().unwrap(), "--json", "--out", out_dir.to_str().unwrap()]);
+    let v = json(&out);
+    let st = v["stations"].as_array().unwrap();
+    assert_eq!(st.len(), 5);
+    for key in ["md_m", "inc_deg", "azi_deg", "tvd_m", "north_m", "east_m", "dls_deg_per_30m"] {
+        assert!(st[2][key].is_number(), "{key}");
+    }
+    assert!((st[1]["md_m"].as_f64().unwrap() - 304.8).abs() < 1e-9);
+    // 358° → 2° is a 4° turn: the dogleg from 1300 ft to 1600 ft is small.
+    assert!(st[3]["dogleg_deg"].as_f64().unwrap() < 10.0);
+    for f in ["survey.csv", "survey.json", "plan.png", "plan.svg", "vertical_section.png", "dls.svg"] {
+        assert!(out_dir.join(f).exists(), "{f} written");
+    }
+}
+
+#[test]
+fn td_json_on_the_embedded_example() {
+    let out_dir = tmp("td");
+    let v = json(&run(&["td", "--example", "--json", "--no-plots", "--out", out_dir.to_str().unwrap()]));
+    let ops = v["operations"].as_array().unwrap();
+    assert_eq!(ops.len(), 7);
+    for op in ops {
+        for key in ["name", "kind", "hookload_n", "surface_torque_n_m"] {
+            assert!(!op[key].is_null(), "{key}");
+        }
+        let p = &op["profile"][100];
+        for key in ["md_m", "effective_tension_n", "torque_n_m", "wall_force_n_per_m"] {
+            assert!(p[key].is_number(), "{key} in profile");
+        }
+    }
+    let pickup = ops.iter().find(|o| o["kind"] == "trip_out").unwrap();
+    let rob = ops.iter().find(|o| o["kind"] == "rotate_off_bottom").unwrap();
+    assert!(pickup["hookload_n"].as_f64() > rob["hookload_n"].as_f64());
+    assert!(out_dir.join("profile_pickup.csv").exists());
+}
+
+#[test]
+fn td_table_and_plots_on_a_file_case() {
+    let out_dir = tmp("td-file");
+    let out = run(&["td", data("small.toml").to_str().unwrap(), "--units", "si", "--out", out_dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("trip_out") && text.contains("HL kN"), "{text}");
+    for f in ["tension.png", "torque.svg", "wall_force.png", "wall_force_per_joint.png", "stress.png"] {
+        assert!(out_dir.join(f).exists(), "{f}");
+    }
+}
+
+#[test]
+fn json_case_equals_toml_case() {
+    let toml_text = std::fs::read_to_string(data("small.toml")).unwrap();
+    let value: toml::Value = toml::from_str(&toml_text).unwrap();
+    let dir = tmp("json-case");
+    let path = dir.join("small.json");
+    std::fs::write(&path, serde_json::to_string(&value).unwrap()).unwrap();
+    let a = json(&run(&["td", data("small.toml").to_str().unwrap(), "--json", "--no-plots", "--out", dir.to_str().unwrap()]));
+    let b = json(&run(&["td", path.to_str().unwrap(), "--json", "--no-plots", "--out", dir.to_str().unwrap()]));
+    assert_eq!(a["operations"][0]["hookload_n"], b["operations"][0]["hookload_n"]);
+}
+
+#[test]
+fn broomstick_with_measured_overlay() {
+    let dir = tmp("broom");
+    let out = run(&["broomstick", data("small.toml").to_str().unwrap(), "--measured", data("measured.csv").to_str().unwrap(), "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("2 measured points"), "{text}");
+    assert!(dir.join("broomstick_hookload.png").exists() && dir.join("broomstick.csv").exists());
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("broomstick.json")).unwrap()).unwrap();
+    // 20 depths (100 m to 2000 m) × 2 friction pairs × 2 operations.
+    assert_eq!(v["points"].as_array().unwrap().len(), 80);
+}
+
+#[test]
+fn check_prints_a_summary() {
+    let out = run(&["check", "--example"]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("total length") && text.contains("buoyed") && text.contains("rotary table"), "{text}");
+}
+
+#[test]
+fn help_on_every_command() {
+    for cmd in ["survey", "check", "td", "broomstick", "example"] {
+        let out = run(&[cmd, "--help"]);
+        assert!(out.status.success() && !out.stdout.is_empty(), "{cmd} --help");
+    }
+}
+
+/// Runs `td` on the small case with `from` replaced by `to`; expects exit
+/// code 2 and one stderr line containing every `expect` fragment.
+fn bad_case(name: &str, from: &str, to: &str, expect: &[&str]) {
+    let text = std::fs::read_to_string(data("small.toml")).unwrap();
+    assert!(text.contains(from), "{name}: fixture lacks '{from}'");
+    let dir = tmp(name);
+    let path = dir.join("case.toml");
+    std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
+    let out = run(&["td", path.to_str().unwrap(), "--no-plots", "--out", dir.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2), "{name}: exit code");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "{name}: one line, got {err}");
+    for e in expect {
+        assert!(err.contains(e), "{name}: '{e}' missing from: {err}");
+    }
+    assert!(!err.contains("panicked"), "{name}: {err}");
+}
+
+#[test]
+fn bad_inputs_give_one_clear_line_and_exit_2() {
+    bad_case("malformed", "[fluid]", "[fluid", &["case.toml"]);
+    bad_case("missing-unit", r#"od = "6.5 in""#, r#"od = "6.5""#, &["string[1].od", "no unit"]);
+    bad_case("unknown-unit", r#"density = "1.2 sg""#, r#"density = "1.2 furlongs""#, &["fluid.density", "unknown unit"]);
+    bad_case("zero-size", r#"od = "6.5 in""#, r#"od = "0 in""#, &["outer diameter", "positive"]);
+    bad_case("negative-size", r#"length = "90 m""#, r#"length = "-90 m""#, &["length", "positive"]);
+    bad_case("id-over-od", r#"id = "2.8125 in""#, r#"id = "7 in""#, &["inner diameter", "not smaller"]);
+    bad_case("nan", "[800, 30, 45]", "[800, nan, 45]", &["well.stations", "not a finite"]);
+    bad_case("non-increasing", "[800, 30, 45]", "[400, 30, 45]", &["station 3", "not greater"]);
+    bad_case("deeper-than-hole", r#"block_weight = "40 klbf""#, "block_weight = \"40 klbf\"\nbit_depth = \"2500 m\"", &["settings.bit_depth", "deeper than the hole"]);
+    bad_case("unknown-field", "[settings]", "[settings]\nmesh_stp = \"1 m\"", &["unknown field"]);
+    bad_case("unknown-kind", r#"kind = "drill_collar""#, r#"kind = "drill_colar""#, &["string[1].kind", "not a component kind"]);
+    bad_case("bad-operation", r#"speed = "0.5 m/s""#, r#"speed = "-0.5 m/s""#, &["operations[1]", "positive trip speed"]);
+    bad_case("short-string", "count = 220", "count = 20", &["string", "shorter than the bit depth"]);
+}
+
+#[test]
+fn bad_survey_files() {
+    let dir = tmp("bad-survey");
+    for (name, body, expect) in [
+        ("nounit", "md,inc_deg,azi_deg\n0,0,0\n10,1,1\n", "no unit"),
+        ("row", "md_m,inc_deg,azi_deg\n0,0,0\n10,abc,1\n", "row 3"),
+        ("inc", "md_m,inc_deg,azi_deg\n0,0,0\n10,190,1\n", "outside 0..=180"),
+    ] {
+        let p = dir.join(format!("{name}.csv"));
+        std::fs::write(&p, body).unwrap();
+        let out = run(&["survey", p.to_str().unwrap(), "--out", dir.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(expect) && err.contains(&format!("{name}.csv")), "{name}: {err}");
+    }
+    let out = run(&["survey", "/nonexistent/survey.csv"]);
+    assert_eq!(out.status.code(), Some(2));
+}
