@@ -9,6 +9,9 @@ use crate::string::DrillString;
 use wellpath::trajectory::Side;
 use wellpath::{Position, Trajectory, Vec3};
 
+/// Largest mesh accepted (guards memory against a step in the wrong unit).
+pub const MAX_ELEMENTS: usize = 10_000_000;
+
 /// Options of the discretisation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshOptions {
@@ -125,6 +128,9 @@ impl Mesh {
             return Err(ModelError::StringTooShort { string_m: string.length(), bit_m: bit_depth });
         }
         let top = start;
+        if (bit_depth - top) / options.step > MAX_ELEMENTS as f64 {
+            return Err(ModelError::Invalid { item: "mesh".into(), message: format!("a step of {} m over {:.0} m gives more than {MAX_ELEMENTS} elements", options.step, bit_depth - top) });
+        }
         let inside = |m: f64| m > top && m < bit_depth;
 
         // Boundaries that must be nodes.

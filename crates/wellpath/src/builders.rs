@@ -43,20 +43,25 @@ impl ProfileBuilder {
 
     /// Sub-divides a section of `length` m, calling `at(l)` for the
     /// direction `l` m into it.
-    fn section(&mut self, length: f64, at: impl Fn(f64) -> (f64, f64)) {
+    fn section(&mut self, length: f64, at: impl Fn(f64) -> (f64, f64)) -> Result<(), SurveyError> {
         let start = self.last().md;
-        let n = (length / self.step - 1e-9).ceil().max(1.0) as usize;
+        let n = (length / self.step - 1e-9).ceil().max(1.0);
+        if n + self.stations.len() as f64 > crate::MAX_POINTS as f64 {
+            return Err(SurveyError::InvalidParameter(format!("a {length} m section every {} m exceeds {} stations", self.step, crate::MAX_POINTS)));
+        }
+        let n = n as usize;
         for k in 1..=n {
             let l = (k as f64 * self.step).min(length);
             let (inc, azi) = at(l);
             self.stations.push(Station { md: start + l, inc, azi });
         }
+        Ok(())
     }
 
     /// Holds the current direction for `length` m.
     pub fn hold(mut self, length: f64) -> Result<Self, SurveyError> {
         let last = self.last();
-        self.section(positive("hold length", length)?, |_| (last.inc, last.azi));
+        self.section(positive("hold length", length)?, |_| (last.inc, last.azi))?;
         Ok(self)
     }
 
@@ -93,7 +98,7 @@ impl ProfileBuilder {
             } else {
                 (i, a)
             }
-        });
+        })?;
         Ok(self)
     }
 
@@ -108,7 +113,7 @@ impl ProfileBuilder {
         if !(0.0..=std::f64::consts::PI).contains(&end_inc) {
             return Err(SurveyError::InvalidParameter(format!("build section ends at inclination {:.2}°, outside 0..=180°", end_inc.to_degrees())));
         }
-        self.section(positive("build length", length)?, |l| (last.inc + build * l, last.azi + turn * l));
+        self.section(positive("build length", length)?, |l| (last.inc + build * l, last.azi + turn * l))?;
         Ok(self)
     }
 

@@ -31,6 +31,10 @@ pub mod units;
 pub mod vec3;
 
 pub use error::SurveyError;
+
+/// Largest number of stations a builder or a resampling may create (guards
+/// memory against a step typed in the wrong unit).
+pub const MAX_POINTS: usize = 20_000_000;
 pub use min_curve::{MinCurve, StationPoint};
 pub use spline::{SplineTrajectory, SplineSample};
 pub use survey::{Station, Survey, TieOn};

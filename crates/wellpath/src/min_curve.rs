@@ -167,7 +167,11 @@ impl MinCurve {
             return Err(SurveyError::InvalidParameter(format!("resampling step must be a positive length, got {step} m")));
         }
         let (start, end) = self.md_range();
-        let n = ((end - start) / step).floor() as usize;
+        let n = ((end - start) / step).floor();
+        if n > crate::MAX_POINTS as f64 {
+            return Err(SurveyError::InvalidParameter(format!("resampling {:.0} m every {step} m gives more than {} stations", end - start, crate::MAX_POINTS)));
+        }
+        let n = n as usize;
         let mut mds: Vec<f64> = (0..=n).map(|k| start + k as f64 * step).collect();
         let mut kept: Vec<f64> = keep.iter().copied().filter(|m| m.is_finite() && *m >= start && *m <= end).collect();
         kept.push(end);

@@ -54,3 +54,42 @@ pub fn load(source: Source<'_>) -> Result<Case, InputError> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn parse_text(text: &str) -> Result<Case, InputError> {
+        let file: schema::CaseFile = toml::from_str(text).map_err(|e| InputError(e.to_string()))?;
+        build::build(file, "fuzz.toml", &|_| Err("no files".into()))
+    }
+
+    #[test]
+    fn example_is_valid() {
+        let case = load(Source::Example).unwrap();
+        assert_eq!(case.operations.len(), 7);
+        assert!((case.bit_depth - 22840.0 * 0.3048).abs() < 1e-9);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+        #[test]
+        fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..600)) {
+            let _ = parse_text(&String::from_utf8_lossy(&bytes));
+        }
+
+        /// The example with one value-bearing string replaced by noise must
+        /// either build or fail with a message naming the file.
+        #[test]
+        fn mutated_example_never_panics(pick in 0usize..400, noise in "[ -~]{0,12}") {
+            let quoted: Vec<(usize, usize)> = EXAMPLE_CASE.match_indices('"').map(|(i, _)| i).collect::<Vec<_>>().chunks(2).filter(|c| c.len() == 2).map(|c| (c[0] + 1, c[1])).collect();
+            let (a, b) = quoted[pick % quoted.len()];
+            let text = format!("{}{}{}", &EXAMPLE_CASE[..a], noise.replace('"', ""), &EXAMPLE_CASE[b..]);
+            if let Err(e) = parse_text(&text) {
+                prop_assert!(!e.0.is_empty());
+            }
+        }
+    }
+}
