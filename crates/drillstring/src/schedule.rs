@@ -67,8 +67,9 @@ pub fn run(
     let per_depth = |&d: &f64| -> Result<Vec<SchedulePoint>, ModelError> {
         let mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
         let mut out = Vec::with_capacity(frictions.len() * schedule.operations.len());
+        let mut model = SoftStringModel::new(&mesh, options)?;
         for (fi, fr) in frictions.iter().enumerate() {
-            let model = SoftStringModel::new(&mesh, &SoftStringOptions { friction: *fr, ..*options })?;
+            model.set_friction(*fr);
             for (oi, op) in schedule.operations.iter().enumerate() {
                 out.push(SchedulePoint { bit_depth: d, friction: fi, operation: oi, summary: model.summary(op)? });
             }

@@ -80,6 +80,10 @@ impl BucklingLimits {
 pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f64 {
     let c = clearance / (4.0 * factor * factor * ei);
     let (gn, bn) = (g.norm(), b.norm());
+    if bn == 0.0 {
+        // Straight hole: factor × Dawson–Paslay in closed form.
+        return (gn / c).sqrt();
+    }
     // Start right of the root: c P² = |g| + P |b| bounds |g − P b| from above.
     let mut p = (bn + (bn * bn + 4.0 * c * gn).sqrt()) / (2.0 * c);
     if p <= 0.0 || !p.is_finite() {

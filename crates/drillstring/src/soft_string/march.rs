@@ -104,10 +104,20 @@ impl<'a> SoftStringModel<'a> {
             .enumerate()
             .map(|(i, e)| (end(i, mesh.nodes[i].curvature_below, e), end(i + 1, mesh.nodes[i + 1].curvature_above, e)))
             .collect();
-        let mu = mesh
+        let mut model = SoftStringModel { mesh, options: *options, ends, mu: Vec::new() };
+        model.set_friction(options.friction);
+        Ok(model)
+    }
+
+    /// Replaces the friction factors (None: the hole's own) without
+    /// recomputing geometry and buckling limits.
+    pub fn set_friction(&mut self, friction: Option<super::FrictionOverride>) {
+        self.options.friction = friction;
+        self.mu = self
+            .mesh
             .elements
             .iter()
-            .map(|e| match options.friction {
+            .map(|e| match friction {
                 Some(f) => {
                     let m = if e.cased { f.cased } else { f.open };
                     (m, m)
@@ -115,25 +125,6 @@ impl<'a> SoftStringModel<'a> {
                 None => (e.mu_axial, e.mu_rotational),
             })
             .collect();
-        Ok(SoftStringModel { mesh, options: *options, ends, mu })
-    }
-
-    fn friction(&self, load: &LoadCase) -> Vec<Friction> {
-        let omega = load.rpm * std::f64::consts::TAU / 60.0;
-        self.mesh
-            .elements
-            .iter()
-            .zip(&self.mu)
-            .map(|(e, &(mu_a, mu_t))| {
-                let v_t = omega * e.contact_radius;
-                let v = load.axial_speed.hypot(v_t);
-                if v == 0.0 {
-                    Friction { axial: 0.0, torque_arm: 0.0 }
-                } else {
-                    Friction { axial: mu_a * load.axial_speed / v, torque_arm: mu_t * v_t / v * e.contact_radius }
-                }
-            })
-            .collect()
     }
 
     /// Wall force per length and dF/dσ at an end under tension `f`.
@@ -154,13 +145,14 @@ impl<'a> SoftStringModel<'a> {
         let mut f_t = f_b + length * d_b;
         let scale = f_b.abs() + w.abs() * length + 1.0;
         for _ in 0..self.options.max_iterations {
-            let (d_t, _) = self.rates(top, f_t, w, ei, clearance, axial);
+            let (d_t, wc_t) = self.rates(top, f_t, w, ei, clearance, axial);
             let next = f_b + 0.5 * length * (d_b + d_t);
             if !next.is_finite() || next.abs() > RUNAWAY_FORCE {
                 break;
             }
+            // The wall force at the top is taken at the last iterate, which
+            // differs from the converged tension by less than the tolerance.
             if (next - f_t).abs() <= self.options.tolerance * scale {
-                let (_, wc_t) = self.rates(top, next, w, ei, clearance, axial);
                 return Some((next, 0.5 * length * (wc_b + wc_t), wc_b, wc_t));
             }
             f_t = next;
@@ -174,56 +166,86 @@ impl<'a> SoftStringModel<'a> {
         Some((f_t, i1 + i2, wc_b, wc_t))
     }
 
+    /// Marches from the bit to surface, reporting each element to `record`
+    /// as (element, tension at its top, torque at its top, w_c bottom, w_c top).
+    /// Returns the top tension and torque, or the element where the
+    /// compression ran away.
+    fn march_with(&self, load: &LoadCase, wob: f64, mut record: impl FnMut(usize, f64, f64, f64, f64)) -> Result<(f64, f64), usize> {
+        let omega = load.rpm * std::f64::consts::TAU / 60.0;
+        let (mut f, mut torque) = (-wob, load.bit_torque);
+        for i in (0..self.mesh.elements.len()).rev() {
+            let e = &self.mesh.elements[i];
+            let (top, bottom) = &self.ends[i];
+            let (mu_a, mu_t) = self.mu[i];
+            let v_t = omega * e.contact_radius;
+            let v = load.axial_speed.hypot(v_t);
+            let fr = if v == 0.0 { Friction { axial: 0.0, torque_arm: 0.0 } } else { Friction { axial: mu_a * load.axial_speed / v, torque_arm: mu_t * v_t / v * e.contact_radius } };
+            let (f_t, wall_integral, wc_b, wc_t) = self.step(f, bottom, top, e.length, e.w_buoyed, e.ei, e.clearance, fr.axial, 0).ok_or(i)?;
+            f = f_t;
+            torque += fr.torque_arm * wall_integral;
+            record(i, f, torque, wc_b, wc_t);
+        }
+        Ok((f, torque))
+    }
+
     fn march(&self, load: &LoadCase, wob: f64) -> March {
         let n = self.mesh.nodes.len();
         let m = self.mesh.elements.len();
         let mut march = March { tension: vec![f64::NAN; n], torque: vec![f64::NAN; n], wall_top: vec![f64::NAN; m], wall_bottom: vec![f64::NAN; m], runaway: None };
-        let friction = self.friction(load);
-        let (mut f, mut torque) = (-wob, load.bit_torque);
-        march.tension[n - 1] = f;
-        march.torque[n - 1] = torque;
-        for i in (0..m).rev() {
-            let e = &self.mesh.elements[i];
-            let (top, bottom) = &self.ends[i];
-            let fr = friction[i];
-            match self.step(f, bottom, top, e.length, e.w_buoyed, e.ei, e.clearance, fr.axial, 0) {
-                Some((f_t, wall_integral, wc_b, wc_t)) => {
-                    f = f_t;
-                    torque += fr.torque_arm * wall_integral;
-                    march.tension[i] = f;
-                    march.torque[i] = torque;
-                    march.wall_bottom[i] = wc_b;
-                    march.wall_top[i] = wc_t;
-                }
-                None => {
-                    march.runaway = Some(i);
-                    break;
-                }
-            }
-        }
+        march.tension[n - 1] = -wob;
+        march.torque[n - 1] = load.bit_torque;
+        let result = self.march_with(load, wob, |i, f, t, wc_b, wc_t| {
+            march.tension[i] = f;
+            march.torque[i] = t;
+            march.wall_bottom[i] = wc_b;
+            march.wall_top[i] = wc_t;
+        });
+        march.runaway = result.err();
         march
     }
 
-    fn locks(&self, m: &March) -> bool {
-        m.runaway.is_some() || m.tension[0] + self.options.block_weight < 0.0
+    /// Top tension + block weight, or None when the compression runs away.
+    fn hookload_at(&self, load: &LoadCase, wob: f64) -> Option<f64> {
+        self.march_with(load, wob, |_, _, _, _, _| {}).ok().map(|(f, _)| f + self.options.block_weight)
     }
 
     /// The WOB delivered: the requested one, or (on lock-up) the largest that
-    /// keeps the hookload non-negative, by bisection to 0.1 N.
+    /// keeps the hookload non-negative, found by the Illinois variant of
+    /// false position (bisection where the march runs away) to 1 N.
     fn deliverable_wob(&self, load: &LoadCase) -> (f64, bool) {
-        if !self.locks(&self.march(load, load.wob)) {
+        let locked = |h: Option<f64>| h.is_none_or(|h| h < 0.0);
+        let h_hi = self.hookload_at(load, load.wob);
+        if !locked(h_hi) {
             return (load.wob, false);
         }
-        if self.locks(&self.march(load, 0.0)) {
+        let Some(mut h_lo) = self.hookload_at(load, 0.0).filter(|h| *h >= 0.0) else {
             return (0.0, true);
-        }
-        let (mut lo, mut hi) = (0.0, load.wob);
-        while hi - lo > 0.1 {
-            let mid = 0.5 * (lo + hi);
-            if self.locks(&self.march(load, mid)) {
+        };
+        let (mut lo, mut hi, mut h_hi) = (0.0, load.wob, h_hi);
+        let mut side = 0i8;
+        for _ in 0..200 {
+            if hi - lo <= 1.0 {
+                break;
+            }
+            let mid = match h_hi {
+                Some(h) if h_lo > 0.0 => (lo + (hi - lo) * h_lo / (h_lo - h)).clamp(lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo)),
+                _ => 0.5 * (lo + hi),
+            };
+            let h = self.hookload_at(load, mid);
+            if locked(h) {
                 hi = mid;
+                h_hi = h;
+                if side == -1 {
+                    h_lo *= 0.5;
+                }
+                side = -1;
             } else {
                 lo = mid;
+                h_lo = h.unwrap_or(0.0);
+                if side == 1 {
+                    h_hi = h_hi.map(|v| v * 0.5);
+                }
+                side = 1;
             }
         }
         (lo, true)
@@ -233,8 +255,8 @@ impl<'a> SoftStringModel<'a> {
     pub fn summary(&self, load: &LoadCase) -> Result<Summary, ModelError> {
         load.validate()?;
         let (wob, locked) = self.deliverable_wob(load);
-        let m = self.march(load, wob);
-        Ok(Summary { top_tension: m.tension[0], hookload: m.tension[0] + self.options.block_weight, surface_torque: m.torque[0], wob, locked })
+        let (top_tension, surface_torque) = self.march_with(load, wob, |_, _, _, _, _| {}).unwrap_or((f64::NAN, f64::NAN));
+        Ok(Summary { top_tension, hookload: top_tension + self.options.block_weight, surface_torque, wob, locked })
     }
 
     /// Full solve with profiles, buckling, joints, stresses and lock-up.
