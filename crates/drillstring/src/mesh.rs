@@ -105,10 +105,58 @@ fn sorted_unique(mut v: Vec<f64>, tol: f64) -> Vec<f64> {
     v
 }
 
+/// Trajectory nodes at the grid MDs `k · step`, computed once and shared by
+/// the meshes of a trip schedule (the grid does not move with the bit).
+pub struct NodeCache {
+    step: f64,
+    nodes: Vec<Node>,
+}
+
+/// Geometry of a node at `md`, both one-sided curvatures where the
+/// trajectory has a breakpoint.
+fn node_at(traj: &dyn Trajectory, breakpoints: &[f64], md: f64) -> Result<Node, ModelError> {
+    let below = traj.point_at(md, Side::Below)?;
+    let is_break = breakpoints.binary_search_by(|b| b.total_cmp(&md)).is_ok();
+    let above_curv = if is_break { traj.point_at(md, Side::Above)?.curvature } else { below.curvature };
+    Ok(Node { md, position: below.position, tangent: below.tangent, curvature_above: above_curv, curvature_below: below.curvature })
+}
+
+impl NodeCache {
+    /// Nodes at every multiple of `step` inside the trajectory.
+    pub fn new(traj: &dyn Trajectory, step: f64) -> Result<Self, ModelError> {
+        if !(step.is_finite() && step > 0.0) {
+            return Err(ModelError::NotPositive { item: "mesh".into(), field: "step", value: step });
+        }
+        let (start, end) = traj.md_range();
+        if (end / step) > MAX_ELEMENTS as f64 {
+            return Err(ModelError::Invalid { item: "mesh".into(), message: format!("a step of {step} m gives more than {MAX_ELEMENTS} nodes") });
+        }
+        let breakpoints = traj.breakpoints();
+        let n = (end / step).floor() as usize;
+        let nodes = (0..=n).map(|k| k as f64 * step).filter(|&m| m >= start).map(|m| node_at(traj, &breakpoints, m)).collect::<Result<Vec<_>, _>>()?;
+        Ok(NodeCache { step, nodes })
+    }
+
+    fn get(&self, md: f64) -> Option<Node> {
+        let first = self.nodes.first()?.md;
+        let k = ((md - first) / self.step).round();
+        if k < 0.0 {
+            return None;
+        }
+        self.nodes.get(k as usize).filter(|n| n.md == md).copied()
+    }
+}
+
 impl Mesh {
     /// Lays `string` from the bit at `bit_depth` m up to the top of the
     /// trajectory (string above it is cut off and reported).
     pub fn build(traj: &dyn Trajectory, string: &DrillString, hole: &Hole, fluid: &Fluid, bit_depth: f64, options: &MeshOptions) -> Result<Mesh, ModelError> {
+        Self::build_cached(traj, string, hole, fluid, bit_depth, options, None)
+    }
+
+    /// As [`Mesh::build`], taking grid nodes from `cache` (built with the same step).
+    #[allow(clippy::too_many_arguments)]
+    pub fn build_cached(traj: &dyn Trajectory, string: &DrillString, hole: &Hole, fluid: &Fluid, bit_depth: f64, options: &MeshOptions, cache: Option<&NodeCache>) -> Result<Mesh, ModelError> {
         fluid.validate()?;
         if !(options.step.is_finite() && options.step > 0.0) {
             return Err(ModelError::NotPositive { item: "mesh".into(), field: "step", value: options.step });
@@ -172,12 +220,13 @@ impl Mesh {
         }
         mds.extend_from_slice(&hard[h..]);
 
+        let cache = cache.filter(|c| c.step == options.step);
         let mut nodes = Vec::with_capacity(mds.len());
         for &md in &mds {
-            let below = traj.point_at(md, Side::Below)?;
-            let is_break = breakpoints.binary_search_by(|b| b.total_cmp(&md)).is_ok();
-            let above_curv = if is_break { traj.point_at(md, Side::Above)?.curvature } else { below.curvature };
-            nodes.push(Node { md, position: below.position, tangent: below.tangent, curvature_above: above_curv, curvature_below: below.curvature });
+            match cache.and_then(|c| c.get(md)) {
+                Some(n) => nodes.push(n),
+                None => nodes.push(node_at(traj, &breakpoints, md)?),
+            }
         }
 
         let mut elements = Vec::with_capacity(nodes.len() - 1);
@@ -252,6 +301,20 @@ mod tests {
         let e = mesh.elements.last().unwrap();
         assert_eq!(e.component, 0);
         assert!((e.clearance - (0.2159 - 0.165) / 2.0).abs() < 1e-12 && e.mu_axial == 0.3);
+    }
+
+    #[test]
+    fn cached_mesh_equals_direct_mesh() {
+        let (traj, string, hole) = setup();
+        let f = Fluid::uniform(1200.0);
+        let o = MeshOptions::default();
+        let cache = NodeCache::new(&traj, o.step).unwrap();
+        for bit in [700.3, 1500.0, 1999.99] {
+            let a = Mesh::build(&traj, &string, &hole, &f, bit, &o).unwrap();
+            let b = Mesh::build_cached(&traj, &string, &hole, &f, bit, &o, Some(&cache)).unwrap();
+            assert_eq!(a.nodes, b.nodes);
+            assert_eq!(a.elements, b.elements);
+        }
     }
 
     #[test]

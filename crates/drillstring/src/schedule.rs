@@ -4,7 +4,7 @@
 use crate::error::ModelError;
 use crate::fluid::Fluid;
 use crate::hole::Hole;
-use crate::mesh::{Mesh, MeshOptions};
+use crate::mesh::{Mesh, MeshOptions, NodeCache};
 use crate::soft_string::{FrictionOverride, LoadCase, SoftStringModel, SoftStringOptions, Summary};
 use crate::string::DrillString;
 use rayon::prelude::*;
@@ -64,8 +64,9 @@ pub fn run(
         op.validate()?;
     }
     let frictions: Vec<Option<FrictionOverride>> = if schedule.friction.is_empty() { vec![None] } else { schedule.friction.iter().map(|f| Some(*f)).collect() };
+    let cache = NodeCache::new(traj, mesh_options.step)?;
     let per_depth = |&d: &f64| -> Result<Vec<SchedulePoint>, ModelError> {
-        let mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
+        let mesh = Mesh::build_cached(traj, string, hole, fluid, d, mesh_options, Some(&cache))?;
         let mut out = Vec::with_capacity(frictions.len() * schedule.operations.len());
         let mut model = SoftStringModel::new(&mesh, options)?;
         for (fi, fr) in frictions.iter().enumerate() {

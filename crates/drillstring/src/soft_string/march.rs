@@ -2,9 +2,12 @@
 //!
 //! With σ the distance up the string, each element solves
 //! `dF/dσ = w (e_v·t) + μ_a w_c(F)` and `dM/dσ = μ_t r_c w_c(F)`, where
-//! `w_c = |F κn + w (e_v − (e_v·t) t)| + w_buckled(F)`, by the trapezoidal
-//! rule (second order, implicit in F, solved by fixed-point iteration and
-//! halved where that does not converge).
+//! `w_c = |F κn + w (e_v − (e_v·t) t)| + w_buckled(F)`. Straight unbuckled
+//! elements take the exact closed form; curved unbuckled ones Heun's
+//! predictor–corrector (second order); elements where the pipe may be
+//! helically buckled the trapezoidal rule solved by fixed-point iteration to
+//! the tolerance, halved where that does not converge. Within an element the
+//! geometry terms vary linearly between its ends.
 
 use super::buckling::{self, BucklingLimits, BucklingState};
 use super::operation::LoadCase;
@@ -18,31 +21,62 @@ use wellpath::Vec3;
 /// Compression beyond which the march is taken to have run away (lock-up), N.
 const RUNAWAY_FORCE: f64 = 1.0e9;
 /// Deepest halving of a step that does not converge.
-const MAX_HALVINGS: u32 = 16;
+const MAX_HALVINGS: u32 = 8;
 
-/// Geometry and loads at one end of an element.
+/// Geometry and loads at one end of an element: what the march reads.
 #[derive(Debug, Clone, Copy)]
 struct End {
     /// e_v · t.
     cos_inc: f64,
-    /// Curvature vector, 1/m.
-    kappa: Vec3,
-    /// Buoyed weight across the hole, w (e_v − (e_v·t) t), N/m.
-    lateral: Vec3,
-    limits: BucklingLimits,
+    /// With k = κn (1/m) and g = w (e_v − (e_v·t) t) (N/m), the unbuckled wall
+    /// force is |F k + g| = √(F² k·k + 2F k·g + g·g): these are k·k, 2 k·g, g·g.
+    kk: f64,
+    kg2: f64,
+    gg: f64,
+    /// Helical onset compression, N.
+    helical: f64,
 }
 
 impl End {
+    /// Unbuckled wall force per length under tension `f`, N/m.
+    #[inline]
+    fn wall(&self, f: f64) -> f64 {
+        (f * (f * self.kk + self.kg2) + self.gg).max(0.0).sqrt()
+    }
+
     fn lerp(a: &End, b: &End, s: f64) -> End {
-        End {
-            cos_inc: a.cos_inc + (b.cos_inc - a.cos_inc) * s,
-            kappa: a.kappa + (b.kappa - a.kappa) * s,
-            lateral: a.lateral + (b.lateral - a.lateral) * s,
-            limits: BucklingLimits {
-                sinusoidal: a.limits.sinusoidal + (b.limits.sinusoidal - a.limits.sinusoidal) * s,
-                helical: a.limits.helical + (b.limits.helical - a.limits.helical) * s,
-            },
-        }
+        let l = |x: f64, y: f64| x + (y - x) * s;
+        End { cos_inc: l(a.cos_inc, b.cos_inc), kk: l(a.kk, b.kk), kg2: l(a.kg2, b.kg2), gg: l(a.gg, b.gg), helical: l(a.helical, b.helical) }
+    }
+}
+
+/// What only the reports need at an end.
+#[derive(Debug, Clone, Copy)]
+struct EndReport {
+    limits: BucklingLimits,
+    curvature: f64,
+}
+
+/// The constants of one element the march needs, packed together (128 B).
+#[derive(Debug, Clone, Copy)]
+struct Prep {
+    top: End,
+    bottom: End,
+    length: f64,
+    w: f64,
+    /// Clearance / (4 EI): helical wall force = coef · F², 1/(N·m).
+    helix_coef: f64,
+    contact_radius: f64,
+    mu_axial: f64,
+    mu_rotational: f64,
+}
+
+impl Prep {
+    /// No curvature at either end: the unbuckled wall force does not depend
+    /// on the tension and the step is exact.
+    #[inline]
+    fn straight(&self) -> bool {
+        self.top.kk == 0.0 && self.bottom.kk == 0.0
     }
 }
 
@@ -69,9 +103,10 @@ struct March {
 pub struct SoftStringModel<'a> {
     mesh: &'a Mesh,
     options: SoftStringOptions,
-    /// (top, bottom) ends per element.
-    ends: Vec<(End, End)>,
-    mu: Vec<(f64, f64)>,
+    /// Per-element constants, in element order.
+    prep: Vec<Prep>,
+    /// (top, bottom) report data per element.
+    report: Vec<(EndReport, EndReport)>,
 }
 
 impl<'a> SoftStringModel<'a> {
@@ -90,21 +125,20 @@ impl<'a> SoftStringModel<'a> {
         }
         let end = |i: usize, kappa: Vec3, e: &crate::mesh::Element| {
             let t = mesh.nodes[i].tangent;
-            let cos_inc = Vec3::DOWN.dot(t);
-            let limits = if options.buckling {
-                buckling::limits(options.criteria, e.ei, e.clearance, e.w_buoyed, t, kappa)
-            } else {
-                BucklingLimits::NONE
-            };
-            End { cos_inc, kappa, lateral: Vec3::DOWN.reject(t) * e.w_buoyed, limits }
+            let limits = if options.buckling { buckling::limits(options.criteria, e.ei, e.clearance, e.w_buoyed, t, kappa) } else { BucklingLimits::NONE };
+            let g = Vec3::DOWN.reject(t) * e.w_buoyed;
+            let hot = End { cos_inc: Vec3::DOWN.dot(t), kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), gg: g.dot(g), helical: limits.helical };
+            (hot, EndReport { limits, curvature: kappa.norm() })
         };
-        let ends = mesh
-            .elements
-            .iter()
-            .enumerate()
-            .map(|(i, e)| (end(i, mesh.nodes[i].curvature_below, e), end(i + 1, mesh.nodes[i + 1].curvature_above, e)))
-            .collect();
-        let mut model = SoftStringModel { mesh, options: *options, ends, mu: Vec::new() };
+        let mut prep = Vec::with_capacity(mesh.elements.len());
+        let mut report = Vec::with_capacity(mesh.elements.len());
+        for (i, e) in mesh.elements.iter().enumerate() {
+            let (top, top_r) = end(i, mesh.nodes[i].curvature_below, e);
+            let (bottom, bottom_r) = end(i + 1, mesh.nodes[i + 1].curvature_above, e);
+            prep.push(Prep { top, bottom, length: e.length, w: e.w_buoyed, helix_coef: e.clearance.max(0.0) / (4.0 * e.ei), contact_radius: e.contact_radius, mu_axial: e.mu_axial, mu_rotational: e.mu_rotational });
+            report.push((top_r, bottom_r));
+        }
+        let mut model = SoftStringModel { mesh, options: *options, prep, report };
         model.set_friction(options.friction);
         Ok(model)
     }
@@ -113,42 +147,68 @@ impl<'a> SoftStringModel<'a> {
     /// recomputing geometry and buckling limits.
     pub fn set_friction(&mut self, friction: Option<super::FrictionOverride>) {
         self.options.friction = friction;
-        self.mu = self
-            .mesh
-            .elements
-            .iter()
-            .map(|e| match friction {
+        for (p, e) in self.prep.iter_mut().zip(&self.mesh.elements) {
+            (p.mu_axial, p.mu_rotational) = match friction {
                 Some(f) => {
                     let m = if e.cased { f.cased } else { f.open };
                     (m, m)
                 }
                 None => (e.mu_axial, e.mu_rotational),
-            })
-            .collect();
+            };
+        }
     }
 
-    /// Wall force per length and dF/dσ at an end under tension `f`.
-    fn rates(&self, end: &End, f: f64, w: f64, ei: f64, clearance: f64, axial: f64) -> (f64, f64) {
-        let mut wc = (end.kappa * f + end.lateral).norm();
-        if self.options.buckling {
-            wc += buckling::extra_wall_force(end.limits.state(f), f, ei, clearance);
+    /// Wall force per length and dF/dσ at an end under tension `f`: the
+    /// unbuckled force plus, where helically buckled, Mitchell's r F²/(4EI).
+    #[inline]
+    fn rates(&self, end: &End, f: f64, w: f64, helix_coef: f64, axial: f64) -> (f64, f64) {
+        let mut wc = end.wall(f);
+        if self.options.buckling && f < -end.helical {
+            wc += helix_coef * f * f;
         }
         (w * end.cos_inc + axial * wc, wc)
+    }
+
+    /// One element from its bottom tension `f_b`: the closed form on a
+    /// straight unbuckled element, Heun on a curved unbuckled one, the
+    /// iterated trapezoidal step where the pipe may be helically buckled.
+    #[inline]
+    fn element(&self, p: &Prep, f_b: f64, axial: f64) -> Option<(f64, f64, f64, f64)> {
+        let buckling = self.options.buckling;
+        if p.straight() {
+            let (wc_b, wc_t) = (p.bottom.gg.sqrt(), p.top.gg.sqrt());
+            let wall = 0.5 * p.length * (wc_b + wc_t);
+            let f_t = f_b + 0.5 * p.length * p.w * (p.top.cos_inc + p.bottom.cos_inc) + axial * wall;
+            if !buckling || (f_b >= -p.bottom.helical && f_t >= -p.top.helical) {
+                return Some((f_t, wall, wc_b, wc_t));
+            }
+        }
+        let (d_b, wc_b) = self.rates(&p.bottom, f_b, p.w, p.helix_coef, axial);
+        let f_pred = f_b + p.length * d_b;
+        if !buckling || (f_b >= -p.bottom.helical && f_pred >= -p.top.helical) {
+            let (d_t, wc_t) = self.rates(&p.top, f_pred, p.w, p.helix_coef, axial);
+            let f_t = f_b + 0.5 * p.length * (d_b + d_t);
+            if !buckling || f_t >= -p.top.helical {
+                return Some((f_t, 0.5 * p.length * (wc_b + wc_t), wc_b, wc_t));
+            }
+        }
+        self.step(f_b, &p.bottom, &p.top, p.length, p.w, p.helix_coef, axial, 0)
     }
 
     /// One trapezoidal step over `length` from `bottom` up to `top`; halves
     /// itself where the fixed point does not converge. Returns
     /// (F_top, ∫w_c dσ, w_c at bottom, w_c at top), or None on runaway.
     #[allow(clippy::too_many_arguments)]
-    fn step(&self, f_b: f64, bottom: &End, top: &End, length: f64, w: f64, ei: f64, clearance: f64, axial: f64, depth: u32) -> Option<(f64, f64, f64, f64)> {
-        let (d_b, wc_b) = self.rates(bottom, f_b, w, ei, clearance, axial);
+    fn step(&self, f_b: f64, bottom: &End, top: &End, length: f64, w: f64, helix_coef: f64, axial: f64, depth: u32) -> Option<(f64, f64, f64, f64)> {
+        let (d_b, wc_b) = self.rates(bottom, f_b, w, helix_coef, axial);
         let mut f_t = f_b + length * d_b;
         let scale = f_b.abs() + w.abs() * length + 1.0;
         for _ in 0..self.options.max_iterations {
-            let (d_t, wc_t) = self.rates(top, f_t, w, ei, clearance, axial);
+            let (d_t, wc_t) = self.rates(top, f_t, w, helix_coef, axial);
             let next = f_b + 0.5 * length * (d_b + d_t);
             if !next.is_finite() || next.abs() > RUNAWAY_FORCE {
-                break;
+                // The compression runs away: a smaller step cannot help.
+                return None;
             }
             // The wall force at the top is taken at the last iterate, which
             // differs from the converged tension by less than the tolerance.
@@ -161,8 +221,8 @@ impl<'a> SoftStringModel<'a> {
             return None;
         }
         let mid = End::lerp(bottom, top, 0.5);
-        let (f_m, i1, wc_b, _) = self.step(f_b, bottom, &mid, length / 2.0, w, ei, clearance, axial, depth + 1)?;
-        let (f_t, i2, _, wc_t) = self.step(f_m, &mid, top, length / 2.0, w, ei, clearance, axial, depth + 1)?;
+        let (f_m, i1, wc_b, _) = self.step(f_b, bottom, &mid, length / 2.0, w, helix_coef, axial, depth + 1)?;
+        let (f_t, i2, _, wc_t) = self.step(f_m, &mid, top, length / 2.0, w, helix_coef, axial, depth + 1)?;
         Some((f_t, i1 + i2, wc_b, wc_t))
     }
 
@@ -173,14 +233,13 @@ impl<'a> SoftStringModel<'a> {
     fn march_with(&self, load: &LoadCase, wob: f64, mut record: impl FnMut(usize, f64, f64, f64, f64)) -> Result<(f64, f64), usize> {
         let omega = load.rpm * std::f64::consts::TAU / 60.0;
         let (mut f, mut torque) = (-wob, load.bit_torque);
-        for i in (0..self.mesh.elements.len()).rev() {
-            let e = &self.mesh.elements[i];
-            let (top, bottom) = &self.ends[i];
-            let (mu_a, mu_t) = self.mu[i];
-            let v_t = omega * e.contact_radius;
-            let v = load.axial_speed.hypot(v_t);
-            let fr = if v == 0.0 { Friction { axial: 0.0, torque_arm: 0.0 } } else { Friction { axial: mu_a * load.axial_speed / v, torque_arm: mu_t * v_t / v * e.contact_radius } };
-            let (f_t, wall_integral, wc_b, wc_t) = self.step(f, bottom, top, e.length, e.w_buoyed, e.ei, e.clearance, fr.axial, 0).ok_or(i)?;
+        let v_a = load.axial_speed;
+        for (i, p) in self.prep.iter().enumerate().rev() {
+            let (mu_a, mu_t) = (p.mu_axial, p.mu_rotational);
+            let v_t = omega * p.contact_radius;
+            let v = (v_a * v_a + v_t * v_t).sqrt();
+            let fr = if v == 0.0 { Friction { axial: 0.0, torque_arm: 0.0 } } else { Friction { axial: mu_a * v_a / v, torque_arm: mu_t * v_t / v * p.contact_radius } };
+            let (f_t, wall_integral, wc_b, wc_t) = self.element(p, f, fr.axial).ok_or(i)?;
             f = f_t;
             torque += fr.torque_arm * wall_integral;
             record(i, f, torque, wc_b, wc_t);
@@ -204,24 +263,29 @@ impl<'a> SoftStringModel<'a> {
         march
     }
 
-    /// Top tension + block weight, or None when the compression runs away.
-    fn hookload_at(&self, load: &LoadCase, wob: f64) -> Option<f64> {
-        self.march_with(load, wob, |_, _, _, _, _| {}).ok().map(|(f, _)| f + self.options.block_weight)
+    /// Top tension and torque, or None when the compression runs away.
+    fn top_at(&self, load: &LoadCase, wob: f64) -> Option<(f64, f64)> {
+        self.march_with(load, wob, |_, _, _, _, _| {}).ok()
     }
 
-    /// The WOB delivered: the requested one, or (on lock-up) the largest that
-    /// keeps the hookload non-negative, found by the Illinois variant of
-    /// false position (bisection where the march runs away) to 1 N.
-    fn deliverable_wob(&self, load: &LoadCase) -> (f64, bool) {
-        let locked = |h: Option<f64>| h.is_none_or(|h| h < 0.0);
-        let h_hi = self.hookload_at(load, load.wob);
-        if !locked(h_hi) {
-            return (load.wob, false);
+    /// The WOB delivered with the top tension and torque it gives: the
+    /// requested WOB, or (on lock-up) the largest that keeps the hookload
+    /// non-negative, found by the Illinois variant of false position
+    /// (bisection where the march runs away) to 1 N.
+    fn deliverable_wob(&self, load: &LoadCase) -> (f64, bool, Option<(f64, f64)>) {
+        let block = self.options.block_weight;
+        let locked = |top: Option<(f64, f64)>| top.is_none_or(|(f, _)| f + block < 0.0);
+        let top_hi = self.top_at(load, load.wob);
+        if !locked(top_hi) {
+            return (load.wob, false, top_hi);
         }
-        let Some(mut h_lo) = self.hookload_at(load, 0.0).filter(|h| *h >= 0.0) else {
-            return (0.0, true);
-        };
-        let (mut lo, mut hi, mut h_hi) = (0.0, load.wob, h_hi);
+        let top_lo = self.top_at(load, 0.0);
+        if locked(top_lo) || load.wob == 0.0 {
+            return (0.0, true, top_lo);
+        }
+        let hook = |t: Option<(f64, f64)>| t.map(|(f, _)| f + block);
+        let (mut lo, mut hi, mut best) = (0.0, load.wob, top_lo);
+        let (mut h_lo, mut h_hi) = (hook(top_lo).unwrap_or(0.0), hook(top_hi));
         let mut side = 0i8;
         for _ in 0..200 {
             if hi - lo <= 1.0 {
@@ -231,38 +295,39 @@ impl<'a> SoftStringModel<'a> {
                 Some(h) if h_lo > 0.0 => (lo + (hi - lo) * h_lo / (h_lo - h)).clamp(lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo)),
                 _ => 0.5 * (lo + hi),
             };
-            let h = self.hookload_at(load, mid);
-            if locked(h) {
+            let top = self.top_at(load, mid);
+            if locked(top) {
                 hi = mid;
-                h_hi = h;
+                h_hi = hook(top);
                 if side == -1 {
                     h_lo *= 0.5;
                 }
                 side = -1;
             } else {
                 lo = mid;
-                h_lo = h.unwrap_or(0.0);
+                best = top;
+                h_lo = hook(top).unwrap_or(0.0);
                 if side == 1 {
                     h_hi = h_hi.map(|v| v * 0.5);
                 }
                 side = 1;
             }
         }
-        (lo, true)
+        (lo, true, best)
     }
 
     /// Hookload, torque and WOB only (for trip schedules).
     pub fn summary(&self, load: &LoadCase) -> Result<Summary, ModelError> {
         load.validate()?;
-        let (wob, locked) = self.deliverable_wob(load);
-        let (top_tension, surface_torque) = self.march_with(load, wob, |_, _, _, _, _| {}).unwrap_or((f64::NAN, f64::NAN));
+        let (wob, locked, top) = self.deliverable_wob(load);
+        let (top_tension, surface_torque) = top.unwrap_or((f64::NAN, f64::NAN));
         Ok(Summary { top_tension, hookload: top_tension + self.options.block_weight, surface_torque, wob, locked })
     }
 
     /// Full solve with profiles, buckling, joints, stresses and lock-up.
     pub fn solve(&self, load: &LoadCase) -> Result<SoftStringResult, ModelError> {
         load.validate()?;
-        let (wob, locked) = self.deliverable_wob(load);
+        let (wob, locked, _) = self.deliverable_wob(load);
         let march = self.march(load, wob);
         let nodes = self.node_results(&march);
         let lockup = locked.then(|| self.lockup(load, wob, &march, &nodes));
@@ -310,7 +375,7 @@ impl<'a> SoftStringModel<'a> {
         let comps = &mesh.elements;
         (0..mesh.nodes.len())
             .map(|i| {
-                let (ei_idx, end) = if i == 0 { (0, &self.ends[0].0) } else { (i - 1, &self.ends[i - 1].1) };
+                let (ei_idx, end) = if i == 0 { (0, &self.report[0].0) } else { (i - 1, &self.report[i - 1].1) };
                 let e = &comps[ei_idx];
                 let node = &mesh.nodes[i];
                 let tvd = node.position.tvd;
@@ -332,7 +397,7 @@ impl<'a> SoftStringModel<'a> {
                     wall_force_node: lumped,
                     limits: end.limits,
                     buckling: state,
-                    stress: stress::stresses(&section, f_true, f, m.torque[i], end.kappa.norm(), helix),
+                    stress: stress::stresses(&section, f_true, f, m.torque[i], end.curvature, helix),
                 }
             })
             .collect()
