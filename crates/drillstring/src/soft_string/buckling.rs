@@ -114,17 +114,24 @@ pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f
 /// vertical forms applies, so each reduces to its published formula in its
 /// limit.
 pub fn limits(criteria: BucklingCriteria, ei: f64, clearance: f64, w: f64, t: Vec3, kappa: Vec3) -> BucklingLimits {
+    BucklingLimits { sinusoidal: onset(criteria, BucklingState::Sinusoidal, ei, clearance, w, t, kappa), helical: onset(criteria, BucklingState::Helical, ei, clearance, w, t, kappa) }
+}
+
+/// One onset load of [`limits`] (`mode` Sinusoidal or Helical), N; infinite
+/// without clearance or for `BucklingState::None`.
+pub fn onset(criteria: BucklingCriteria, mode: BucklingState, ei: f64, clearance: f64, w: f64, t: Vec3, kappa: Vec3) -> f64 {
     if clearance <= 0.0 {
-        return BucklingLimits::NONE;
+        return f64::INFINITY;
     }
     let w = w.max(0.0);
     let g = Vec3::DOWN.reject(t) * w;
     let (v_sin, v_hel) = criteria.vertical_coefficients();
-    let vertical = (ei * w * w).cbrt();
-    BucklingLimits {
-        sinusoidal: curved_onset(ei, clearance, g, kappa, 1.0).max(v_sin * vertical),
-        helical: curved_onset(ei, clearance, g, kappa, criteria.helical_factor()).max(v_hel * vertical),
-    }
+    let (factor, vertical) = match mode {
+        BucklingState::Sinusoidal => (1.0, v_sin),
+        BucklingState::Helical => (criteria.helical_factor(), v_hel),
+        BucklingState::None => return f64::INFINITY,
+    };
+    curved_onset(ei, clearance, g, kappa, factor).max(vertical * (ei * w * w).cbrt())
 }
 
 /// Extra wall force per length of helically buckled pipe (Mitchell):

@@ -53,7 +53,10 @@ impl End {
 /// What only the reports need at an end.
 #[derive(Debug, Clone, Copy)]
 struct EndReport {
-    limits: BucklingLimits,
+    /// Node index and curvature vector of the end (for the sinusoidal onset,
+    /// computed only when results are reported).
+    node: usize,
+    kappa: Vec3,
     curvature: f64,
 }
 
@@ -125,10 +128,10 @@ impl<'a> SoftStringModel<'a> {
         }
         let end = |i: usize, kappa: Vec3, e: &crate::mesh::Element| {
             let t = mesh.nodes[i].tangent;
-            let limits = if options.buckling { buckling::limits(options.criteria, e.ei, e.clearance, e.w_buoyed, t, kappa) } else { BucklingLimits::NONE };
+            let helical = if options.buckling { buckling::onset(options.criteria, BucklingState::Helical, e.ei, e.clearance, e.w_buoyed, t, kappa) } else { f64::INFINITY };
             let g = Vec3::DOWN.reject(t) * e.w_buoyed;
-            let hot = End { cos_inc: Vec3::DOWN.dot(t), kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), gg: g.dot(g), helical: limits.helical };
-            (hot, EndReport { limits, curvature: kappa.norm() })
+            let hot = End { cos_inc: Vec3::DOWN.dot(t), kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), gg: g.dot(g), helical };
+            (hot, EndReport { node: i, kappa, curvature: kappa.norm() })
         };
         let mut prep = Vec::with_capacity(mesh.elements.len());
         let mut report = Vec::with_capacity(mesh.elements.len());
@@ -383,7 +386,14 @@ impl<'a> SoftStringModel<'a> {
                 let lumped = 0.5 * (if i > 0 { m.wall_bottom[i - 1] * comps[i - 1].length } else { 0.0 } + if i < comps.len() { m.wall_top[i] * comps[i].length } else { 0.0 });
                 let f = m.tension[i];
                 let f_true = f - (mesh.fluid.annulus_pressure(tvd) * e.area_outer - mesh.fluid.inside_pressure(tvd) * e.area_inner);
-                let state = if self.options.buckling { end.limits.state(f) } else { BucklingState::None };
+                let hot = if i == 0 { &self.prep[0].top } else { &self.prep[i - 1].bottom };
+                let limits = if self.options.buckling {
+                    let t = mesh.nodes[end.node].tangent;
+                    BucklingLimits { sinusoidal: buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, e.clearance, e.w_buoyed, t, end.kappa), helical: hot.helical }
+                } else {
+                    BucklingLimits::NONE
+                };
+                let state = if self.options.buckling { limits.state(f) } else { BucklingState::None };
                 let section = self.section(e);
                 let helix = (state == BucklingState::Helical).then_some(e.clearance);
                 NodeResult {
@@ -395,7 +405,7 @@ impl<'a> SoftStringModel<'a> {
                     torque: m.torque[i],
                     wall_force_per_length: wall,
                     wall_force_node: lumped,
-                    limits: end.limits,
+                    limits,
                     buckling: state,
                     stress: stress::stresses(&section, f_true, f, m.torque[i], end.curvature, helix),
                 }
