@@ -47,7 +47,15 @@ impl Display {
                 dls_label: "°/100ft",
                 field: true,
             },
-            UnitSystem::Si => Display { length: ("m", 1.0), force: ("kN", 1e3), torque: ("kN·m", 1e3), line_force: ("N/m", 1.0), stress: ("MPa", 1e6), dls_label: "°/30m", field: false },
+            UnitSystem::Si => Display {
+                length: ("m", 1.0),
+                force: ("kN", 1e3),
+                torque: ("kN·m", 1e3),
+                line_force: ("N/m", 1.0),
+                stress: ("MPa", 1e6),
+                dls_label: "°/30m",
+                field: false,
+            },
         }
     }
     /// Length in display units.

@@ -130,18 +130,33 @@ where
         let legend_style = color.stroke_width(2);
         match s.style {
             Style::Line => {
-                ctx.draw_series(LineSeries::new(pts, color.stroke_width(2))).map_err(e)?.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+                ctx.draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                    .map_err(e)?
+                    .label(s.label.as_str())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
             }
             Style::Dashed => {
-                ctx.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2))).map_err(e)?.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+                ctx.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
+                    .map_err(e)?
+                    .label(s.label.as_str())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
             }
             Style::Points => {
-                ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled()))).map_err(e)?.label(s.label.as_str()).legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+                ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled())))
+                    .map_err(e)?
+                    .label(s.label.as_str())
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
             }
         }
     }
     if chart.series.len() > 1 {
-        ctx.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).label_font(("sans-serif", 13)).position(SeriesLabelPosition::UpperRight).draw().map_err(e)?;
+        ctx.configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(e)?;
     }
     root.present().map_err(e)?;
     Ok(())

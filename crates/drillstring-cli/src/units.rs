@@ -61,10 +61,29 @@ pub fn units(q: Quantity) -> &'static [(&'static str, f64)] {
         Quantity::Density => &[("kg/m3", 1.0), ("ppg", LB / GALLON), ("sg", 1000.0), ("g/cm3", 1000.0), ("lb/ft3", LB / (FT * FT * FT))],
         Quantity::LinearWeight => &[("n/m", 1.0), ("lb/ft", LB * G / FT), ("lbf/ft", LBF / FT), ("kg/m", G), ("ppf", LB * G / FT)],
         Quantity::Force => &[("n", 1.0), ("kn", 1e3), ("lbf", LBF), ("klbf", 1e3 * LBF), ("kip", 1e3 * LBF), ("tonf", 1e3 * G), ("kgf", G)],
-        Quantity::Torque => &[("n.m", 1.0), ("nm", 1.0), ("kn.m", 1e3), ("knm", 1e3), ("ft.lbf", FT * LBF), ("ft.lb", FT * LBF), ("lbf.ft", FT * LBF), ("kft.lbf", 1e3 * FT * LBF), ("klbf.ft", 1e3 * FT * LBF)],
+        Quantity::Torque => &[
+            ("n.m", 1.0),
+            ("nm", 1.0),
+            ("kn.m", 1e3),
+            ("knm", 1e3),
+            ("ft.lbf", FT * LBF),
+            ("ft.lb", FT * LBF),
+            ("lbf.ft", FT * LBF),
+            ("kft.lbf", 1e3 * FT * LBF),
+            ("klbf.ft", 1e3 * FT * LBF),
+        ],
         Quantity::Angle => &[("deg", std::f64::consts::PI / 180.0), ("rad", 1.0)],
         Quantity::Dls => &[("deg/30m", std::f64::consts::PI / 180.0 / 30.0), ("deg/100ft", std::f64::consts::PI / 180.0 / (100.0 * FT)), ("rad/m", 1.0)],
-        Quantity::Speed => &[("m/s", 1.0), ("m/min", 1.0 / 60.0), ("m/h", 1.0 / 3600.0), ("m/hr", 1.0 / 3600.0), ("ft/s", FT), ("ft/min", FT / 60.0), ("ft/h", FT / 3600.0), ("ft/hr", FT / 3600.0)],
+        Quantity::Speed => &[
+            ("m/s", 1.0),
+            ("m/min", 1.0 / 60.0),
+            ("m/h", 1.0 / 3600.0),
+            ("m/hr", 1.0 / 3600.0),
+            ("ft/s", FT),
+            ("ft/min", FT / 60.0),
+            ("ft/h", FT / 3600.0),
+            ("ft/hr", FT / 3600.0),
+        ],
         Quantity::Rotation => &[("rpm", 1.0)],
         Quantity::Stress => &[("pa", 1.0), ("kpa", 1e3), ("mpa", 1e6), ("gpa", 1e9), ("psi", PSI), ("ksi", 1e3 * PSI)],
     }
@@ -100,7 +119,11 @@ pub fn parse(text: &str, q: Quantity) -> Result<f64, String> {
         return Err(format!("'{t}' is not a finite number"));
     }
     let u = normalise(unit);
-    let factor = units(q).iter().find(|(name, _)| *name == u).map(|u| u.1).ok_or_else(|| format!("'{t}': unknown unit '{}' for {q}; expected one of: {}", unit.trim(), accepted()))?;
+    let factor = units(q)
+        .iter()
+        .find(|(name, _)| *name == u)
+        .map(|u| u.1)
+        .ok_or_else(|| format!("'{t}': unknown unit '{}' for {q}; expected one of: {}", unit.trim(), accepted()))?;
     Ok(value * factor)
 }
 

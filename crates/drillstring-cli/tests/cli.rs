@@ -147,7 +147,12 @@ fn bad_inputs_give_one_clear_line_and_exit_2() {
     bad_case("id-over-od", r#"id = "2.8125 in""#, r#"id = "7 in""#, &["inner diameter", "not smaller"]);
     bad_case("nan", "[800, 30, 45]", "[800, nan, 45]", &["well.stations", "not a finite"]);
     bad_case("non-increasing", "[800, 30, 45]", "[400, 30, 45]", &["station 3", "not greater"]);
-    bad_case("deeper-than-hole", r#"block_weight = "40 klbf""#, "block_weight = \"40 klbf\"\nbit_depth = \"2500 m\"", &["settings.bit_depth", "deeper than the hole"]);
+    bad_case(
+        "deeper-than-hole",
+        r#"block_weight = "40 klbf""#,
+        "block_weight = \"40 klbf\"\nbit_depth = \"2500 m\"",
+        &["settings.bit_depth", "deeper than the hole"],
+    );
     bad_case("unknown-field", "[settings]", "[settings]\nmesh_stp = \"1 m\"", &["unknown field"]);
     bad_case("unknown-kind", r#"kind = "drill_collar""#, r#"kind = "drill_colar""#, &["string[1].kind", "not a component kind"]);
     bad_case("bad-operation", r#"speed = "0.5 m/s""#, r#"speed = "-0.5 m/s""#, &["operations[1]", "positive trip speed"]);

@@ -1,6 +1,7 @@
 //! Benchmarks of issue 3 on the seed-001 extended-reach well (7,010 m): one
 //! operation at 1 m mesh, and a broomstick of 4 operations × 5 friction
 //! pairs × a bit depth every 10 m on one core.
+#![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use drillstring::prelude::*;
@@ -63,7 +64,9 @@ fn benches(c: &mut Criterion) {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     let mut g = c.benchmark_group("broomstick");
     g.sample_size(10);
-    g.bench_function("broomstick_4ops_5ff_every_10m_one_core", |b| b.iter(|| pool.install(|| schedule::run(&traj, &string, &hole, &fluid, &MeshOptions::default(), &opts, &sched, &|| {}).unwrap())));
+    g.bench_function("broomstick_4ops_5ff_every_10m_one_core", |b| {
+        b.iter(|| pool.install(|| schedule::run(&traj, &string, &hole, &fluid, &MeshOptions::default(), &opts, &sched, &|| {}).unwrap()))
+    });
     g.finish();
 }
 

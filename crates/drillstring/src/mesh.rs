@@ -156,14 +156,25 @@ impl Mesh {
 
     /// As [`Mesh::build`], taking grid nodes from `cache` (built with the same step).
     #[allow(clippy::too_many_arguments)]
-    pub fn build_cached(traj: &dyn Trajectory, string: &DrillString, hole: &Hole, fluid: &Fluid, bit_depth: f64, options: &MeshOptions, cache: Option<&NodeCache>) -> Result<Mesh, ModelError> {
+    pub fn build_cached(
+        traj: &dyn Trajectory,
+        string: &DrillString,
+        hole: &Hole,
+        fluid: &Fluid,
+        bit_depth: f64,
+        options: &MeshOptions,
+        cache: Option<&NodeCache>,
+    ) -> Result<Mesh, ModelError> {
         fluid.validate()?;
         if !(options.step.is_finite() && options.step > 0.0) {
             return Err(ModelError::NotPositive { item: "mesh".into(), field: "step", value: options.step });
         }
         let (start, end) = traj.md_range();
         if !bit_depth.is_finite() || bit_depth <= start {
-            return Err(ModelError::Invalid { item: "bit depth".into(), message: format!("{bit_depth} m must be below the top of the trajectory ({start} m)") });
+            return Err(ModelError::Invalid {
+                item: "bit depth".into(),
+                message: format!("{bit_depth} m must be below the top of the trajectory ({start} m)"),
+            });
         }
         if bit_depth > end + 1e-6 {
             return Err(ModelError::DeeperThanHole { bit_m: bit_depth, what: "trajectory", limit_m: end });
@@ -177,7 +188,10 @@ impl Mesh {
         }
         let top = start;
         if (bit_depth - top) / options.step > MAX_ELEMENTS as f64 {
-            return Err(ModelError::Invalid { item: "mesh".into(), message: format!("a step of {} m over {:.0} m gives more than {MAX_ELEMENTS} elements", options.step, bit_depth - top) });
+            return Err(ModelError::Invalid {
+                item: "mesh".into(),
+                message: format!("a step of {} m over {:.0} m gives more than {MAX_ELEMENTS} elements", options.step, bit_depth - top),
+            });
         }
         let inside = |m: f64| m > top && m < bit_depth;
 

@@ -37,7 +37,18 @@ fn weightless_arc_is_the_capstan() {
     let r_arc = 30.0 / 3f64.to_radians();
     let arc_end = 100.0 + r_arc * std::f64::consts::FRAC_PI_2;
     let td = arc_end + 200.0;
-    let traj = MinCurve::new(&wellpath::builders::ProfileBuilder::starting(10.0, std::f64::consts::FRAC_PI_2, 0.0).unwrap().hold(100.0).unwrap().curve_to(0.0, 0.0, 1.0 / r_arc).unwrap().hold_to(td).unwrap().build().unwrap());
+    let traj = MinCurve::new(
+        &wellpath::builders::ProfileBuilder::starting(10.0, std::f64::consts::FRAC_PI_2, 0.0)
+            .unwrap()
+            .hold(100.0)
+            .unwrap()
+            .curve_to(0.0, 0.0, 1.0 / r_arc)
+            .unwrap()
+            .hold_to(td)
+            .unwrap()
+            .build()
+            .unwrap(),
+    );
     let fluid = Fluid::uniform(1500.0);
     let mut pipe = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.1086, arc_end + 50.0, DP_WEIGHT);
     pipe.material.density = 1500.0;

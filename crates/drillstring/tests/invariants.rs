@@ -41,7 +41,9 @@ fn frictionless_operations_give_one_hookload() {
     let (traj, string, hole, fluid, td) = setup();
     let hole = hole.with_friction(0.0, 0.0);
     let base = run(&traj, &string, &hole, &fluid, td, 1.0, &LoadCase::static_case()).hookload_n;
-    for load in [LoadCase::trip_out(0.5), LoadCase::trip_in(0.5), LoadCase::rotate_off_bottom(120.0), LoadCase::reaming(60.0, 0.1), LoadCase::back_reaming(60.0, 0.1)] {
+    for load in
+        [LoadCase::trip_out(0.5), LoadCase::trip_in(0.5), LoadCase::rotate_off_bottom(120.0), LoadCase::reaming(60.0, 0.1), LoadCase::back_reaming(60.0, 0.1)]
+    {
         let h = run(&traj, &string, &hole, &fluid, td, 1.0, &load).hookload_n;
         assert!(rel(h, base) < 1e-12, "{}: {h} vs {base}", load.name);
     }
@@ -92,7 +94,10 @@ fn azimuth_wrap_matches_rotated_well() {
     // `well()` turns from 340° through north; rotating it by 10° must change nothing.
     let (traj, string, hole, fluid, td) = setup();
     let rotated = MinCurve::new(&well().rotated(10.0 * DEG));
-    assert!(well().stations().iter().any(|s| s.azi > 350.0 * DEG) && well().stations().iter().any(|s| s.azi < 10.0 * DEG && s.inc > 0.1), "the well crosses north");
+    assert!(
+        well().stations().iter().any(|s| s.azi > 350.0 * DEG) && well().stations().iter().any(|s| s.azi < 10.0 * DEG && s.inc > 0.1),
+        "the well crosses north"
+    );
     for load in [LoadCase::trip_out(0.5), LoadCase::trip_in(0.5), LoadCase::rotate_off_bottom(100.0)] {
         let a = run(&traj, &string, &hole, &fluid, td, 1.0, &load);
         let b = run(&rotated, &string, &hole, &fluid, td, 1.0, &load);

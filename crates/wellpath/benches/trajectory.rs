@@ -1,6 +1,7 @@
 //! Benchmarks of issue 2: minimum curvature and 1-ft resampling of a
 //! 30,000 ft / 300-station survey, 10⁵ spline evaluations with κ, τ, dκ/ds,
 //! and minimum curvature of 10⁶ stations.
+#![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use wellpath::units::FT;

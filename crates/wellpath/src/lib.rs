@@ -36,7 +36,7 @@ pub use error::SurveyError;
 /// memory against a step typed in the wrong unit).
 pub const MAX_POINTS: usize = 20_000_000;
 pub use min_curve::{MinCurve, StationPoint};
-pub use spline::{SplineTrajectory, SplineSample};
+pub use spline::{SplineSample, SplineTrajectory};
 pub use survey::{Station, Survey, TieOn};
 pub use trajectory::{Trajectory, TrajectoryPoint};
 pub use vec3::{Position, Vec3};

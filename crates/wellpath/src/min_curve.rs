@@ -125,14 +125,7 @@ impl MinCurve {
             let t = Vec3::from_inc_azi(s.inc, s.azi);
             let arc = Arc::new(t_prev, t, length);
             pos += (t_prev + t) * (0.5 * length * ratio_factor(arc.dogleg));
-            points.push(StationPoint {
-                md: s.md,
-                inc: s.inc,
-                azi: s.azi,
-                position: pos.into(),
-                dogleg: arc.dogleg,
-                dls: arc.dogleg / length,
-            });
+            points.push(StationPoint { md: s.md, inc: s.inc, azi: s.azi, position: pos.into(), dogleg: arc.dogleg, dls: arc.dogleg / length });
             arcs.push(arc);
             t_prev = t;
         }
@@ -169,7 +162,11 @@ impl MinCurve {
         let (start, end) = self.md_range();
         let n = ((end - start) / step).floor();
         if n > crate::MAX_POINTS as f64 {
-            return Err(SurveyError::InvalidParameter(format!("resampling {:.0} m every {step} m gives more than {} stations", end - start, crate::MAX_POINTS)));
+            return Err(SurveyError::InvalidParameter(format!(
+                "resampling {:.0} m every {step} m gives more than {} stations",
+                end - start,
+                crate::MAX_POINTS
+            )));
         }
         let n = n as usize;
         let mut mds: Vec<f64> = (0..=n).map(|k| start + k as f64 * step).collect();
@@ -188,10 +185,7 @@ impl MinCurve {
     pub fn resample(&self, mds: &[f64]) -> Result<Survey, SurveyError> {
         let stations = mds.iter().map(|&m| self.station_at(m)).collect::<Result<Vec<_>, _>>()?;
         let first = self.point_at(stations.first().map(|s| s.md).unwrap_or(0.0), Side::Below)?;
-        Survey::with_tie_on(
-            stations,
-            crate::survey::TieOn { md: first.md, tvd: first.position.tvd, north: first.position.north, east: first.position.east },
-        )
+        Survey::with_tie_on(stations, crate::survey::TieOn { md: first.md, tvd: first.position.tvd, north: first.position.north, east: first.position.east })
     }
 }
 

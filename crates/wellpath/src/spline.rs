@@ -179,17 +179,7 @@ impl SplineTrajectory {
             (0.0, dk, None)
         };
         let rmf = self.transport(self.frames[j], j, md);
-        Ok(SplineSample {
-            md,
-            position: (self.positions[j] + offset).into(),
-            tangent: t,
-            curvature,
-            curvature_vector,
-            torsion,
-            dkappa_ds,
-            frenet,
-            rmf,
-        })
+        Ok(SplineSample { md, position: (self.positions[j] + offset).into(), tangent: t, curvature, curvature_vector, torsion, dkappa_ds, frenet, rmf })
     }
 }
 
@@ -205,12 +195,7 @@ impl Trajectory for SplineTrajectory {
         let l = self.local(j, md);
         let speed = l.a.norm();
         let t = l.a * (1.0 / speed);
-        Ok(TrajectoryPoint {
-            md,
-            position: (self.positions[j] + l.offset).into(),
-            tangent: t,
-            curvature: l.b.reject(t) * (1.0 / (speed * speed)),
-        })
+        Ok(TrajectoryPoint { md, position: (self.positions[j] + l.offset).into(), tangent: t, curvature: l.b.reject(t) * (1.0 / (speed * speed)) })
     }
 
     fn breakpoints(&self) -> Vec<f64> {

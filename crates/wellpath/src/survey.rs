@@ -95,10 +95,7 @@ impl Survey {
             }
         }
         if (tie_on.md - stations[0].md).abs() > 1e-9 {
-            return Err(SurveyError::InvalidParameter(format!(
-                "tie-on MD {} m differs from the first station's MD {} m",
-                tie_on.md, stations[0].md
-            )));
+            return Err(SurveyError::InvalidParameter(format!("tie-on MD {} m differs from the first station's MD {} m", tie_on.md, stations[0].md)));
         }
         Ok(Survey { stations, tie_on })
     }
@@ -123,15 +120,8 @@ impl Survey {
     pub fn rotated(&self, delta: f64) -> Survey {
         let (s, c) = delta.sin_cos();
         let t = self.tie_on;
-        let stations = self
-            .stations
-            .iter()
-            .map(|st| Station { azi: (st.azi + delta).rem_euclid(TAU), ..*st })
-            .collect();
-        Survey {
-            stations,
-            tie_on: TieOn { north: t.north * c - t.east * s, east: t.north * s + t.east * c, ..t },
-        }
+        let stations = self.stations.iter().map(|st| Station { azi: (st.azi + delta).rem_euclid(TAU), ..*st }).collect();
+        Survey { stations, tie_on: TieOn { north: t.north * c - t.east * s, east: t.north * s + t.east * c, ..t } }
     }
 }
 

@@ -68,11 +68,7 @@ impl Vec3 {
     }
     /// Cross product.
     pub fn cross(self, o: Vec3) -> Vec3 {
-        Vec3::new(
-            self.e * o.d - self.d * o.e,
-            self.d * o.n - self.n * o.d,
-            self.n * o.e - self.e * o.n,
-        )
+        Vec3::new(self.e * o.d - self.d * o.e, self.d * o.n - self.n * o.d, self.n * o.e - self.e * o.n)
     }
     /// Euclidean norm.
     pub fn norm(self) -> f64 {

@@ -26,7 +26,13 @@ fn iscwsa_1() -> Survey {
             90.0
         };
         st.push(Station { md, inc: inc * DEG, azi: if inc > 0.0 { azi } else { 0.0 } });
-        md = if md < 7980.0 - 1e-9 { md + 30.0 } else if md < 8000.0 - 1e-9 { 8000.0 } else { f64::INFINITY };
+        md = if md < 7980.0 - 1e-9 {
+            md + 30.0
+        } else if md < 8000.0 - 1e-9 {
+            8000.0
+        } else {
+            f64::INFINITY
+        };
     }
     Survey::new(st).unwrap()
 }

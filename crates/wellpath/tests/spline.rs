@@ -80,7 +80,16 @@ fn curvature_is_continuous_across_stations() {
 
 #[test]
 fn frames_are_orthonormal_and_rmf_does_not_twist() {
-    let survey = ProfileBuilder::new(30.0).unwrap().hold(100.0).unwrap().curve_to(60.0 * DEG, 30.0 * DEG, 3.0 * DEG / 30.0).unwrap().hold(200.0).unwrap().build().unwrap();
+    let survey = ProfileBuilder::new(30.0)
+        .unwrap()
+        .hold(100.0)
+        .unwrap()
+        .curve_to(60.0 * DEG, 30.0 * DEG, 3.0 * DEG / 30.0)
+        .unwrap()
+        .hold(200.0)
+        .unwrap()
+        .build()
+        .unwrap();
     let sp = SplineTrajectory::new(&survey);
     let mut prev = sp.sample(0.0).unwrap().rmf;
     let mut md = 0.5;

@@ -163,13 +163,33 @@ pub fn build(file: CaseFile, name: &str, read: &dyn Fn(&str) -> Result<String, S
         return Err(c.err("string", format!("the string ({:.2} m) is shorter than the bit depth ({:.2} m)", string.length(), bit_depth)));
     }
     if string.length() > hole.depth() + 1e-6 {
-        warnings.push(format!("the string ({:.1} m) is longer than the hole ({:.1} m); {:.1} m stays above the rotary table", string.length(), hole.depth(), string.length() - bit_depth));
+        warnings.push(format!(
+            "the string ({:.1} m) is longer than the hole ({:.1} m); {:.1} m stays above the rotary table",
+            string.length(),
+            hole.depth(),
+            string.length() - bit_depth
+        ));
     } else if string.length() > bit_depth + 1e-6 {
         warnings.push(format!("{:.1} m of string stands above the rotary table at bit depth {:.1} m", string.length() - bit_depth, bit_depth));
     }
     let operations = file.operations.iter().enumerate().map(|(i, o)| operation(&c, i, o)).collect::<Result<Vec<_>, _>>()?;
     let broomstick = file.broomstick.as_ref().map(|b| broomstick(&c, b, &operations, read)).transpose()?;
-    Ok(Case { title: file.title, file: name.to_string(), survey, trajectory, vs_azimuth, string, hole, fluid, mesh, soft, bit_depth, operations, broomstick, warnings })
+    Ok(Case {
+        title: file.title,
+        file: name.to_string(),
+        survey,
+        trajectory,
+        vs_azimuth,
+        string,
+        hole,
+        fluid,
+        mesh,
+        soft,
+        bit_depth,
+        operations,
+        broomstick,
+        warnings,
+    })
 }
 
 fn survey(c: &Ctx, w: &WellSpec, read: &dyn Fn(&str) -> Result<String, String>) -> Result<Survey, InputError> {
@@ -195,7 +215,8 @@ fn survey(c: &Ctx, w: &WellSpec, read: &dyn Fn(&str) -> Result<String, String>) 
         parse_survey_csv(&text, f, tie_on).map_err(|e| InputError(e.to_string()))?
     } else if let Some(s) = &w.stations {
         let md = crate::units::units(Quantity::Length).iter().find(|u| u.0 == s.md_unit.trim().to_ascii_lowercase()).map(|u| u.1);
-        let md = md.filter(|_| matches!(s.md_unit.trim(), "m" | "ft")).ok_or_else(|| c.err("well.stations.md_unit", format!("'{}' is not m or ft", s.md_unit)))?;
+        let md =
+            md.filter(|_| matches!(s.md_unit.trim(), "m" | "ft")).ok_or_else(|| c.err("well.stations.md_unit", format!("'{}' is not m or ft", s.md_unit)))?;
         let ang = match s.angle_unit.trim() {
             "deg" => 1f64.to_radians(),
             "rad" => 1.0,
@@ -216,8 +237,12 @@ fn survey(c: &Ctx, w: &WellSpec, read: &dyn Fn(&str) -> Result<String, String>) 
             b = match s {
                 ProfileSection::Hold { length } => b.hold(c.q(&f("length"), length, Quantity::Length)?),
                 ProfileSection::HoldTo { md } => b.hold_to(c.q(&f("md"), md, Quantity::Length)?),
-                ProfileSection::Curve { inc, azi, dls } => b.curve_to(c.q(&f("inc"), inc, Quantity::Angle)?, c.q(&f("azi"), azi, Quantity::Angle)?, c.q(&f("dls"), dls, Quantity::Dls)?),
-                ProfileSection::BuildTurn { length, build, turn } => b.build_turn(c.q(&f("length"), length, Quantity::Length)?, c.q(&f("build"), build, Quantity::Dls)?, c.q(&f("turn"), turn, Quantity::Dls)?),
+                ProfileSection::Curve { inc, azi, dls } => {
+                    b.curve_to(c.q(&f("inc"), inc, Quantity::Angle)?, c.q(&f("azi"), azi, Quantity::Angle)?, c.q(&f("dls"), dls, Quantity::Dls)?)
+                }
+                ProfileSection::BuildTurn { length, build, turn } => {
+                    b.build_turn(c.q(&f("length"), length, Quantity::Length)?, c.q(&f("build"), build, Quantity::Dls)?, c.q(&f("turn"), turn, Quantity::Dls)?)
+                }
             }
             .map_err(|e| geo(&format!("well.profile[{}]", i + 1), e))?;
         }
@@ -236,7 +261,10 @@ fn survey(c: &Ctx, w: &WellSpec, read: &dyn Fn(&str) -> Result<String, String>) 
             TortuositySpec::Sinusoidal { top, bottom, amplitude, period } => Tortuosity {
                 top: c.q(&f("top"), top, Quantity::Length)?,
                 bottom: c.q(&f("bottom"), bottom, Quantity::Length)?,
-                kind: TortuosityKind::Sinusoidal { amplitude: c.q(&f("amplitude"), amplitude, Quantity::Angle)?, period: c.positive(&f("period"), period, Quantity::Length)? },
+                kind: TortuosityKind::Sinusoidal {
+                    amplitude: c.q(&f("amplitude"), amplitude, Quantity::Angle)?,
+                    period: c.positive(&f("period"), period, Quantity::Length)?,
+                },
             },
             TortuositySpec::Random { top, bottom, amplitude, seed } => Tortuosity {
                 top: c.q(&f("top"), top, Quantity::Length)?,
@@ -261,9 +289,16 @@ fn hole(c: &Ctx, h: &HoleSpec) -> Result<Hole, InputError> {
             "open" | "open_hole" => HoleKind::Open,
             other => return Err(c.err(&f("type"), format!("'{other}' is not cased or open"))),
         };
-        let mu_axial = s.friction_axial.or(s.friction).ok_or_else(|| c.err(&f("friction"), "missing: give friction, or friction_axial and friction_rotational"))?;
+        let mu_axial =
+            s.friction_axial.or(s.friction).ok_or_else(|| c.err(&f("friction"), "missing: give friction, or friction_axial and friction_rotational"))?;
         let mu_rotational = s.friction_rotational.or(s.friction).ok_or_else(|| c.err(&f("friction_rotational"), "missing"))?;
-        sections.push(HoleSection { kind, bottom_md: c.positive(&f("bottom"), &s.bottom, Quantity::Length)?, diameter: c.positive(&f("diameter"), &s.diameter, Quantity::Length)?, mu_axial, mu_rotational });
+        sections.push(HoleSection {
+            kind,
+            bottom_md: c.positive(&f("bottom"), &s.bottom, Quantity::Length)?,
+            diameter: c.positive(&f("diameter"), &s.diameter, Quantity::Length)?,
+            mu_axial,
+            mu_rotational,
+        });
     }
     Hole::new(sections).map_err(|e| c.err("hole", e))
 }
@@ -288,7 +323,12 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
     for (i, e) in entries.iter().enumerate() {
         let label = format!("string[{}]{}", i + 1, e.name.as_ref().map(|n| format!(" ({n})")).unwrap_or_default());
         let f = |name: &str| format!("{label}.{name}");
-        let kind = ComponentKind::parse(&e.kind).ok_or_else(|| c.err(&f("kind"), format!("'{}' is not a component kind (bit, motor, mwd, drill_collar, stabilizer, jar, hwdp, drill_pipe, casing, liner, other)", e.kind)))?;
+        let kind = ComponentKind::parse(&e.kind).ok_or_else(|| {
+            c.err(
+                &f("kind"),
+                format!("'{}' is not a component kind (bit, motor, mwd, drill_collar, stabilizer, jar, hwdp, drill_pipe, casing, liner, other)", e.kind),
+            )
+        })?;
         let joint_length = c.opt(&f("joint_length"), &e.joint_length, Quantity::Length)?;
         let length = match (c.opt(&f("length"), &e.length, Quantity::Length)?, joint_length, e.count) {
             (Some(l), None, None) => l,
@@ -318,7 +358,11 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
             .tool_joint
             .as_ref()
             .map(|t| -> Result<ToolJoint, InputError> {
-                Ok(ToolJoint { od: c.q(&f("tool_joint.od"), &t.od, Quantity::Length)?, id: c.q(&f("tool_joint.id"), &t.id, Quantity::Length)?, length: c.q(&f("tool_joint.length"), &t.length, Quantity::Length)? })
+                Ok(ToolJoint {
+                    od: c.q(&f("tool_joint.od"), &t.od, Quantity::Length)?,
+                    id: c.q(&f("tool_joint.id"), &t.id, Quantity::Length)?,
+                    length: c.q(&f("tool_joint.length"), &t.length, Quantity::Length)?,
+                })
             })
             .transpose()?;
         specs.push(ComponentSpec {
@@ -340,7 +384,12 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
 fn operation(c: &Ctx, i: usize, o: &OperationSpec) -> Result<LoadCase, InputError> {
     let label = format!("operations[{}]{}", i + 1, o.name.as_ref().map(|n| format!(" ({n})")).unwrap_or_default());
     let f = |name: &str| format!("{label}.{name}");
-    let kind = OperationKind::parse(&o.kind).ok_or_else(|| c.err(&f("kind"), format!("'{}' is not an operation (trip_out, trip_in, rotate_off_bottom, rotary_drilling, slide_drilling, reaming, back_reaming, static)", o.kind)))?;
+    let kind = OperationKind::parse(&o.kind).ok_or_else(|| {
+        c.err(
+            &f("kind"),
+            format!("'{}' is not an operation (trip_out, trip_in, rotate_off_bottom, rotary_drilling, slide_drilling, reaming, back_reaming, static)", o.kind),
+        )
+    })?;
     let need = |name: &str, v: &Option<String>, q: Quantity| -> Result<f64, InputError> {
         let t = v.as_ref().ok_or_else(|| c.err(&f(name), format!("missing: {} needs {name}", kind.name())))?;
         c.q(&f(name), t, q)
@@ -351,8 +400,17 @@ fn operation(c: &Ctx, i: usize, o: &OperationSpec) -> Result<LoadCase, InputErro
         TripOut => LoadCase::trip_out(need("speed", &o.speed, Quantity::Speed)?),
         TripIn => LoadCase::trip_in(need("speed", &o.speed, Quantity::Speed)?),
         RotateOffBottom => LoadCase::rotate_off_bottom(need("rpm", &o.rpm, Quantity::Rotation)?),
-        RotaryDrilling => LoadCase::rotary_drilling(need("wob", &o.wob, Quantity::Force)?, or_zero("bit_torque", &o.bit_torque, Quantity::Torque)?, need("rpm", &o.rpm, Quantity::Rotation)?, need("rop", &o.rop, Quantity::Speed)?),
-        SlideDrilling => LoadCase::slide_drilling(need("wob", &o.wob, Quantity::Force)?, or_zero("bit_torque", &o.bit_torque, Quantity::Torque)?, need("rop", &o.rop, Quantity::Speed)?),
+        RotaryDrilling => LoadCase::rotary_drilling(
+            need("wob", &o.wob, Quantity::Force)?,
+            or_zero("bit_torque", &o.bit_torque, Quantity::Torque)?,
+            need("rpm", &o.rpm, Quantity::Rotation)?,
+            need("rop", &o.rop, Quantity::Speed)?,
+        ),
+        SlideDrilling => LoadCase::slide_drilling(
+            need("wob", &o.wob, Quantity::Force)?,
+            or_zero("bit_torque", &o.bit_torque, Quantity::Torque)?,
+            need("rop", &o.rop, Quantity::Speed)?,
+        ),
         Reaming => LoadCase::reaming(need("rpm", &o.rpm, Quantity::Rotation)?, need("speed", &o.speed, Quantity::Speed)?),
         BackReaming => LoadCase::back_reaming(need("rpm", &o.rpm, Quantity::Rotation)?, need("speed", &o.speed, Quantity::Speed)?),
         Static => LoadCase::static_case(),
@@ -408,7 +466,8 @@ pub fn measured_points(text: &str, file: &str) -> Result<Vec<MeasuredPoint>, Inp
     for (i, h) in headers.iter().enumerate() {
         let lower = h.to_ascii_lowercase();
         let (name, unit) = lower.split_once('_').map(|(a, b)| (a.to_string(), b.to_string())).unwrap_or((lower.clone(), String::new()));
-        let (name, unit) = if name == "bit" { unit.split_once('_').map(|(a, b)| (format!("bit_{a}"), b.to_string())).unwrap_or((name, unit)) } else { (name, unit) };
+        let (name, unit) =
+            if name == "bit" { unit.split_once('_').map(|(a, b)| (format!("bit_{a}"), b.to_string())).unwrap_or((name, unit)) } else { (name, unit) };
         let factor = |q: Quantity| parse(&format!("1 {unit}"), q).map_err(|m| err(format!("column '{h}': {m}")));
         match name.as_str() {
             "depth" | "bit_depth" | "md" => depth = Some((i, factor(Quantity::Length)?)),

@@ -58,7 +58,18 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
     let mut csv = format!("bit_depth_{l},operation,friction_cased,friction_open,hookload_{f},surface_torque_{t},wob_{f},locked\n");
     for p in &points {
         let fr = b.friction[p.friction];
-        writeln!(csv, "{:.2},{},{},{},{:.4},{:.4},{:.4},{}", d.len(p.bit_depth), ops[p.operation].name, fr.cased, fr.open, d.force(p.summary.hookload), d.torque(p.summary.surface_torque), d.force(p.summary.wob), p.summary.locked)?;
+        writeln!(
+            csv,
+            "{:.2},{},{},{},{:.4},{:.4},{:.4},{}",
+            d.len(p.bit_depth),
+            ops[p.operation].name,
+            fr.cased,
+            fr.open,
+            d.force(p.summary.hookload),
+            d.torque(p.summary.surface_torque),
+            d.force(p.summary.wob),
+            p.summary.locked
+        )?;
     }
     write_file(&a.output.out.join("broomstick.csv"), &csv)?;
     if !a.output.no_plots {
@@ -69,9 +80,19 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
                 let pts: Vec<_> = points.iter().filter(|p| p.operation == oi && p.friction == fi).collect();
                 let label = format!("{} μ {:.2}/{:.2}", op.name, fr.cased, fr.open);
                 let style = if fi % 2 == 0 { Style::Line } else { Style::Dashed };
-                hook.push(Series { label: label.clone(), points: pts.iter().map(|p| (d.force(p.summary.hookload), d.len(p.bit_depth))).collect(), style, color: oi });
+                hook.push(Series {
+                    label: label.clone(),
+                    points: pts.iter().map(|p| (d.force(p.summary.hookload), d.len(p.bit_depth))).collect(),
+                    style,
+                    color: oi,
+                });
                 if op.rpm > 0.0 {
-                    torque.push(Series { label, points: pts.iter().map(|p| (d.torque(p.summary.surface_torque), d.len(p.bit_depth))).collect(), style, color: oi });
+                    torque.push(Series {
+                        label,
+                        points: pts.iter().map(|p| (d.torque(p.summary.surface_torque), d.len(p.bit_depth))).collect(),
+                        style,
+                        color: oi,
+                    });
                 }
             }
         }
@@ -89,9 +110,31 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         if !tq.is_empty() {
             torque.push(Series { label: "measured".into(), points: tq, style: Style::Points, color: plot::BLACK_INDEX });
         }
-        plot::write(&a.output.out.join("broomstick_hookload"), &Chart { title: "Broomstick: hookload vs bit depth".into(), x_label: format!("Hookload ({f})"), y_label: format!("Bit depth ({l})"), series: hook, y_down: true, equal_axes: false }).map_err(anyhow::Error::msg)?;
+        plot::write(
+            &a.output.out.join("broomstick_hookload"),
+            &Chart {
+                title: "Broomstick: hookload vs bit depth".into(),
+                x_label: format!("Hookload ({f})"),
+                y_label: format!("Bit depth ({l})"),
+                series: hook,
+                y_down: true,
+                equal_axes: false,
+            },
+        )
+        .map_err(anyhow::Error::msg)?;
         if !torque.is_empty() {
-            plot::write(&a.output.out.join("broomstick_torque"), &Chart { title: "Broomstick: surface torque vs bit depth".into(), x_label: format!("Surface torque ({t})"), y_label: format!("Bit depth ({l})"), series: torque, y_down: true, equal_axes: false }).map_err(anyhow::Error::msg)?;
+            plot::write(
+                &a.output.out.join("broomstick_torque"),
+                &Chart {
+                    title: "Broomstick: surface torque vs bit depth".into(),
+                    x_label: format!("Surface torque ({t})"),
+                    y_label: format!("Bit depth ({l})"),
+                    series: torque,
+                    y_down: true,
+                    equal_axes: false,
+                },
+            )
+            .map_err(anyhow::Error::msg)?;
         }
     }
     if a.output.json {
@@ -104,7 +147,14 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
     for p in points.iter().filter(|p| (p.bit_depth - case.bit_depth).abs() < 1e-6) {
         let fr = b.friction[p.friction];
         let num = |v: f64, decimals: usize| if v.is_finite() { format!("{v:.decimals$}") } else { "locked".into() };
-        println!("{:<22} {:>12} {:>12} {:>12} {:>8}", ops[p.operation].name, format!("{:.2}/{:.2}", fr.cased, fr.open), num(d.force(p.summary.hookload), 1), num(d.torque(p.summary.surface_torque), 2), if p.summary.locked { "yes" } else { "" });
+        println!(
+            "{:<22} {:>12} {:>12} {:>12} {:>8}",
+            ops[p.operation].name,
+            format!("{:.2}/{:.2}", fr.cased, fr.open),
+            num(d.force(p.summary.hookload), 1),
+            num(d.torque(p.summary.surface_torque), 2),
+            if p.summary.locked { "yes" } else { "" }
+        );
     }
     let locked: Vec<_> = points.iter().filter(|p| p.summary.locked).collect();
     if let Some(first) = locked.iter().min_by(|a, b| a.bit_depth.total_cmp(&b.bit_depth)) {

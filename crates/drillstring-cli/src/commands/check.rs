@@ -28,17 +28,45 @@ pub fn run(a: &CaseArgs) -> Result<()> {
         case.trajectory.name()
     );
     let (closure, closure_azi) = last.closure();
-    println!("  vertical section at TD {:.1} {l} (azimuth {:.1}°), closure {:.1} {l} at {:.1}°", d.len(last.vertical_section(case.vs_azimuth)), case.vs_azimuth.to_degrees(), d.len(closure), closure_azi.to_degrees());
+    println!(
+        "  vertical section at TD {:.1} {l} (azimuth {:.1}°), closure {:.1} {l} at {:.1}°",
+        d.len(last.vertical_section(case.vs_azimuth)),
+        case.vs_azimuth.to_degrees(),
+        d.len(closure),
+        closure_azi.to_degrees()
+    );
     println!("hole:");
     let mut top = 0.0;
     for s in case.hole.sections() {
         let kind = if s.kind == HoleKind::Cased { "cased" } else { "open " };
-        println!("  {kind} {:>9.1}–{:<9.1} {l}  diameter {:.3} in  friction axial {:.2} rotational {:.2}", d.len(top), d.len(s.bottom_md), s.diameter / 0.0254, s.mu_axial, s.mu_rotational);
+        println!(
+            "  {kind} {:>9.1}–{:<9.1} {l}  diameter {:.3} in  friction axial {:.2} rotational {:.2}",
+            d.len(top),
+            d.len(s.bottom_md),
+            s.diameter / 0.0254,
+            s.mu_axial,
+            s.mu_rotational
+        );
         top = s.bottom_md;
     }
-    println!("fluid: inside {:.2} ppg ({:.0} kg/m³), annulus {:.2} ppg ({:.0} kg/m³)", case.fluid.inside_density / 119.826_427, case.fluid.inside_density, case.fluid.annulus_density / 119.826_427, case.fluid.annulus_density);
+    println!(
+        "fluid: inside {:.2} ppg ({:.0} kg/m³), annulus {:.2} ppg ({:.0} kg/m³)",
+        case.fluid.inside_density / 119.826_427,
+        case.fluid.inside_density,
+        case.fluid.annulus_density / 119.826_427,
+        case.fluid.annulus_density
+    );
     println!("string (bit up):");
-    println!("  {:<34} {:>8} {:>8} {:>10} {:>10} {:>12} {:>12}", "component", "OD in", "ID in", format!("length {l}"), "w lb/ft", format!("air {f}"), format!("buoyed {f}"));
+    println!(
+        "  {:<34} {:>8} {:>8} {:>10} {:>10} {:>12} {:>12}",
+        "component",
+        "OD in",
+        "ID in",
+        format!("length {l}"),
+        "w lb/ft",
+        format!("air {f}"),
+        format!("buoyed {f}")
+    );
     for c in case.string.components() {
         let wb = c.buoyed_weight_per_length(case.fluid.inside_density, case.fluid.annulus_density);
         println!(

@@ -59,7 +59,8 @@ fn intervals(r: &SoftStringResult, d: &Display) -> String {
     if r.buckled.is_empty() {
         return "none".into();
     }
-    let mut parts: Vec<String> = r.buckled.iter().take(3).map(|b| format!("{} {:.0}–{:.0}", &state_name(b.state)[..3], d.len(b.top_md), d.len(b.bottom_md))).collect();
+    let mut parts: Vec<String> =
+        r.buckled.iter().take(3).map(|b| format!("{} {:.0}–{:.0}", &state_name(b.state)[..3], d.len(b.top_md), d.len(b.bottom_md))).collect();
     if r.buckled.len() > 3 {
         parts.push(format!("+{} more", r.buckled.len() - 3));
     }
@@ -75,7 +76,8 @@ pub fn run(a: &TdArgs) -> Result<()> {
     if case.operations.is_empty() {
         anyhow::bail!("{}: operations: the case lists no operations; add [[operations]] tables", case.file);
     }
-    let mesh = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
+    let mesh = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
     let model = SoftStringModel::new(&mesh, &case.soft)?;
     let results: Vec<SoftStringResult> = case.operations.par_iter().map(|op| model.solve(op)).collect::<Result<_, _>>()?;
     let d = Display::new(a.output.units);
@@ -116,8 +118,24 @@ pub fn run(a: &TdArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&doc)?);
         return Ok(());
     }
-    println!("{} — bit at {:.1} {l} MD, {} elements, {} trajectory", if case.title.is_empty() { &case.file } else { &case.title }, d.len(case.bit_depth), mesh.len(), case.trajectory.name());
-    println!("{:<22} {:>10} {:>10} {:>9} {:>14} {:>18} {:>24} {:>16}", "operation", format!("HL {f}"), format!("ST {t}"), format!("WOB {f}"), format!("neutral {l}"), format!("max wall {lf} @{l}"), "buckled", "min SF @");
+    println!(
+        "{} — bit at {:.1} {l} MD, {} elements, {} trajectory",
+        if case.title.is_empty() { &case.file } else { &case.title },
+        d.len(case.bit_depth),
+        mesh.len(),
+        case.trajectory.name()
+    );
+    println!(
+        "{:<22} {:>10} {:>10} {:>9} {:>14} {:>18} {:>24} {:>16}",
+        "operation",
+        format!("HL {f}"),
+        format!("ST {t}"),
+        format!("WOB {f}"),
+        format!("neutral {l}"),
+        format!("max wall {lf} @{l}"),
+        "buckled",
+        "min SF @"
+    );
     for r in &results {
         let np = r.neutral_points_md.first().map_or("-".to_string(), |m| format!("{:.0}{}", d.len(*m), if r.neutral_points_md.len() > 1 { "+" } else { "" }));
         let worst = r.worst.as_ref().map_or("-".into(), |w| format!("{:.2} @{:.0}", w.safety_factor, d.len(w.md)));
@@ -151,19 +169,73 @@ pub fn run(a: &TdArgs) -> Result<()> {
 fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path::Path) -> Result<()> {
     let l = d.length.0;
     let by_op = |map: &dyn Fn(&NodeResult) -> f64| -> Vec<Series> {
-        results.iter().enumerate().map(|(i, r)| Series { label: r.load.name.clone(), points: r.nodes.iter().map(|n| (map(n), d.len(n.md))).collect(), style: Style::Line, color: i }).collect()
+        results
+            .iter()
+            .enumerate()
+            .map(|(i, r)| Series { label: r.load.name.clone(), points: r.nodes.iter().map(|n| (map(n), d.len(n.md))).collect(), style: Style::Line, color: i })
+            .collect()
     };
     let mut tension = by_op(&|n| d.force(n.effective_tension));
     if let Some(r) = results.first() {
-        tension.push(Series { label: "sinusoidal onset".into(), points: r.nodes.iter().map(|x| (-d.force(x.limits.sinusoidal.min(1e12)), d.len(x.md))).filter(|p| p.0 > -1e6).collect(), style: Style::Dashed, color: plot::GREY_INDEX });
-        tension.push(Series { label: "helical onset".into(), points: r.nodes.iter().map(|x| (-d.force(x.limits.helical.min(1e12)), d.len(x.md))).filter(|p| p.0 > -1e6).collect(), style: Style::Dashed, color: plot::BLACK_INDEX });
+        tension.push(Series {
+            label: "sinusoidal onset".into(),
+            points: r.nodes.iter().map(|x| (-d.force(x.limits.sinusoidal.min(1e12)), d.len(x.md))).filter(|p| p.0 > -1e6).collect(),
+            style: Style::Dashed,
+            color: plot::GREY_INDEX,
+        });
+        tension.push(Series {
+            label: "helical onset".into(),
+            points: r.nodes.iter().map(|x| (-d.force(x.limits.helical.min(1e12)), d.len(x.md))).filter(|p| p.0 > -1e6).collect(),
+            style: Style::Dashed,
+            color: plot::BLACK_INDEX,
+        });
     }
     let title = |s: &str| format!("{s} — {}", if case.title.is_empty() { &case.file } else { &case.title });
     let charts = [
-        ("tension", Chart { title: title("Effective tension"), x_label: format!("Effective tension ({})", d.force.0), y_label: format!("MD ({l})"), series: tension, y_down: true, equal_axes: false }),
-        ("torque", Chart { title: title("Torque"), x_label: format!("Torque ({})", d.torque.0), y_label: format!("MD ({l})"), series: by_op(&|n| d.torque(n.torque)), y_down: true, equal_axes: false }),
-        ("wall_force", Chart { title: title("Wall force per length"), x_label: format!("Wall force ({})", d.line_force.0), y_label: format!("MD ({l})"), series: by_op(&|n| d.line(n.wall_force_per_length)), y_down: true, equal_axes: false }),
-        ("stress", Chart { title: title("Von Mises stress"), x_label: "% of yield".into(), y_label: format!("MD ({l})"), series: by_op(&|n| n.stress.percent_yield), y_down: true, equal_axes: false }),
+        (
+            "tension",
+            Chart {
+                title: title("Effective tension"),
+                x_label: format!("Effective tension ({})", d.force.0),
+                y_label: format!("MD ({l})"),
+                series: tension,
+                y_down: true,
+                equal_axes: false,
+            },
+        ),
+        (
+            "torque",
+            Chart {
+                title: title("Torque"),
+                x_label: format!("Torque ({})", d.torque.0),
+                y_label: format!("MD ({l})"),
+                series: by_op(&|n| d.torque(n.torque)),
+                y_down: true,
+                equal_axes: false,
+            },
+        ),
+        (
+            "wall_force",
+            Chart {
+                title: title("Wall force per length"),
+                x_label: format!("Wall force ({})", d.line_force.0),
+                y_label: format!("MD ({l})"),
+                series: by_op(&|n| d.line(n.wall_force_per_length)),
+                y_down: true,
+                equal_axes: false,
+            },
+        ),
+        (
+            "stress",
+            Chart {
+                title: title("Von Mises stress"),
+                x_label: "% of yield".into(),
+                y_label: format!("MD ({l})"),
+                series: by_op(&|n| n.stress.percent_yield),
+                y_down: true,
+                equal_axes: false,
+            },
+        ),
         (
             "wall_force_per_joint",
             Chart {
@@ -173,7 +245,16 @@ fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path
                 series: results
                     .iter()
                     .enumerate()
-                    .map(|(i, r)| Series { label: r.load.name.clone(), points: r.joints.iter().map(|j| (j.wall_force / if d.field { 4.448_221_615_260_5 } else { 1.0 }, d.len(0.5 * (j.top_md + j.bottom_md)))).collect(), style: Style::Points, color: i })
+                    .map(|(i, r)| Series {
+                        label: r.load.name.clone(),
+                        points: r
+                            .joints
+                            .iter()
+                            .map(|j| (j.wall_force / if d.field { 4.448_221_615_260_5 } else { 1.0 }, d.len(0.5 * (j.top_md + j.bottom_md))))
+                            .collect(),
+                        style: Style::Points,
+                        color: i,
+                    })
                     .collect(),
                 y_down: true,
                 equal_axes: false,

@@ -114,7 +114,10 @@ pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f
 /// vertical forms applies, so each reduces to its published formula in its
 /// limit.
 pub fn limits(criteria: BucklingCriteria, ei: f64, clearance: f64, w: f64, t: Vec3, kappa: Vec3) -> BucklingLimits {
-    BucklingLimits { sinusoidal: onset(criteria, BucklingState::Sinusoidal, ei, clearance, w, t, kappa), helical: onset(criteria, BucklingState::Helical, ei, clearance, w, t, kappa) }
+    BucklingLimits {
+        sinusoidal: onset(criteria, BucklingState::Sinusoidal, ei, clearance, w, t, kappa),
+        helical: onset(criteria, BucklingState::Helical, ei, clearance, w, t, kappa),
+    }
 }
 
 /// One onset load of [`limits`] (`mode` Sinusoidal or Helical), N; infinite

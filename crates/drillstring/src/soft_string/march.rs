@@ -128,7 +128,11 @@ impl<'a> SoftStringModel<'a> {
         }
         let end = |i: usize, kappa: Vec3, e: &crate::mesh::Element| {
             let t = mesh.nodes[i].tangent;
-            let helical = if options.buckling { buckling::onset(options.criteria, BucklingState::Helical, e.ei, e.clearance, e.w_buoyed, t, kappa) } else { f64::INFINITY };
+            let helical = if options.buckling {
+                buckling::onset(options.criteria, BucklingState::Helical, e.ei, e.clearance, e.w_buoyed, t, kappa)
+            } else {
+                f64::INFINITY
+            };
             let g = Vec3::DOWN.reject(t) * e.w_buoyed;
             let hot = End { cos_inc: Vec3::DOWN.dot(t), kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), gg: g.dot(g), helical };
             (hot, EndReport { node: i, kappa, curvature: kappa.norm() })
@@ -138,7 +142,16 @@ impl<'a> SoftStringModel<'a> {
         for (i, e) in mesh.elements.iter().enumerate() {
             let (top, top_r) = end(i, mesh.nodes[i].curvature_below, e);
             let (bottom, bottom_r) = end(i + 1, mesh.nodes[i + 1].curvature_above, e);
-            prep.push(Prep { top, bottom, length: e.length, w: e.w_buoyed, helix_coef: e.clearance.max(0.0) / (4.0 * e.ei), contact_radius: e.contact_radius, mu_axial: e.mu_axial, mu_rotational: e.mu_rotational });
+            prep.push(Prep {
+                top,
+                bottom,
+                length: e.length,
+                w: e.w_buoyed,
+                helix_coef: e.clearance.max(0.0) / (4.0 * e.ei),
+                contact_radius: e.contact_radius,
+                mu_axial: e.mu_axial,
+                mu_rotational: e.mu_rotational,
+            });
             report.push((top_r, bottom_r));
         }
         let mut model = SoftStringModel { mesh, options: *options, prep, report };
@@ -241,7 +254,11 @@ impl<'a> SoftStringModel<'a> {
             let (mu_a, mu_t) = (p.mu_axial, p.mu_rotational);
             let v_t = omega * p.contact_radius;
             let v = (v_a * v_a + v_t * v_t).sqrt();
-            let fr = if v == 0.0 { Friction { axial: 0.0, torque_arm: 0.0 } } else { Friction { axial: mu_a * v_a / v, torque_arm: mu_t * v_t / v * p.contact_radius } };
+            let fr = if v == 0.0 {
+                Friction { axial: 0.0, torque_arm: 0.0 }
+            } else {
+                Friction { axial: mu_a * v_a / v, torque_arm: mu_t * v_t / v * p.contact_radius }
+            };
             let (f_t, wall_integral, wc_b, wc_t) = self.element(p, f, fr.axial).ok_or(i)?;
             f = f_t;
             torque += fr.torque_arm * wall_integral;
@@ -253,7 +270,8 @@ impl<'a> SoftStringModel<'a> {
     fn march(&self, load: &LoadCase, wob: f64) -> March {
         let n = self.mesh.nodes.len();
         let m = self.mesh.elements.len();
-        let mut march = March { tension: vec![f64::NAN; n], torque: vec![f64::NAN; n], wall_top: vec![f64::NAN; m], wall_bottom: vec![f64::NAN; m], runaway: None };
+        let mut march =
+            March { tension: vec![f64::NAN; n], torque: vec![f64::NAN; n], wall_top: vec![f64::NAN; m], wall_bottom: vec![f64::NAN; m], runaway: None };
         march.tension[n - 1] = -wob;
         march.torque[n - 1] = load.bit_torque;
         let result = self.march_with(load, wob, |i, f, t, wc_b, wc_t| {
@@ -343,7 +361,13 @@ impl<'a> SoftStringModel<'a> {
             surface_torque_n_m: march.torque[0],
             neutral_points_md: neutral_points(&nodes),
             buckled: buckled_intervals(&nodes),
-            max_wall_force: nodes.iter().filter(|n| n.wall_force_per_length.is_finite()).fold((0.0, 0.0), |a, n| if n.wall_force_per_length > a.0 { (n.wall_force_per_length, n.md) } else { a }),
+            max_wall_force: nodes.iter().filter(|n| n.wall_force_per_length.is_finite()).fold((0.0, 0.0), |a, n| {
+                if n.wall_force_per_length > a.0 {
+                    (n.wall_force_per_length, n.md)
+                } else {
+                    a
+                }
+            }),
             joints: self.joint_forces(&march),
             lockup,
             worst: self.worst_point(&nodes),
@@ -356,7 +380,11 @@ impl<'a> SoftStringModel<'a> {
         let (md, cause) = match march.runaway {
             Some(i) => (self.mesh.nodes[i + 1].md, LockUpCause::Runaway),
             None => {
-                let most_compressed = nodes.iter().filter(|n| n.effective_tension.is_finite()).fold((f64::INFINITY, 0.0), |a, n| if n.effective_tension < a.0 { (n.effective_tension, n.md) } else { a }).1;
+                let most_compressed = nodes
+                    .iter()
+                    .filter(|n| n.effective_tension.is_finite())
+                    .fold((f64::INFINITY, 0.0), |a, n| if n.effective_tension < a.0 { (n.effective_tension, n.md) } else { a })
+                    .1;
                 (most_compressed, if helical { LockUpCause::Friction } else { LockUpCause::StringWeight })
             }
         };
@@ -366,7 +394,12 @@ impl<'a> SoftStringModel<'a> {
             LockUpCause::StringWeight => format!("the string's weight is too small (most compressed at {md:.1} m MD)"),
         };
         let message = if load.wob > 0.0 {
-            format!("lock-up: {} cannot deliver the requested WOB of {:.1} kN; at most {:.1} kN reaches the bit with the hookload at zero: {what}", load.name, load.wob / 1e3, wob / 1e3)
+            format!(
+                "lock-up: {} cannot deliver the requested WOB of {:.1} kN; at most {:.1} kN reaches the bit with the hookload at zero: {what}",
+                load.name,
+                load.wob / 1e3,
+                wob / 1e3
+            )
         } else {
             format!("lock-up: {} cannot move the string down: {what}", load.name)
         };
@@ -383,13 +416,18 @@ impl<'a> SoftStringModel<'a> {
                 let node = &mesh.nodes[i];
                 let tvd = node.position.tvd;
                 let wall = if i == 0 { m.wall_top[0] } else { m.wall_bottom[i - 1] };
-                let lumped = 0.5 * (if i > 0 { m.wall_bottom[i - 1] * comps[i - 1].length } else { 0.0 } + if i < comps.len() { m.wall_top[i] * comps[i].length } else { 0.0 });
+                let lumped = 0.5
+                    * (if i > 0 { m.wall_bottom[i - 1] * comps[i - 1].length } else { 0.0 }
+                        + if i < comps.len() { m.wall_top[i] * comps[i].length } else { 0.0 });
                 let f = m.tension[i];
                 let f_true = f - (mesh.fluid.annulus_pressure(tvd) * e.area_outer - mesh.fluid.inside_pressure(tvd) * e.area_inner);
                 let hot = if i == 0 { &self.prep[0].top } else { &self.prep[i - 1].bottom };
                 let limits = if self.options.buckling {
                     let t = mesh.nodes[end.node].tangent;
-                    BucklingLimits { sinusoidal: buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, e.clearance, e.w_buoyed, t, end.kappa), helical: hot.helical }
+                    BucklingLimits {
+                        sinusoidal: buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, e.clearance, e.w_buoyed, t, end.kappa),
+                        helical: hot.helical,
+                    }
                 } else {
                     BucklingLimits::NONE
                 };
@@ -447,16 +485,14 @@ impl<'a> SoftStringModel<'a> {
     }
 
     fn worst_point(&self, nodes: &[NodeResult]) -> Option<WorstPoint> {
-        nodes
-            .iter()
-            .filter(|n| n.stress.safety_factor.is_finite())
-            .min_by(|a, b| a.stress.safety_factor.total_cmp(&b.stress.safety_factor))
-            .map(|n| WorstPoint {
+        nodes.iter().filter(|n| n.stress.safety_factor.is_finite()).min_by(|a, b| a.stress.safety_factor.total_cmp(&b.stress.safety_factor)).map(|n| {
+            WorstPoint {
                 md: n.md,
                 component: self.component(n.component).spec.name.clone(),
                 safety_factor: n.stress.safety_factor,
                 percent_yield: n.stress.percent_yield,
-            })
+            }
+        })
     }
 }
 

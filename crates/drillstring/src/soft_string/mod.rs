@@ -47,14 +47,7 @@ pub struct SoftStringOptions {
 
 impl Default for SoftStringOptions {
     fn default() -> Self {
-        SoftStringOptions {
-            buckling: true,
-            criteria: BucklingCriteria::default(),
-            block_weight: 0.0,
-            tolerance: 1e-10,
-            max_iterations: 30,
-            friction: None,
-        }
+        SoftStringOptions { buckling: true, criteria: BucklingCriteria::default(), block_weight: 0.0, tolerance: 1e-10, max_iterations: 30, friction: None }
     }
 }
 

@@ -26,16 +26,8 @@ pub enum OperationKind {
 
 impl OperationKind {
     /// All kinds, in report order.
-    pub const ALL: [OperationKind; 8] = [
-        Self::TripOut,
-        Self::TripIn,
-        Self::RotateOffBottom,
-        Self::RotaryDrilling,
-        Self::SlideDrilling,
-        Self::Reaming,
-        Self::BackReaming,
-        Self::Static,
-    ];
+    pub const ALL: [OperationKind; 8] =
+        [Self::TripOut, Self::TripIn, Self::RotateOffBottom, Self::RotaryDrilling, Self::SlideDrilling, Self::Reaming, Self::BackReaming, Self::Static];
     /// The case-file name.
     pub fn name(self) -> &'static str {
         match self {
@@ -153,16 +145,20 @@ impl LoadCase {
         if !ok {
             return Err(ModelError::Invalid {
                 item,
-                message: format!("{} needs {}", self.kind.name(), match self.kind {
-                    TripOut => "a positive trip speed and no rotation",
-                    BackReaming => "a positive trip speed and rotation",
-                    TripIn => "a positive trip speed (running in) and no rotation",
-                    Reaming => "a positive trip speed (running in) and rotation",
-                    RotateOffBottom => "rotation and no axial motion",
-                    RotaryDrilling => "rotation and a non-negative ROP",
-                    SlideDrilling => "no rotation and a non-negative ROP",
-                    Static => "no motion",
-                }),
+                message: format!(
+                    "{} needs {}",
+                    self.kind.name(),
+                    match self.kind {
+                        TripOut => "a positive trip speed and no rotation",
+                        BackReaming => "a positive trip speed and rotation",
+                        TripIn => "a positive trip speed (running in) and no rotation",
+                        Reaming => "a positive trip speed (running in) and rotation",
+                        RotateOffBottom => "rotation and no axial motion",
+                        RotaryDrilling => "rotation and a non-negative ROP",
+                        SlideDrilling => "no rotation and a non-negative ROP",
+                        Static => "no motion",
+                    }
+                ),
             });
         }
         if !self.kind.on_bottom() && self.wob != 0.0 {
