@@ -20,6 +20,7 @@ fn straight_inclined_section() {
     let pu = run(&traj, &string, &hole, &fluid, l, 1.0, &LoadCase::trip_out(0.3));
     let so = run(&traj, &string, &hole, &fluid, l, 1.0, &LoadCase::trip_in(0.3));
     let rob = run(&traj, &string, &hole, &fluid, l, 1.0, &LoadCase::rotate_off_bottom(120.0));
+    println!("straight: pickup rel. error {:.2e}, slackoff {:.2e}, rotating {:.2e}, torque {:.2e}", rel(pu.hookload_n, w * l * (theta.cos() + mu * theta.sin())), rel(so.hookload_n, w * l * (theta.cos() - mu * theta.sin())), rel(rob.hookload_n, w * l * theta.cos()), rel(rob.surface_torque_n_m, mu * w * l * theta.sin() * 0.0635));
     assert!(rel(pu.hookload_n, w * l * (theta.cos() + mu * theta.sin())) < TOL, "pickup {}", pu.hookload_n);
     assert!(rel(so.hookload_n, w * l * (theta.cos() - mu * theta.sin())) < TOL, "slackoff {}", so.hookload_n);
     assert!(rel(rob.hookload_n, w * l * theta.cos()) < TOL, "rotating {}", rob.hookload_n);
@@ -58,6 +59,7 @@ fn weightless_arc_is_the_capstan() {
     let hole = open_hole(td, mu);
     let pu = run(&traj, &string, &hole, &fluid, td, 1.0, &LoadCase::trip_out(0.3));
     let expect = collar_w * (mu * std::f64::consts::FRAC_PI_2).exp();
+    println!("capstan: pickup rel. error {:.2e}", rel(pu.hookload_n, expect));
     assert!(rel(pu.hookload_n, expect) < TOL, "capstan {} vs {}", pu.hookload_n, expect);
     let so = run(&traj, &string, &hole, &fluid, td, 1.0, &LoadCase::trip_in(0.3));
     assert!(rel(so.hookload_n, collar_w * (-mu * std::f64::consts::FRAC_PI_2).exp()) < TOL, "slackoff capstan");
@@ -113,6 +115,7 @@ fn build_arc_with_weight() {
         let f_kop = build_arc(m, r, w, 0.0, theta1, f_b);
         assert!(f_b / r > w * theta1.sin(), "test stays in the high-side regime");
         let expect = f_kop + w * kop;
+        println!("build arc {}: rel. error {:.2e}", load.name, rel(res.hookload_n, expect));
         assert!(rel(res.hookload_n, expect) < TOL, "{}: {} vs {}", load.name, res.hookload_n, expect);
     }
 }

@@ -25,6 +25,7 @@ pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
     let comp = |i: usize| case.string.components()[i].spec.name.clone();
     json!({
         "name": r.load.name,
+        "valid": r.valid,
         "kind": r.load.kind.name(),
         "hookload_n": r.hookload_n,
         "top_tension_n": r.top_tension_n,
@@ -139,14 +140,16 @@ pub fn run(a: &TdArgs) -> Result<()> {
     for r in &results {
         let np = r.neutral_points_md.first().map_or("-".to_string(), |m| format!("{:.0}{}", d.len(*m), if r.neutral_points_md.len() > 1 { "+" } else { "" }));
         let worst = r.worst.as_ref().map_or("-".into(), |w| format!("{:.2} @{:.0}", w.safety_factor, d.len(w.md)));
+        let num = |v: f64, decimals: usize| if r.valid { format!("{v:.decimals$}") } else { "locked".into() };
+        let max_wall = if r.valid { format!("{:.0} @{:.0}", d.line(r.max_wall_force.0), d.len(r.max_wall_force.1)) } else { "-".into() };
         println!(
-            "{:<22} {:>10.1} {:>10.2} {:>9.1} {:>14} {:>18} {:>24} {:>16}",
+            "{:<22} {:>10} {:>10} {:>9.1} {:>14} {:>18} {:>24} {:>16}",
             r.load.name,
-            d.force(r.hookload_n),
-            d.torque(r.surface_torque_n_m),
+            num(d.force(r.hookload_n), 1),
+            num(d.torque(r.surface_torque_n_m), 2),
             d.force(r.load.wob),
             np,
-            format!("{:.0} @{:.0}", d.line(r.max_wall_force.0), d.len(r.max_wall_force.1)),
+            max_wall,
             intervals(r, &d),
             worst
         );

@@ -354,14 +354,18 @@ impl<'a> SoftStringModel<'a> {
         let lockup = locked.then(|| self.lockup(load, wob, &march, &nodes));
         let mut carried = load.clone();
         carried.wob = wob;
+        // A march that ran away is no equilibrium: its profile is kept (up to
+        // the run-away) for inspection, but no maxima or stresses are claimed.
+        let valid = march.runaway.is_none();
         Ok(SoftStringResult {
+            valid,
             load: carried,
             top_tension_n: march.tension[0],
             hookload_n: march.tension[0] + self.options.block_weight,
             surface_torque_n_m: march.torque[0],
             neutral_points_md: neutral_points(&nodes),
             buckled: buckled_intervals(&nodes),
-            max_wall_force: nodes.iter().filter(|n| n.wall_force_per_length.is_finite()).fold((0.0, 0.0), |a, n| {
+            max_wall_force: nodes.iter().filter(|n| valid && n.wall_force_per_length.is_finite()).fold((0.0, 0.0), |a, n| {
                 if n.wall_force_per_length > a.0 {
                     (n.wall_force_per_length, n.md)
                 } else {
@@ -370,7 +374,7 @@ impl<'a> SoftStringModel<'a> {
             }),
             joints: self.joint_forces(&march),
             lockup,
-            worst: self.worst_point(&nodes),
+            worst: if valid { self.worst_point(&nodes) } else { None },
             nodes,
         })
     }
@@ -496,18 +500,26 @@ impl<'a> SoftStringModel<'a> {
     }
 }
 
+/// Tension below which the string counts as neutral (round-off of an
+/// unloaded horizontal section), N.
+const NEUTRAL_BAND: f64 = 1.0;
+
+/// MDs where the effective tension changes sign between values outside
+/// ±[`NEUTRAL_BAND`]; a long near-zero stretch (rotating in a horizontal)
+/// gives one point, where it is left.
 fn neutral_points(nodes: &[NodeResult]) -> Vec<f64> {
-    nodes
-        .windows(2)
-        .filter_map(|w| {
-            let (a, b) = (w[0].effective_tension, w[1].effective_tension);
-            if a.is_finite() && b.is_finite() && ((a > 0.0 && b < 0.0) || (a < 0.0 && b > 0.0)) {
-                Some(w[0].md + (w[1].md - w[0].md) * a / (a - b))
-            } else {
-                None
+    let mut out = Vec::new();
+    let mut last: Option<(f64, f64)> = None;
+    for n in nodes.iter().filter(|n| n.effective_tension.is_finite() && n.effective_tension.abs() > NEUTRAL_BAND) {
+        let (md, f) = (n.md, n.effective_tension);
+        if let Some((m0, f0)) = last {
+            if f0.signum() != f.signum() {
+                out.push(m0 + (md - m0) * f0 / (f0 - f));
             }
-        })
-        .collect()
+        }
+        last = Some((md, f));
+    }
+    out
 }
 
 fn buckled_intervals(nodes: &[NodeResult]) -> Vec<BuckledInterval> {

@@ -117,6 +117,9 @@ pub struct Summary {
 /// Everything one load case gives.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SoftStringResult {
+    /// False when even the lightest load ran away (lock-up with no
+    /// equilibrium): the profile then stops where the march did.
+    pub valid: bool,
     /// The load case solved (with the WOB actually carried).
     pub load: LoadCase,
     /// Effective tension at the top of the string, N.
