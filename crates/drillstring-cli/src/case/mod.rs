@@ -72,6 +72,25 @@ mod tests {
         assert!((case.bit_depth - 22840.0 * 0.3048).abs() < 1e-9);
     }
 
+    /// Rotating off bottom there is no axial friction, so the hookload of the
+    /// example is exactly Σ w_b ΔTVD over the string (10⁻⁶: the trapezoidal
+    /// rule on the arcs), and every operation of the example runs.
+    #[test]
+    fn example_rotating_hookload_is_the_vertical_weight() {
+        use drillstring::prelude::*;
+        let case = load(Source::Example).unwrap();
+        let mesh = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh).unwrap();
+        let expect: f64 = mesh.elements.iter().enumerate().map(|(i, e)| e.w_buoyed * (mesh.nodes[i + 1].position.tvd - mesh.nodes[i].position.tvd)).sum();
+        let model = SoftStringModel::new(&mesh, &case.soft).unwrap();
+        let rob = case.operations.iter().find(|o| o.kind == OperationKind::RotateOffBottom).unwrap();
+        let r = model.solve(rob).unwrap();
+        assert!((r.hookload_n - expect).abs() < 1e-6 * expect, "{} vs {expect}", r.hookload_n);
+        for op in &case.operations {
+            let r = model.solve(op).unwrap();
+            assert!(r.lockup.is_some() || r.hookload_n.is_finite(), "{}", op.name);
+        }
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
 
