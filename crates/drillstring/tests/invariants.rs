@@ -106,3 +106,27 @@ fn azimuth_wrap_matches_rotated_well() {
         assert!((a.surface_torque_n_m - b.surface_torque_n_m).abs() <= 1e-9 * a.surface_torque_n_m.abs().max(1.0));
     }
 }
+
+#[test]
+fn summaries_marched_together_equal_single_solves() {
+    // The schedule marches many cases together; each must equal its own solve.
+    let (traj, string, hole, fluid, td) = setup();
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, td, &MeshOptions::default()).unwrap();
+    let model = SoftStringModel::new(&mesh, &SoftStringOptions::default()).unwrap();
+    let fr = drillstring::soft_string::FrictionOverride { cased: 0.15, open: 0.35 };
+    let cases = vec![
+        (LoadCase::trip_out(0.5), None),
+        (LoadCase::trip_in(0.5), Some(fr)),
+        (LoadCase::rotary_drilling(400e3, 5e3, 120.0, 0.005), Some(fr)),
+        (LoadCase::rotate_off_bottom(90.0), None),
+    ];
+    let together = model.summaries(&cases).unwrap();
+    for ((load, f), s) in cases.iter().zip(&together) {
+        let opts = SoftStringOptions { friction: *f, ..SoftStringOptions::default() };
+        let single = soft_string::solve(&mesh, load, &opts).unwrap();
+        assert!(rel(s.hookload, single.hookload_n) < 1e-12, "{}: {} vs {}", load.name, s.hookload, single.hookload_n);
+        assert!((s.surface_torque - single.surface_torque_n_m).abs() <= 1e-9 * single.surface_torque_n_m.abs().max(1.0));
+        assert_eq!(s.locked, single.lockup.is_some());
+        assert!(rel(s.wob, single.load.wob) < 1e-12 || s.wob == single.load.wob);
+    }
+}

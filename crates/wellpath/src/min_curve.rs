@@ -71,12 +71,22 @@ pub fn dogleg_between(t1: Vec3, t2: Vec3) -> f64 {
 }
 
 impl Arc {
-    fn new(t1: Vec3, t2: Vec3, length: f64) -> Self {
-        let dogleg = dogleg_between(t1, t2);
+    /// The arc and its ratio factor, from one `asin`: with h = |t₂ − t₁|/2,
+    /// β = 2 asin h, cos β = 1 − 2h², tan(β/2) = h/√(1 − h²).
+    fn new(t1: Vec3, t2: Vec3, length: f64) -> (Self, f64) {
+        let h = ((t2 - t1).norm() / 2.0).min(1.0);
+        let dogleg = 2.0 * h.asin();
+        let rf = if dogleg < 1e-4 {
+            ratio_factor(dogleg)
+        } else if h >= 1.0 {
+            f64::INFINITY
+        } else {
+            2.0 * h / ((1.0 - h * h).sqrt() * dogleg)
+        };
         let u = if dogleg < 1e-14 {
             Vec3::ZERO
         } else {
-            let v = t2 - t1 * dogleg.cos();
+            let v = t2 - t1 * (1.0 - 2.0 * h * h);
             if v.norm() > 1e-12 {
                 v.normalized()
             } else {
@@ -85,7 +95,7 @@ impl Arc {
                 trial.reject(t1).normalized()
             }
         };
-        Arc { t1, u, dogleg, length }
+        (Arc { t1, u, dogleg, length }, rf)
     }
 
     /// Offset from the start, tangent and curvature vector at distance `l`.
@@ -123,8 +133,9 @@ impl MinCurve {
             let prev_md = points[points.len() - 1].md;
             let length = s.md - prev_md;
             let t = Vec3::from_inc_azi(s.inc, s.azi);
-            let arc = Arc::new(t_prev, t, length);
-            pos += (t_prev + t) * (0.5 * length * ratio_factor(arc.dogleg));
+            let (arc, rf) = Arc::new(t_prev, t, length);
+            // A 180° reversal has an infinite ratio factor: the arc's end instead.
+            pos += if rf.is_finite() { (t_prev + t) * (0.5 * length * rf) } else { arc.eval(length).0 };
             points.push(StationPoint { md: s.md, inc: s.inc, azi: s.azi, position: pos.into(), dogleg: arc.dogleg, dls: arc.dogleg / length });
             arcs.push(arc);
             t_prev = t;

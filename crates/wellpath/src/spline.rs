@@ -15,7 +15,8 @@ use crate::vec3::{Position, Vec3};
 /// Sub-steps per survey interval used to carry the rotation-minimising frame.
 const FRAME_SUBSTEPS: usize = 8;
 
-/// Everything the spline gives at one MD.
+/// Everything the spline gives at one MD except the rotation-minimising
+/// frame (see [`SplineTrajectory::rmf`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SplineSample {
     /// Measured depth, m.
@@ -34,8 +35,6 @@ pub struct SplineSample {
     pub dkappa_ds: f64,
     /// Frenet normal and binormal where κ > 1e-9 1/m.
     pub frenet: Option<(Vec3, Vec3)>,
-    /// Rotation-minimising frame, started on the high side at the top.
-    pub rmf: Frame,
 }
 
 /// The spline trajectory.
@@ -178,8 +177,17 @@ impl SplineTrajectory {
             let dk = a.cross(c).norm() / (v3 * speed);
             (0.0, dk, None)
         };
-        let rmf = self.transport(self.frames[j], j, md);
-        Ok(SplineSample { md, position: (self.positions[j] + offset).into(), tangent: t, curvature, curvature_vector, torsion, dkappa_ds, frenet, rmf })
+        Ok(SplineSample { md, position: (self.positions[j] + offset).into(), tangent: t, curvature, curvature_vector, torsion, dkappa_ds, frenet })
+    }
+
+    /// The rotation-minimising frame at `md`, started on the high side at the
+    /// top and carried by parallel transport (8 double reflections per
+    /// survey interval).
+    pub fn rmf(&self, md: f64) -> Result<Frame, SurveyError> {
+        let (start, end) = (self.mds[0], self.mds[self.mds.len() - 1]);
+        let md = check_md(md, start, end)?;
+        let j = interval_index(&self.mds, md, Side::Below);
+        Ok(self.transport(self.frames[j], j, md))
     }
 }
 

@@ -91,11 +91,11 @@ fn frames_are_orthonormal_and_rmf_does_not_twist() {
         .build()
         .unwrap();
     let sp = SplineTrajectory::new(&survey);
-    let mut prev = sp.sample(0.0).unwrap().rmf;
+    let mut prev = sp.rmf(0.0).unwrap();
     let mut md = 0.5;
     while md < 900.0 {
         let s = sp.sample(md).unwrap();
-        let f = s.rmf;
+        let f = sp.rmf(md).unwrap();
         assert!((f.t.norm() - 1.0).abs() < 1e-9 && (f.r1.norm() - 1.0).abs() < 1e-9);
         assert!(f.t.dot(f.r1).abs() < 1e-9 && f.t.dot(f.r2).abs() < 1e-9 && f.r1.dot(f.r2).abs() < 1e-9);
         // Rotation minimising: dr1/ds has no component along r2.

@@ -13,7 +13,7 @@ use super::buckling::{self, BucklingLimits, BucklingState};
 use super::operation::LoadCase;
 use super::result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, Summary, WorstPoint};
 use super::stress::{self, Section};
-use super::SoftStringOptions;
+use super::{FrictionOverride, SoftStringOptions};
 use crate::error::ModelError;
 use crate::mesh::Mesh;
 use wellpath::Vec3;
@@ -29,10 +29,10 @@ struct End {
     /// e_v · t.
     cos_inc: f64,
     /// With k = κn (1/m) and g = w (e_v − (e_v·t) t) (N/m), the unbuckled wall
-    /// force is |F k + g| = √(F² k·k + 2F k·g + g·g): these are k·k, 2 k·g, g·g.
+    /// force is |F k + g| = √(F² k·k + 2F k·g + |g|²): these are k·k, 2 k·g, |g|.
     kk: f64,
     kg2: f64,
-    gg: f64,
+    g: f64,
     /// Helical onset compression, N.
     helical: f64,
 }
@@ -41,12 +41,12 @@ impl End {
     /// Unbuckled wall force per length under tension `f`, N/m.
     #[inline]
     fn wall(&self, f: f64) -> f64 {
-        (f * (f * self.kk + self.kg2) + self.gg).max(0.0).sqrt()
+        (f * (f * self.kk + self.kg2) + self.g * self.g).max(0.0).sqrt()
     }
 
     fn lerp(a: &End, b: &End, s: f64) -> End {
         let l = |x: f64, y: f64| x + (y - x) * s;
-        End { cos_inc: l(a.cos_inc, b.cos_inc), kk: l(a.kk, b.kk), kg2: l(a.kg2, b.kg2), gg: l(a.gg, b.gg), helical: l(a.helical, b.helical) }
+        End { cos_inc: l(a.cos_inc, b.cos_inc), kk: l(a.kk, b.kk), kg2: l(a.kg2, b.kg2), g: l(a.g, b.g), helical: l(a.helical, b.helical) }
     }
 }
 
@@ -70,8 +70,11 @@ struct Prep {
     /// Clearance / (4 EI): helical wall force = coef · F², 1/(N·m).
     helix_coef: f64,
     contact_radius: f64,
+    /// The hole's own friction factors here.
     mu_axial: f64,
     mu_rotational: f64,
+    /// Inside casing (which factor of a friction override applies).
+    cased: bool,
 }
 
 impl Prep {
@@ -100,6 +103,48 @@ struct March {
     wall_bottom: Vec<f64>,
     /// Element where the compression ran away.
     runaway: Option<usize>,
+}
+
+/// One load case climbing from the bit: its tension, torque and friction split.
+struct Climb {
+    f: f64,
+    torque: f64,
+    omega: f64,
+    v_a: f64,
+    friction: Option<FrictionOverride>,
+    /// Velocity split, cached for the contact radius it was computed for.
+    radius: f64,
+    axial_share: f64,
+    torque_share: f64,
+}
+
+impl Climb {
+    fn new(load: &LoadCase, wob: f64, friction: Option<FrictionOverride>) -> Self {
+        Climb { f: -wob, torque: load.bit_torque, omega: load.rpm * std::f64::consts::TAU / 60.0, v_a: load.axial_speed, friction, radius: f64::NAN, axial_share: 0.0, torque_share: 0.0 }
+    }
+
+    /// Steps over element `p`; returns (w_c bottom, w_c top), or None on run-away.
+    #[inline]
+    fn advance(&mut self, model: &SoftStringModel<'_>, p: &Prep) -> Option<(f64, f64)> {
+        if p.contact_radius != self.radius {
+            self.radius = p.contact_radius;
+            let v_t = self.omega * self.radius;
+            let v = (self.v_a * self.v_a + v_t * v_t).sqrt();
+            (self.axial_share, self.torque_share) = if v == 0.0 { (0.0, 0.0) } else { (self.v_a / v, v_t / v * self.radius) };
+        }
+        let (mu_a, mu_t) = match self.friction {
+            Some(fr) => {
+                let m = if p.cased { fr.cased } else { fr.open };
+                (m, m)
+            }
+            None => (p.mu_axial, p.mu_rotational),
+        };
+        let fr = Friction { axial: mu_a * self.axial_share, torque_arm: mu_t * self.torque_share };
+        let (f_t, wall_integral, wc_b, wc_t) = model.element(p, self.f, fr.axial)?;
+        self.f = f_t;
+        self.torque += fr.torque_arm * wall_integral;
+        Some((wc_b, wc_t))
+    }
 }
 
 /// A mesh prepared for repeated soft-string solves.
@@ -134,7 +179,7 @@ impl<'a> SoftStringModel<'a> {
                 f64::INFINITY
             };
             let g = Vec3::DOWN.reject(t) * e.w_buoyed;
-            let hot = End { cos_inc: Vec3::DOWN.dot(t), kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), gg: g.dot(g), helical };
+            let hot = End { cos_inc: Vec3::DOWN.dot(t), kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), g: g.norm(), helical };
             (hot, EndReport { node: i, kappa, curvature: kappa.norm() })
         };
         let mut prep = Vec::with_capacity(mesh.elements.len());
@@ -151,27 +196,17 @@ impl<'a> SoftStringModel<'a> {
                 contact_radius: e.contact_radius,
                 mu_axial: e.mu_axial,
                 mu_rotational: e.mu_rotational,
+                cased: e.cased,
             });
             report.push((top_r, bottom_r));
         }
-        let mut model = SoftStringModel { mesh, options: *options, prep, report };
-        model.set_friction(options.friction);
-        Ok(model)
+        Ok(SoftStringModel { mesh, options: *options, prep, report })
     }
 
     /// Replaces the friction factors (None: the hole's own) without
     /// recomputing geometry and buckling limits.
-    pub fn set_friction(&mut self, friction: Option<super::FrictionOverride>) {
+    pub fn set_friction(&mut self, friction: Option<FrictionOverride>) {
         self.options.friction = friction;
-        for (p, e) in self.prep.iter_mut().zip(&self.mesh.elements) {
-            (p.mu_axial, p.mu_rotational) = match friction {
-                Some(f) => {
-                    let m = if e.cased { f.cased } else { f.open };
-                    (m, m)
-                }
-                None => (e.mu_axial, e.mu_rotational),
-            };
-        }
     }
 
     /// Wall force per length and dF/dσ at an end under tension `f`: the
@@ -192,7 +227,7 @@ impl<'a> SoftStringModel<'a> {
     fn element(&self, p: &Prep, f_b: f64, axial: f64) -> Option<(f64, f64, f64, f64)> {
         let buckling = self.options.buckling;
         if p.straight() {
-            let (wc_b, wc_t) = (p.bottom.gg.sqrt(), p.top.gg.sqrt());
+            let (wc_b, wc_t) = (p.bottom.g, p.top.g);
             let wall = 0.5 * p.length * (wc_b + wc_t);
             let f_t = f_b + 0.5 * p.length * p.w * (p.top.cos_inc + p.bottom.cos_inc) + axial * wall;
             if !buckling || (f_b >= -p.bottom.helical && f_t >= -p.top.helical) {
@@ -246,25 +281,29 @@ impl<'a> SoftStringModel<'a> {
     /// as (element, tension at its top, torque at its top, w_c bottom, w_c top).
     /// Returns the top tension and torque, or the element where the
     /// compression ran away.
-    fn march_with(&self, load: &LoadCase, wob: f64, mut record: impl FnMut(usize, f64, f64, f64, f64)) -> Result<(f64, f64), usize> {
-        let omega = load.rpm * std::f64::consts::TAU / 60.0;
-        let (mut f, mut torque) = (-wob, load.bit_torque);
-        let v_a = load.axial_speed;
+    fn march_with(&self, load: &LoadCase, wob: f64, friction: Option<FrictionOverride>, mut record: impl FnMut(usize, f64, f64, f64, f64)) -> Result<(f64, f64), usize> {
+        let mut climb = Climb::new(load, wob, friction);
         for (i, p) in self.prep.iter().enumerate().rev() {
-            let (mu_a, mu_t) = (p.mu_axial, p.mu_rotational);
-            let v_t = omega * p.contact_radius;
-            let v = (v_a * v_a + v_t * v_t).sqrt();
-            let fr = if v == 0.0 {
-                Friction { axial: 0.0, torque_arm: 0.0 }
-            } else {
-                Friction { axial: mu_a * v_a / v, torque_arm: mu_t * v_t / v * p.contact_radius }
-            };
-            let (f_t, wall_integral, wc_b, wc_t) = self.element(p, f, fr.axial).ok_or(i)?;
-            f = f_t;
-            torque += fr.torque_arm * wall_integral;
-            record(i, f, torque, wc_b, wc_t);
+            let (wc_b, wc_t) = climb.advance(self, p).ok_or(i)?;
+            record(i, climb.f, climb.torque, wc_b, wc_t);
         }
-        Ok((f, torque))
+        Ok((climb.f, climb.torque))
+    }
+
+    /// Marches several cases up the string together (their chains are
+    /// independent, so the processor overlaps them); None where a case ran away.
+    fn march_together(&self, cases: &[(&LoadCase, f64, Option<FrictionOverride>)]) -> Vec<Option<(f64, f64)>> {
+        let mut climbs: Vec<Option<Climb>> = cases.iter().map(|&(load, wob, fr)| Some(Climb::new(load, wob, fr))).collect();
+        for p in self.prep.iter().rev() {
+            for slot in climbs.iter_mut() {
+                if let Some(c) = slot {
+                    if c.advance(self, p).is_none() {
+                        *slot = None;
+                    }
+                }
+            }
+        }
+        climbs.into_iter().map(|c| c.map(|c| (c.f, c.torque))).collect()
     }
 
     fn march(&self, load: &LoadCase, wob: f64) -> March {
@@ -274,7 +313,7 @@ impl<'a> SoftStringModel<'a> {
             March { tension: vec![f64::NAN; n], torque: vec![f64::NAN; n], wall_top: vec![f64::NAN; m], wall_bottom: vec![f64::NAN; m], runaway: None };
         march.tension[n - 1] = -wob;
         march.torque[n - 1] = load.bit_torque;
-        let result = self.march_with(load, wob, |i, f, t, wc_b, wc_t| {
+        let result = self.march_with(load, wob, self.options.friction, |i, f, t, wc_b, wc_t| {
             march.tension[i] = f;
             march.torque[i] = t;
             march.wall_bottom[i] = wc_b;
@@ -285,22 +324,23 @@ impl<'a> SoftStringModel<'a> {
     }
 
     /// Top tension and torque, or None when the compression runs away.
-    fn top_at(&self, load: &LoadCase, wob: f64) -> Option<(f64, f64)> {
-        self.march_with(load, wob, |_, _, _, _, _| {}).ok()
+    fn top_at(&self, load: &LoadCase, wob: f64, friction: Option<FrictionOverride>) -> Option<(f64, f64)> {
+        self.march_with(load, wob, friction, |_, _, _, _, _| {}).ok()
     }
 
     /// The WOB delivered with the top tension and torque it gives: the
     /// requested WOB, or (on lock-up) the largest that keeps the hookload
     /// non-negative, found by the Illinois variant of false position
     /// (bisection where the march runs away) to 1 N.
-    fn deliverable_wob(&self, load: &LoadCase) -> (f64, bool, Option<(f64, f64)>) {
+    /// `at_requested` is the march at the requested WOB when already done.
+    fn deliverable_wob(&self, load: &LoadCase, friction: Option<FrictionOverride>, at_requested: Option<Option<(f64, f64)>>) -> (f64, bool, Option<(f64, f64)>) {
         let block = self.options.block_weight;
         let locked = |top: Option<(f64, f64)>| top.is_none_or(|(f, _)| f + block < 0.0);
-        let top_hi = self.top_at(load, load.wob);
+        let top_hi = at_requested.unwrap_or_else(|| self.top_at(load, load.wob, friction));
         if !locked(top_hi) {
             return (load.wob, false, top_hi);
         }
-        let top_lo = self.top_at(load, 0.0);
+        let top_lo = self.top_at(load, 0.0, friction);
         if locked(top_lo) || load.wob == 0.0 {
             return (0.0, true, top_lo);
         }
@@ -316,7 +356,7 @@ impl<'a> SoftStringModel<'a> {
                 Some(h) if h_lo > 0.0 => (lo + (hi - lo) * h_lo / (h_lo - h)).clamp(lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo)),
                 _ => 0.5 * (lo + hi),
             };
-            let top = self.top_at(load, mid);
+            let top = self.top_at(load, mid, friction);
             if locked(top) {
                 hi = mid;
                 h_hi = hook(top);
@@ -339,16 +379,36 @@ impl<'a> SoftStringModel<'a> {
 
     /// Hookload, torque and WOB only (for trip schedules).
     pub fn summary(&self, load: &LoadCase) -> Result<Summary, ModelError> {
-        load.validate()?;
-        let (wob, locked, top) = self.deliverable_wob(load);
-        let (top_tension, surface_torque) = top.unwrap_or((f64::NAN, f64::NAN));
-        Ok(Summary { top_tension, hookload: top_tension + self.options.block_weight, surface_torque, wob, locked })
+        Ok(self.summaries(&[(load.clone(), self.options.friction)])?.remove(0))
+    }
+
+    /// Summaries of several load cases, each with its own friction factors,
+    /// marched together.
+    pub fn summaries(&self, cases: &[(LoadCase, Option<FrictionOverride>)]) -> Result<Vec<Summary>, ModelError> {
+        for (load, fr) in cases {
+            load.validate()?;
+            if let Some(f) = fr {
+                if !(f.cased.is_finite() && f.open.is_finite() && f.cased >= 0.0 && f.open >= 0.0) {
+                    return Err(ModelError::Invalid { item: "friction factors".into(), message: "must be finite and non-negative".into() });
+                }
+            }
+        }
+        let first = self.march_together(&cases.iter().map(|(l, fr)| (l, l.wob, *fr)).collect::<Vec<_>>());
+        Ok(cases
+            .iter()
+            .zip(first)
+            .map(|((load, fr), top)| {
+                let (wob, locked, top) = self.deliverable_wob(load, *fr, Some(top));
+                let (top_tension, surface_torque) = top.unwrap_or((f64::NAN, f64::NAN));
+                Summary { top_tension, hookload: top_tension + self.options.block_weight, surface_torque, wob, locked }
+            })
+            .collect())
     }
 
     /// Full solve with profiles, buckling, joints, stresses and lock-up.
     pub fn solve(&self, load: &LoadCase) -> Result<SoftStringResult, ModelError> {
         load.validate()?;
-        let (wob, locked, _) = self.deliverable_wob(load);
+        let (wob, locked, _) = self.deliverable_wob(load, self.options.friction, None);
         let march = self.march(load, wob);
         let nodes = self.node_results(&march);
         let lockup = locked.then(|| self.lockup(load, wob, &march, &nodes));
