@@ -165,6 +165,24 @@ impl Mesh {
         options: &MeshOptions,
         cache: Option<&NodeCache>,
     ) -> Result<Mesh, ModelError> {
+        let mut mesh = Mesh { nodes: Vec::new(), elements: Vec::new(), bit_depth, fluid: *fluid, string_above_surface: 0.0, components: Vec::new() };
+        mesh.rebuild(traj, string, hole, fluid, bit_depth, options, cache)?;
+        Ok(mesh)
+    }
+
+    /// Rebuilds this mesh in place for a new layout, reusing its storage
+    /// (a trip schedule rebuilds one mesh per depth on each worker).
+    #[allow(clippy::too_many_arguments)]
+    pub fn rebuild(
+        &mut self,
+        traj: &dyn Trajectory,
+        string: &DrillString,
+        hole: &Hole,
+        fluid: &Fluid,
+        bit_depth: f64,
+        options: &MeshOptions,
+        cache: Option<&NodeCache>,
+    ) -> Result<(), ModelError> {
         fluid.validate()?;
         if !(options.step.is_finite() && options.step > 0.0) {
             return Err(ModelError::NotPositive { item: "mesh".into(), field: "step", value: options.step });
@@ -235,7 +253,8 @@ impl Mesh {
         mds.extend_from_slice(&hard[h..]);
 
         let cache = cache.filter(|c| c.step == options.step);
-        let mut nodes = Vec::with_capacity(mds.len());
+        let nodes = &mut self.nodes;
+        nodes.clear();
         for &md in &mds {
             match cache.and_then(|c| c.get(md)) {
                 Some(n) => nodes.push(n),
@@ -243,7 +262,8 @@ impl Mesh {
             }
         }
 
-        let mut elements = Vec::with_capacity(nodes.len() - 1);
+        let elements = &mut self.elements;
+        elements.clear();
         for w in nodes.windows(2) {
             let mid = 0.5 * (w[0].md + w[1].md);
             let above_bit = bit_depth - mid;
@@ -270,7 +290,13 @@ impl Mesh {
                 cased: s.kind == crate::hole::HoleKind::Cased,
             });
         }
-        Ok(Mesh { nodes, elements, bit_depth, fluid: *fluid, string_above_surface: (start - top_of_string).max(0.0), components: string.components().to_vec() })
+        self.bit_depth = bit_depth;
+        self.fluid = *fluid;
+        self.string_above_surface = (start - top_of_string).max(0.0);
+        if self.components.as_slice() != string.components() {
+            self.components = string.components().to_vec();
+        }
+        Ok(())
     }
 
     /// Number of elements.

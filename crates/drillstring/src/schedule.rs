@@ -5,7 +5,7 @@ use crate::error::ModelError;
 use crate::fluid::Fluid;
 use crate::hole::Hole;
 use crate::mesh::{Mesh, MeshOptions, NodeCache};
-use crate::soft_string::{FrictionOverride, LoadCase, SoftStringModel, SoftStringOptions, Summary};
+use crate::soft_string::{FrictionOverride, LoadCase, ModelBuffers, SoftStringModel, SoftStringOptions, Summary};
 use crate::string::DrillString;
 use rayon::prelude::*;
 use wellpath::Trajectory;
@@ -65,19 +65,23 @@ pub fn run(
     }
     let frictions: Vec<Option<FrictionOverride>> = if schedule.friction.is_empty() { vec![None] } else { schedule.friction.iter().map(|f| Some(*f)).collect() };
     let cache = NodeCache::new(traj, mesh_options.step)?;
-    let per_depth = |&d: &f64| -> Result<Vec<SchedulePoint>, ModelError> {
-        let mesh = Mesh::build_cached(traj, string, hole, fluid, d, mesh_options, Some(&cache))?;
-        let mut out = Vec::with_capacity(frictions.len() * schedule.operations.len());
-        let mut model = SoftStringModel::new(&mesh, options)?;
-        for (fi, fr) in frictions.iter().enumerate() {
-            model.set_friction(*fr);
-            for (oi, op) in schedule.operations.iter().enumerate() {
-                out.push(SchedulePoint { bit_depth: d, friction: fi, operation: oi, summary: model.summary(op)? });
+    let cases: Vec<(LoadCase, Option<FrictionOverride>)> = frictions.iter().flat_map(|fr| schedule.operations.iter().map(move |op| (op.clone(), *fr))).collect();
+    let n_ops = schedule.operations.len();
+    // Each worker keeps one mesh and one model's storage and rebuilds them per depth.
+    let per_depth = |work: &mut (Option<Mesh>, ModelBuffers), &d: &f64| -> Result<Vec<SchedulePoint>, ModelError> {
+        let mesh = match &mut work.0 {
+            Some(m) => {
+                m.rebuild(traj, string, hole, fluid, d, mesh_options, Some(&cache))?;
+                m
             }
-        }
+            slot => slot.insert(Mesh::build_cached(traj, string, hole, fluid, d, mesh_options, Some(&cache))?),
+        };
+        let model = SoftStringModel::with_buffers(mesh, options, std::mem::take(&mut work.1))?;
+        let summaries = model.summaries(&cases);
+        work.1 = model.into_buffers();
         progress();
-        Ok(out)
+        Ok(summaries?.into_iter().enumerate().map(|(k, summary)| SchedulePoint { bit_depth: d, friction: k / n_ops, operation: k % n_ops, summary }).collect())
     };
-    let chunks: Vec<Vec<SchedulePoint>> = schedule.bit_depths.par_iter().map(per_depth).collect::<Result<_, _>>()?;
+    let chunks: Vec<Vec<SchedulePoint>> = schedule.bit_depths.par_iter().map_init(|| (None, ModelBuffers::default()), per_depth).collect::<Result<_, _>>()?;
     Ok(chunks.into_iter().flatten().collect())
 }

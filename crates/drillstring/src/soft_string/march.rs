@@ -147,6 +147,14 @@ impl Climb {
     }
 }
 
+/// Storage of a model, kept between models of a trip schedule so that each
+/// depth does not allocate afresh.
+#[derive(Default)]
+pub struct ModelBuffers {
+    prep: Vec<Prep>,
+    report: Vec<(EndReport, EndReport)>,
+}
+
 /// A mesh prepared for repeated soft-string solves.
 pub struct SoftStringModel<'a> {
     mesh: &'a Mesh,
@@ -160,6 +168,12 @@ pub struct SoftStringModel<'a> {
 impl<'a> SoftStringModel<'a> {
     /// Precomputes the geometry terms and buckling limits of every element.
     pub fn new(mesh: &'a Mesh, options: &SoftStringOptions) -> Result<Self, ModelError> {
+        Self::with_buffers(mesh, options, ModelBuffers::default())
+    }
+
+    /// As [`SoftStringModel::new`], reusing the storage of an earlier model
+    /// (see [`SoftStringModel::into_buffers`]).
+    pub fn with_buffers(mesh: &'a Mesh, options: &SoftStringOptions, buffers: ModelBuffers) -> Result<Self, ModelError> {
         if !(options.tolerance.is_finite() && options.tolerance > 0.0) || options.max_iterations == 0 {
             return Err(ModelError::Invalid { item: "soft-string options".into(), message: "tolerance must be positive and iterations at least 1".into() });
         }
@@ -182,8 +196,9 @@ impl<'a> SoftStringModel<'a> {
             let hot = End { cos_inc: Vec3::DOWN.dot(t), kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), g: g.norm(), helical };
             (hot, EndReport { node: i, kappa, curvature: kappa.norm() })
         };
-        let mut prep = Vec::with_capacity(mesh.elements.len());
-        let mut report = Vec::with_capacity(mesh.elements.len());
+        let ModelBuffers { mut prep, mut report } = buffers;
+        prep.clear();
+        report.clear();
         for (i, e) in mesh.elements.iter().enumerate() {
             let (top, top_r) = end(i, mesh.nodes[i].curvature_below, e);
             let (bottom, bottom_r) = end(i + 1, mesh.nodes[i + 1].curvature_above, e);
@@ -201,6 +216,11 @@ impl<'a> SoftStringModel<'a> {
             report.push((top_r, bottom_r));
         }
         Ok(SoftStringModel { mesh, options: *options, prep, report })
+    }
+
+    /// Gives back the model's storage for reuse.
+    pub fn into_buffers(self) -> ModelBuffers {
+        ModelBuffers { prep: self.prep, report: self.report }
     }
 
     /// Replaces the friction factors (None: the hole's own) without

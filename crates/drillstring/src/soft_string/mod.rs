@@ -10,7 +10,7 @@ mod result;
 pub mod stress;
 
 pub use buckling::{BucklingCriteria, BucklingLimits, BucklingState};
-pub use march::SoftStringModel;
+pub use march::{ModelBuffers, SoftStringModel};
 pub use operation::{LoadCase, OperationKind};
 pub use result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, Summary, WorstPoint};
 

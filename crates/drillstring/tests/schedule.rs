@@ -1,0 +1,45 @@
+//! Trip schedules: parallel and serial runs agree exactly, and every point
+//! equals a direct solve at its depth (the schedule reuses meshes, node
+//! caches and model storage between depths).
+
+mod common;
+use common::*;
+use drillstring::prelude::*;
+use drillstring::schedule::{self, Schedule};
+use drillstring::soft_string::FrictionOverride;
+use wellpath::{builders, MinCurve};
+
+#[test]
+fn schedule_is_deterministic_and_equals_direct_solves() {
+    let survey = builders::build_hold(400.0, 3f64.to_radians() / 30.0, 1.2, 0.5, 2500.0, 30.0).unwrap();
+    let traj = MinCurve::new(&survey);
+    let string = DrillString::new(vec![
+        ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 0.1651, 0.0714, 120.0, 1330.0),
+        ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.1086, 2600.0, DP_WEIGHT),
+    ])
+    .unwrap();
+    let hole = Hole::new(vec![HoleSection::cased(900.0, 0.2244, 0.2), HoleSection::open(2500.0, 0.2159, 0.3)]).unwrap();
+    let fluid = Fluid::uniform(1150.0);
+    let sched = Schedule {
+        bit_depths: schedule::depths(97.0, 2500.0).unwrap(),
+        friction: vec![FrictionOverride { cased: 0.1, open: 0.2 }, FrictionOverride { cased: 0.3, open: 0.45 }],
+        operations: vec![LoadCase::trip_out(0.5), LoadCase::trip_in(0.5), LoadCase::rotary_drilling(120e3, 4e3, 100.0, 0.004)],
+    };
+    let opts = SoftStringOptions::default();
+    let mo = MeshOptions::default();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| schedule::run(&traj, &string, &hole, &fluid, &mo, &opts, &sched, &|| {}).unwrap())
+    };
+    let serial = run(1);
+    let parallel = run(2);
+    assert_eq!(serial, parallel, "parallel and serial schedules differ");
+    assert_eq!(serial.len(), sched.bit_depths.len() * 2 * 3);
+    for p in serial.iter().step_by(7) {
+        let mesh = Mesh::build(&traj, &string, &hole, &fluid, p.bit_depth, &mo).unwrap();
+        let o = SoftStringOptions { friction: Some(sched.friction[p.friction]), ..opts };
+        let direct = soft_string::solve(&mesh, &sched.operations[p.operation], &o).unwrap();
+        assert!(rel(p.summary.hookload, direct.hookload_n) < 1e-12, "depth {} op {}", p.bit_depth, p.operation);
+        assert_eq!(p.summary.locked, direct.lockup.is_some());
+    }
+}
