@@ -255,6 +255,7 @@ impl Mesh {
         let cache = cache.filter(|c| c.step == options.step);
         let nodes = &mut self.nodes;
         nodes.clear();
+        nodes.reserve(mds.len());
         for &md in &mds {
             match cache.and_then(|c| c.get(md)) {
                 Some(n) => nodes.push(n),
@@ -264,6 +265,7 @@ impl Mesh {
 
         let elements = &mut self.elements;
         elements.clear();
+        elements.reserve(nodes.len().saturating_sub(1));
         for w in nodes.windows(2) {
             let mid = 0.5 * (w[0].md + w[1].md);
             let above_bit = bit_depth - mid;

@@ -65,7 +65,8 @@ pub fn run(
     }
     let frictions: Vec<Option<FrictionOverride>> = if schedule.friction.is_empty() { vec![None] } else { schedule.friction.iter().map(|f| Some(*f)).collect() };
     let cache = NodeCache::new(traj, mesh_options.step)?;
-    let cases: Vec<(LoadCase, Option<FrictionOverride>)> = frictions.iter().flat_map(|fr| schedule.operations.iter().map(move |op| (op.clone(), *fr))).collect();
+    let cases: Vec<(LoadCase, Option<FrictionOverride>)> =
+        frictions.iter().flat_map(|fr| schedule.operations.iter().map(move |op| (op.clone(), *fr))).collect();
     let n_ops = schedule.operations.len();
     // Each worker keeps one mesh and one model's storage and rebuilds them per depth.
     let per_depth = |work: &mut (Option<Mesh>, ModelBuffers), &d: &f64| -> Result<Vec<SchedulePoint>, ModelError> {

@@ -20,7 +20,13 @@ fn straight_inclined_section() {
     let pu = run(&traj, &string, &hole, &fluid, l, 1.0, &LoadCase::trip_out(0.3));
     let so = run(&traj, &string, &hole, &fluid, l, 1.0, &LoadCase::trip_in(0.3));
     let rob = run(&traj, &string, &hole, &fluid, l, 1.0, &LoadCase::rotate_off_bottom(120.0));
-    println!("straight: pickup rel. error {:.2e}, slackoff {:.2e}, rotating {:.2e}, torque {:.2e}", rel(pu.hookload_n, w * l * (theta.cos() + mu * theta.sin())), rel(so.hookload_n, w * l * (theta.cos() - mu * theta.sin())), rel(rob.hookload_n, w * l * theta.cos()), rel(rob.surface_torque_n_m, mu * w * l * theta.sin() * 0.0635));
+    println!(
+        "straight: pickup rel. error {:.2e}, slackoff {:.2e}, rotating {:.2e}, torque {:.2e}",
+        rel(pu.hookload_n, w * l * (theta.cos() + mu * theta.sin())),
+        rel(so.hookload_n, w * l * (theta.cos() - mu * theta.sin())),
+        rel(rob.hookload_n, w * l * theta.cos()),
+        rel(rob.surface_torque_n_m, mu * w * l * theta.sin() * 0.0635)
+    );
     assert!(rel(pu.hookload_n, w * l * (theta.cos() + mu * theta.sin())) < TOL, "pickup {}", pu.hookload_n);
     assert!(rel(so.hookload_n, w * l * (theta.cos() - mu * theta.sin())) < TOL, "slackoff {}", so.hookload_n);
     assert!(rel(rob.hookload_n, w * l * theta.cos()) < TOL, "rotating {}", rob.hookload_n);

@@ -82,7 +82,12 @@ fn mesh_convergence_one_metre_to_quarter_metre() {
     for load in [LoadCase::trip_out(0.5), LoadCase::trip_in(0.5), LoadCase::rotary_drilling(80e3, 5e3, 120.0, 0.005)] {
         let a = run(&traj, &string, &hole, &fluid, td, 1.0, &load);
         let b = run(&traj, &string, &hole, &fluid, td, 0.25, &load);
-        println!("mesh 1 m vs 0.25 m, {}: hookload {:.2e}, torque {:.2e}", load.name, rel(a.hookload_n, b.hookload_n), rel(a.surface_torque_n_m, b.surface_torque_n_m));
+        println!(
+            "mesh 1 m vs 0.25 m, {}: hookload {:.2e}, torque {:.2e}",
+            load.name,
+            rel(a.hookload_n, b.hookload_n),
+            rel(a.surface_torque_n_m, b.surface_torque_n_m)
+        );
         assert!(rel(a.hookload_n, b.hookload_n) < 2e-3, "{}: hookload {} vs {}", load.name, a.hookload_n, b.hookload_n);
         if b.surface_torque_n_m > 0.0 {
             assert!(rel(a.surface_torque_n_m, b.surface_torque_n_m) < 2e-3);

@@ -89,6 +89,11 @@ pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f
     if p <= 0.0 || !p.is_finite() {
         return 0.0;
     }
+    // Planar build (compression pushes the pipe the way gravity does, b
+    // antiparallel to g): |g − P b| = |g| + P |b| and the start is the root.
+    if g.dot(b) <= 0.0 && g.cross(b).norm() <= 1e-12 * gn * bn {
+        return p;
+    }
     // h(P) = c P² − |g − P b| is convex with h(0) ≤ 0: Newton from the right
     // converges monotonically.
     for _ in 0..60 {

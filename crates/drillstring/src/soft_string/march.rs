@@ -51,7 +51,7 @@ impl End {
 }
 
 /// What only the reports need at an end.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct EndReport {
     /// Node index and curvature vector of the end (for the sinusoidal onset,
     /// computed only when results are reported).
@@ -120,7 +120,16 @@ struct Climb {
 
 impl Climb {
     fn new(load: &LoadCase, wob: f64, friction: Option<FrictionOverride>) -> Self {
-        Climb { f: -wob, torque: load.bit_torque, omega: load.rpm * std::f64::consts::TAU / 60.0, v_a: load.axial_speed, friction, radius: f64::NAN, axial_share: 0.0, torque_share: 0.0 }
+        Climb {
+            f: -wob,
+            torque: load.bit_torque,
+            omega: load.rpm * std::f64::consts::TAU / 60.0,
+            v_a: load.axial_speed,
+            friction,
+            radius: f64::NAN,
+            axial_share: 0.0,
+            torque_share: 0.0,
+        }
     }
 
     /// Steps over element `p`; returns (w_c bottom, w_c top), or None on run-away.
@@ -199,9 +208,18 @@ impl<'a> SoftStringModel<'a> {
         let ModelBuffers { mut prep, mut report } = buffers;
         prep.clear();
         report.clear();
+        // The top end of an element is the bottom end of the one above when
+        // the pipe and the curvature are the same on both sides of the node.
+        let mut above: Option<(&crate::mesh::Element, End, EndReport)> = None;
         for (i, e) in mesh.elements.iter().enumerate() {
-            let (top, top_r) = end(i, mesh.nodes[i].curvature_below, e);
+            let node = &mesh.nodes[i];
+            let shared = above.filter(|(a, _, _)| a.component == e.component && a.clearance == e.clearance && node.curvature_above == node.curvature_below);
+            let (top, top_r) = match shared {
+                Some((_, end, report)) => (end, report),
+                None => end(i, node.curvature_below, e),
+            };
             let (bottom, bottom_r) = end(i + 1, mesh.nodes[i + 1].curvature_above, e);
+            above = Some((e, bottom, bottom_r));
             prep.push(Prep {
                 top,
                 bottom,
@@ -301,7 +319,13 @@ impl<'a> SoftStringModel<'a> {
     /// as (element, tension at its top, torque at its top, w_c bottom, w_c top).
     /// Returns the top tension and torque, or the element where the
     /// compression ran away.
-    fn march_with(&self, load: &LoadCase, wob: f64, friction: Option<FrictionOverride>, mut record: impl FnMut(usize, f64, f64, f64, f64)) -> Result<(f64, f64), usize> {
+    fn march_with(
+        &self,
+        load: &LoadCase,
+        wob: f64,
+        friction: Option<FrictionOverride>,
+        mut record: impl FnMut(usize, f64, f64, f64, f64),
+    ) -> Result<(f64, f64), usize> {
         let mut climb = Climb::new(load, wob, friction);
         for (i, p) in self.prep.iter().enumerate().rev() {
             let (wc_b, wc_t) = climb.advance(self, p).ok_or(i)?;
@@ -353,7 +377,12 @@ impl<'a> SoftStringModel<'a> {
     /// non-negative, found by the Illinois variant of false position
     /// (bisection where the march runs away) to 1 N.
     /// `at_requested` is the march at the requested WOB when already done.
-    fn deliverable_wob(&self, load: &LoadCase, friction: Option<FrictionOverride>, at_requested: Option<Option<(f64, f64)>>) -> (f64, bool, Option<(f64, f64)>) {
+    fn deliverable_wob(
+        &self,
+        load: &LoadCase,
+        friction: Option<FrictionOverride>,
+        at_requested: Option<Option<(f64, f64)>>,
+    ) -> (f64, bool, Option<(f64, f64)>) {
         let block = self.options.block_weight;
         let locked = |top: Option<(f64, f64)>| top.is_none_or(|(f, _)| f + block < 0.0);
         let top_hi = at_requested.unwrap_or_else(|| self.top_at(load, load.wob, friction));
