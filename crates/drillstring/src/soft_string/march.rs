@@ -522,6 +522,7 @@ impl<'a> SoftStringModel<'a> {
     fn node_results(&self, m: &March) -> Vec<NodeResult> {
         let mesh = self.mesh;
         let comps = &mesh.elements;
+        let mut last_onset: Option<((usize, f64, Vec3, Vec3), f64)> = None;
         (0..mesh.nodes.len())
             .map(|i| {
                 let (ei_idx, end) = if i == 0 { (0, &self.report[0].0) } else { (i - 1, &self.report[i - 1].1) };
@@ -537,10 +538,14 @@ impl<'a> SoftStringModel<'a> {
                 let hot = if i == 0 { &self.prep[0].top } else { &self.prep[i - 1].bottom };
                 let limits = if self.options.buckling {
                     let t = mesh.nodes[end.node].tangent;
-                    BucklingLimits {
-                        sinusoidal: buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, e.clearance, e.w_buoyed, t, end.kappa),
-                        helical: hot.helical,
-                    }
+                    // Along a straight run of one component the onset repeats.
+                    let key = (e.component, e.clearance, t, end.kappa);
+                    let sinusoidal = match last_onset {
+                        Some((k, v)) if k == key => v,
+                        _ => buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, e.clearance, e.w_buoyed, t, end.kappa),
+                    };
+                    last_onset = Some((key, sinusoidal));
+                    BucklingLimits { sinusoidal, helical: hot.helical }
                 } else {
                     BucklingLimits::NONE
                 };
