@@ -27,7 +27,7 @@ pub enum Style {
     Points,
 }
 
-/// One series.
+/// One series (an empty label keeps it out of the legend).
 #[derive(Debug, Clone)]
 pub struct Series {
     /// Legend label.
@@ -130,26 +130,26 @@ where
         let legend_style = color.stroke_width(2);
         match s.style {
             Style::Line => {
-                ctx.draw_series(LineSeries::new(pts, color.stroke_width(2)))
-                    .map_err(e)?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+                let a = ctx.draw_series(LineSeries::new(pts, color.stroke_width(2))).map_err(e)?;
+                if !s.label.is_empty() {
+                    a.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+                }
             }
             Style::Dashed => {
-                ctx.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
-                    .map_err(e)?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+                let a = ctx.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2))).map_err(e)?;
+                if !s.label.is_empty() {
+                    a.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+                }
             }
             Style::Points => {
-                ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled())))
-                    .map_err(e)?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+                let a = ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled()))).map_err(e)?;
+                if !s.label.is_empty() {
+                    a.label(s.label.as_str()).legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+                }
             }
         }
     }
-    if chart.series.len() > 1 {
+    if chart.series.iter().filter(|s| !s.label.is_empty()).count() > 1 {
         ctx.configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)

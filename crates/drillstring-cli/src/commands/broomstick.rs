@@ -13,6 +13,15 @@ use serde_json::json;
 use std::fmt::Write;
 use std::io::IsTerminal;
 
+/// "0.10/0.15 to 0.30/0.35 (cased/open)": the friction pairs drawn, first to last.
+fn friction_span(f: &[drillstring::soft_string::FrictionOverride]) -> String {
+    match (f.first(), f.last()) {
+        (Some(a), Some(b)) if f.len() > 1 => format!("{:.2}/{:.2} to {:.2}/{:.2} (cased/open)", a.cased, a.open, b.cased, b.open),
+        (Some(a), _) => format!("{:.2}/{:.2} (cased/open)", a.cased, a.open),
+        _ => String::new(),
+    }
+}
+
 pub fn run(a: &BroomstickArgs) -> Result<()> {
     let case = load_case(&a.source)?;
     let Some(b) = case.broomstick.as_ref() else {
@@ -76,9 +85,10 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         let mut hook = Vec::new();
         let mut torque = Vec::new();
         for (oi, op) in ops.iter().enumerate() {
-            for (fi, fr) in b.friction.iter().enumerate() {
-                let pts: Vec<_> = points.iter().filter(|p| p.operation == oi && p.friction == fi).collect();
-                let label = format!("{} μ {:.2}/{:.2}", op.name, fr.cased, fr.open);
+            for fi in 0..b.friction.len() {
+                // Runs that cannot carry their load (negative or no hookload) are not drawn.
+                let pts: Vec<_> = points.iter().filter(|p| p.operation == oi && p.friction == fi && p.summary.hookload >= 0.0).collect();
+                let label = if fi == 0 { op.name.clone() } else { String::new() };
                 let style = if fi % 2 == 0 { Style::Line } else { Style::Dashed };
                 hook.push(Series {
                     label: label.clone(),
@@ -113,7 +123,7 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         plot::write(
             &a.output.out.join("broomstick_hookload"),
             &Chart {
-                title: "Broomstick: hookload vs bit depth".into(),
+                title: format!("Hookload vs bit depth, μ {}", friction_span(&b.friction)),
                 x_label: format!("Hookload ({f})"),
                 y_label: format!("Bit depth ({l})"),
                 series: hook,
@@ -126,7 +136,7 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
             plot::write(
                 &a.output.out.join("broomstick_torque"),
                 &Chart {
-                    title: "Broomstick: surface torque vs bit depth".into(),
+                    title: format!("Surface torque vs bit depth, μ {}", friction_span(&b.friction)),
                     x_label: format!("Surface torque ({t})"),
                     y_label: format!("Bit depth ({l})"),
                     series: torque,
@@ -142,6 +152,35 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         return Ok(());
     }
     println!("broomstick: {} depths × {} friction pairs × {} operations = {} runs", sched.bit_depths.len(), b.friction.len(), ops.len(), points.len());
+    // Hookload vs bit depth per operation, one column per friction pair, at
+    // about 12 depths (every depth is in broomstick.csv).
+    let stride = (sched.bit_depths.len() / 12).max(1);
+    for (oi, op) in ops.iter().enumerate() {
+        println!("{} — hookload ({f}) by friction pair (cased/open):", op.name);
+        let header: Vec<String> = b.friction.iter().map(|fr| format!("{:.2}/{:.2}", fr.cased, fr.open)).collect();
+        println!("{:>12} {}", format!("depth {l}"), header.iter().map(|h| format!("{h:>11}")).collect::<String>());
+        for (k, &depth) in sched.bit_depths.iter().enumerate() {
+            if k % stride != 0 && k + 1 != sched.bit_depths.len() {
+                continue;
+            }
+            let cells: String = (0..b.friction.len())
+                .map(|fi| {
+                    let p = points.iter().find(|p| p.operation == oi && p.friction == fi && p.bit_depth == depth).expect("every point computed");
+                    let v = d.force(p.summary.hookload);
+                    let cell = if !v.is_finite() {
+                        "locked".to_string()
+                    } else if p.summary.locked {
+                        format!("{v:.1}*")
+                    } else {
+                        format!("{v:.1}")
+                    };
+                    format!("{cell:>11}")
+                })
+                .collect();
+            println!("{:>12.0} {cells}", d.len(depth));
+        }
+    }
+    println!("(* = the requested load is not carried: lock-up or a string too light for the WOB)");
     println!("at bit depth {:.1} {l}:", d.len(case.bit_depth));
     println!("{:<22} {:>12} {:>12} {:>12} {:>8}", "operation", "μ cased/open", format!("HL {f}"), format!("ST {t}"), "limited");
     for p in points.iter().filter(|p| (p.bit_depth - case.bit_depth).abs() < 1e-6) {

@@ -240,6 +240,17 @@ fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path
             },
         ),
         (
+            "wall_force_per_node",
+            Chart {
+                title: title("Wall force lumped on nodes"),
+                x_label: format!("Wall force per node ({})", if d.field { "lbf" } else { "N" }),
+                y_label: format!("MD ({l})"),
+                series: by_op(&|n| n.wall_force_node / if d.field { 4.448_221_615_260_5 } else { 1.0 }),
+                y_down: true,
+                equal_axes: false,
+            },
+        ),
+        (
             "wall_force_per_joint",
             Chart {
                 title: title("Wall force per joint"),
