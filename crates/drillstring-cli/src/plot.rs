@@ -62,6 +62,13 @@ pub const BLACK_INDEX: usize = 8;
 /// Palette index of dark grey.
 pub const GREY_INDEX: usize = 9;
 
+impl Chart {
+    /// A chart of values against depth (y growing downwards).
+    pub fn depth(title: String, x_label: String, y_label: String, series: Vec<Series>) -> Chart {
+        Chart { title, x_label, y_label, series, y_down: true, equal_axes: false }
+    }
+}
+
 const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),

@@ -321,7 +321,7 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
     }
     let mut specs = Vec::new();
     for (i, e) in entries.iter().enumerate() {
-        let label = format!("string[{}]{}", i + 1, e.name.as_ref().map(|n| format!(" ({n})")).unwrap_or_default());
+        let label = entry_label("string", i, &e.name);
         let f = |name: &str| format!("{label}.{name}");
         let kind = ComponentKind::parse(&e.kind).ok_or_else(|| {
             c.err(
@@ -381,8 +381,13 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
     DrillString::new(specs).map_err(|e| c.err("string", e))
 }
 
+/// "string[3] (HWDP)": the field path of the `i`-th entry of a list.
+fn entry_label(list: &str, i: usize, name: &Option<String>) -> String {
+    format!("{list}[{}]{}", i + 1, name.as_ref().map(|n| format!(" ({n})")).unwrap_or_default())
+}
+
 fn operation(c: &Ctx, i: usize, o: &OperationSpec) -> Result<LoadCase, InputError> {
-    let label = format!("operations[{}]{}", i + 1, o.name.as_ref().map(|n| format!(" ({n})")).unwrap_or_default());
+    let label = entry_label("operations", i, &o.name);
     let f = |name: &str| format!("{label}.{name}");
     let kind = OperationKind::parse(&o.kind).ok_or_else(|| {
         c.err(

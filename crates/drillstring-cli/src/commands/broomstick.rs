@@ -122,27 +122,18 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         }
         plot::write(
             &a.output.out.join("broomstick_hookload"),
-            &Chart {
-                title: format!("Hookload vs bit depth, μ {}", friction_span(&b.friction)),
-                x_label: format!("Hookload ({f})"),
-                y_label: format!("Bit depth ({l})"),
-                series: hook,
-                y_down: true,
-                equal_axes: false,
-            },
+            &Chart::depth(format!("Hookload vs bit depth, μ {}", friction_span(&b.friction)), format!("Hookload ({f})"), format!("Bit depth ({l})"), hook),
         )
         .map_err(anyhow::Error::msg)?;
         if !torque.is_empty() {
             plot::write(
                 &a.output.out.join("broomstick_torque"),
-                &Chart {
-                    title: format!("Surface torque vs bit depth, μ {}", friction_span(&b.friction)),
-                    x_label: format!("Surface torque ({t})"),
-                    y_label: format!("Bit depth ({l})"),
-                    series: torque,
-                    y_down: true,
-                    equal_axes: false,
-                },
+                &Chart::depth(
+                    format!("Surface torque vs bit depth, μ {}", friction_span(&b.friction)),
+                    format!("Surface torque ({t})"),
+                    format!("Bit depth ({l})"),
+                    torque,
+                ),
             )
             .map_err(anyhow::Error::msg)?;
         }

@@ -104,14 +104,12 @@ pub fn run(a: &SurveyArgs) -> Result<()> {
         .map_err(anyhow::Error::msg)?;
         plot::write(
             &a.output.out.join("dls"),
-            &Chart {
-                title: "Dogleg severity".into(),
-                x_label: format!("DLS ({})", d.dls_label),
-                y_label: format!("MD ({l})"),
-                series: vec![series("DLS", &|p| (d.dls(p.dls), d.len(p.md)))],
-                y_down: true,
-                equal_axes: false,
-            },
+            &Chart::depth(
+                "Dogleg severity".into(),
+                format!("DLS ({})", d.dls_label),
+                format!("MD ({l})"),
+                vec![series("DLS", &|p| (d.dls(p.dls), d.len(p.md)))],
+            ),
         )
         .map_err(anyhow::Error::msg)?;
     }

@@ -195,68 +195,34 @@ fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path
     }
     let title = |s: &str| format!("{s} — {}", if case.title.is_empty() { &case.file } else { &case.title });
     let charts = [
-        (
-            "tension",
-            Chart {
-                title: title("Effective tension"),
-                x_label: format!("Effective tension ({})", d.force.0),
-                y_label: format!("MD ({l})"),
-                series: tension,
-                y_down: true,
-                equal_axes: false,
-            },
-        ),
-        (
-            "torque",
-            Chart {
-                title: title("Torque"),
-                x_label: format!("Torque ({})", d.torque.0),
-                y_label: format!("MD ({l})"),
-                series: by_op(&|n| d.torque(n.torque)),
-                y_down: true,
-                equal_axes: false,
-            },
-        ),
+        ("tension", Chart::depth(title("Effective tension"), format!("Effective tension ({})", d.force.0), format!("MD ({l})"), tension)),
+        ("torque", Chart::depth(title("Torque"), format!("Torque ({})", d.torque.0), format!("MD ({l})"), by_op(&|n| d.torque(n.torque)))),
         (
             "wall_force",
-            Chart {
-                title: title("Wall force per length"),
-                x_label: format!("Wall force ({})", d.line_force.0),
-                y_label: format!("MD ({l})"),
-                series: by_op(&|n| d.line(n.wall_force_per_length)),
-                y_down: true,
-                equal_axes: false,
-            },
+            Chart::depth(
+                title("Wall force per length"),
+                format!("Wall force ({})", d.line_force.0),
+                format!("MD ({l})"),
+                by_op(&|n| d.line(n.wall_force_per_length)),
+            ),
         ),
-        (
-            "stress",
-            Chart {
-                title: title("Von Mises stress"),
-                x_label: "% of yield".into(),
-                y_label: format!("MD ({l})"),
-                series: by_op(&|n| n.stress.percent_yield),
-                y_down: true,
-                equal_axes: false,
-            },
-        ),
+        ("stress", Chart::depth(title("Von Mises stress"), "% of yield".into(), format!("MD ({l})"), by_op(&|n| n.stress.percent_yield))),
         (
             "wall_force_per_node",
-            Chart {
-                title: title("Wall force lumped on nodes"),
-                x_label: format!("Wall force per node ({})", if d.field { "lbf" } else { "N" }),
-                y_label: format!("MD ({l})"),
-                series: by_op(&|n| n.wall_force_node / if d.field { 4.448_221_615_260_5 } else { 1.0 }),
-                y_down: true,
-                equal_axes: false,
-            },
+            Chart::depth(
+                title("Wall force lumped on nodes"),
+                format!("Wall force per node ({})", if d.field { "lbf" } else { "N" }),
+                format!("MD ({l})"),
+                by_op(&|n| n.wall_force_node / if d.field { 4.448_221_615_260_5 } else { 1.0 }),
+            ),
         ),
         (
             "wall_force_per_joint",
-            Chart {
-                title: title("Wall force per joint"),
-                x_label: format!("Wall force per joint ({})", if d.field { "lbf" } else { "N" }),
-                y_label: format!("MD ({l})"),
-                series: results
+            Chart::depth(
+                title("Wall force per joint"),
+                format!("Wall force per joint ({})", if d.field { "lbf" } else { "N" }),
+                format!("MD ({l})"),
+                results
                     .iter()
                     .enumerate()
                     .map(|(i, r)| Series {
@@ -270,9 +236,7 @@ fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path
                         color: i,
                     })
                     .collect(),
-                y_down: true,
-                equal_axes: false,
-            },
+            ),
         ),
     ];
     for (name, chart) in charts {
