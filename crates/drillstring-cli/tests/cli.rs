@@ -177,3 +177,19 @@ fn bad_survey_files() {
     let out = run(&["survey", "/nonexistent/survey.csv"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// Bug: Rust ignores SIGPIPE, so `drillstring example | head -1` panicked in
+/// `println!` ("failed printing to stdout: Broken pipe"). The binary now
+/// restores the default action and ends quietly.
+#[test]
+fn closed_pipe_does_not_panic() {
+    use std::io::Read;
+    use std::process::Stdio;
+    let mut child = bin().arg("example").stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    let mut first = [0u8; 16];
+    child.stdout.as_mut().unwrap().read_exact(&mut first).unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
