@@ -219,7 +219,8 @@ impl Mesh {
             let bottom = bit_depth - string.offset(i);
             hard.push(bottom);
             if let (true, Some(jl)) = (options.joint_nodes, c.spec.joint_length) {
-                let n = (c.spec.length / jl).floor() as usize;
+                // Only the joints inside the hole (a long string's top stays on the rig).
+                let n = (c.spec.length.min(bottom - top) / jl).floor().max(0.0) as usize;
                 hard.extend((1..=n).map(|k| bottom - k as f64 * jl));
             }
         }

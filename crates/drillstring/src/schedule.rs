@@ -34,12 +34,22 @@ pub struct SchedulePoint {
     pub summary: Summary,
 }
 
+/// Largest number of bit depths in a schedule (guards a step in the wrong unit).
+pub const MAX_DEPTHS: usize = 100_000;
+
 /// Bit depths every `step` m from `step` to `td`, with `td` included.
 pub fn depths(step: f64, td: f64) -> Result<Vec<f64>, ModelError> {
     if !(step.is_finite() && step > 0.0 && td.is_finite() && td > 0.0) {
         return Err(ModelError::Invalid { item: "trip schedule".into(), message: format!("depth step {step} m and TD {td} m must be positive") });
     }
-    let n = (td / step).floor() as usize;
+    let n = (td / step).floor();
+    if n > MAX_DEPTHS as f64 {
+        return Err(ModelError::Invalid {
+            item: "trip schedule".into(),
+            message: format!("a depth step of {step} m to {td} m gives more than {MAX_DEPTHS} depths"),
+        });
+    }
+    let n = n as usize;
     let mut v: Vec<f64> = (1..=n).map(|k| k as f64 * step).collect();
     if v.last().is_none_or(|&d| td - d > 1e-6) {
         v.push(td);

@@ -65,3 +65,18 @@ fn spline_and_minimum_curvature_agree_on_a_smooth_well() {
         }
     }
 }
+
+/// Bug: tool-joint nodes were generated for the whole component before the
+/// ones above surface were dropped, so a drill-pipe count typed with extra
+/// digits (10⁹ joints) allocated gigabytes. Only joints in the hole are made.
+#[test]
+fn huge_joint_count_does_not_allocate_per_joint() {
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (1000.0, 0.0, 0.0)]));
+    let mut dp = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.1086, 9.4 * 1.0e9, DP_WEIGHT);
+    dp.joint_length = Some(9.4);
+    dp.tool_joint = Some(ToolJoint { od: 0.168, id: 0.07, length: 0.5 });
+    let string = DrillString::new(vec![dp]).unwrap();
+    let mesh = Mesh::build(&traj, &string, &open_hole(1000.0, 0.2), &Fluid::uniform(1200.0), 1000.0, &MeshOptions::default()).unwrap();
+    assert!(mesh.nodes.len() < 1200, "{} nodes", mesh.nodes.len());
+    assert!(drillstring::schedule::depths(1e-9, 1000.0).is_err());
+}
