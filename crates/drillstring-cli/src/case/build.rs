@@ -157,20 +157,20 @@ pub fn build(file: CaseFile, name: &str, read: &dyn Fn(&str) -> Result<String, S
         return Err(c.err("settings.bit_depth", format!("{:.2} m is deeper than the survey ({:.2} m)", bit_depth, traj_end)));
     }
     if hole.depth() > traj_end + 1e-6 {
-        warnings.push(format!("the hole ({:.1} m) is deeper than the survey ({:.1} m)", hole.depth(), traj_end));
+        warnings.push(format!("the hole ({}) is deeper than the survey ({})", m_ft(hole.depth()), m_ft(traj_end)));
     }
     if string.length() < bit_depth - 1e-6 {
         return Err(c.err("string", format!("the string ({:.2} m) is shorter than the bit depth ({:.2} m)", string.length(), bit_depth)));
     }
     if string.length() > hole.depth() + 1e-6 {
         warnings.push(format!(
-            "the string ({:.1} m) is longer than the hole ({:.1} m); {:.1} m stays above the rotary table",
-            string.length(),
-            hole.depth(),
-            string.length() - bit_depth
+            "the string ({}) is longer than the hole ({}); {} stays above the rotary table",
+            m_ft(string.length()),
+            m_ft(hole.depth()),
+            m_ft(string.length() - bit_depth)
         ));
     } else if string.length() > bit_depth + 1e-6 {
-        warnings.push(format!("{:.1} m of string stands above the rotary table at bit depth {:.1} m", string.length() - bit_depth, bit_depth));
+        warnings.push(format!("{} of string stands above the rotary table at bit depth {}", m_ft(string.length() - bit_depth), m_ft(bit_depth)));
     }
     let operations = file.operations.iter().enumerate().map(|(i, o)| operation(&c, i, o)).collect::<Result<Vec<_>, _>>()?;
     let broomstick = file.broomstick.as_ref().map(|b| broomstick(&c, b, &operations, read)).transpose()?;
@@ -379,6 +379,11 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
         });
     }
     DrillString::new(specs).map_err(|e| c.err("string", e))
+}
+
+/// A length for messages in both unit systems: "2.4 m (8.0 ft)".
+fn m_ft(m: f64) -> String {
+    format!("{m:.1} m ({:.1} ft)", m / 0.3048)
 }
 
 /// "string[3] (HWDP)": the field path of the `i`-th entry of a list.
