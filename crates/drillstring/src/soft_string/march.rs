@@ -506,15 +506,20 @@ impl<'a> SoftStringModel<'a> {
             LockUpCause::Friction => format!("friction of the compressed, buckled string takes the weight; the string locks at {md:.1} m MD"),
             LockUpCause::StringWeight => format!("the string's weight is too small (most compressed at {md:.1} m MD)"),
         };
-        let message = if load.wob > 0.0 {
+        let hookload = march.tension[0] + self.options.block_weight;
+        let push =
+            if hookload.is_finite() && hookload < 0.0 { format!("; the top would have to be pushed with {:.1} kN", -hookload / 1e3) } else { String::new() };
+        let message = if load.wob > 0.0 && wob > 0.0 {
             format!(
                 "lock-up: {} cannot deliver the requested WOB of {:.1} kN; at most {:.1} kN reaches the bit with the hookload at zero: {what}",
                 load.name,
                 load.wob / 1e3,
                 wob / 1e3
             )
+        } else if load.wob > 0.0 {
+            format!("lock-up: {} cannot deliver any of the requested {:.1} kN WOB, not even move the string down: {what}{push}", load.name, load.wob / 1e3)
         } else {
-            format!("lock-up: {} cannot move the string down: {what}", load.name)
+            format!("lock-up: {} cannot move the string down: {what}{push}", load.name)
         };
         LockUp { md, cause, requested_wob: load.wob, max_wob: wob, message }
     }
