@@ -99,6 +99,12 @@ mod tests {
             let _ = parse_text(&String::from_utf8_lossy(&bytes));
         }
 
+        #[test]
+        fn measured_csv_never_panics(body in "[0-9a-z,._ \n-]{0,300}") {
+            let _ = measured_points(&body, "m.csv");
+            let _ = measured_points(&format!("depth_ft,hookload_klbf,torque_kft.lbf,operation\n{body}"), "m.csv");
+        }
+
         /// The example with one value-bearing string replaced by noise must
         /// either build or fail with a message naming the file.
         #[test]
