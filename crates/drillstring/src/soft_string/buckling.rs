@@ -113,20 +113,12 @@ pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f
     p
 }
 
-/// Onset loads for a pipe of bending stiffness `ei` (N·m²), radial clearance
-/// `clearance` (m) and buoyed weight `w` (N/m) at a point of unit tangent `t`
-/// and curvature vector `kappa` (1/m). The larger of the inclined/curved and
-/// vertical forms applies, so each reduces to its published formula in its
-/// limit.
-pub fn limits(criteria: BucklingCriteria, ei: f64, clearance: f64, w: f64, t: Vec3, kappa: Vec3) -> BucklingLimits {
-    BucklingLimits {
-        sinusoidal: onset(criteria, BucklingState::Sinusoidal, ei, clearance, w, t, kappa),
-        helical: onset(criteria, BucklingState::Helical, ei, clearance, w, t, kappa),
-    }
-}
-
-/// One onset load of [`limits`] (`mode` Sinusoidal or Helical), N; infinite
-/// without clearance or for `BucklingState::None`.
+/// The onset compression (N) of `mode` (Sinusoidal or Helical) for a pipe of
+/// bending stiffness `ei` (N·m²), radial clearance `clearance` (m) and buoyed
+/// weight `w` (N/m) at a point of unit tangent `t` and curvature vector
+/// `kappa` (1/m): the larger of the inclined/curved and the vertical forms,
+/// so each reduces to its published formula in its limit. Infinite without
+/// clearance or for `BucklingState::None`.
 pub fn onset(criteria: BucklingCriteria, mode: BucklingState, ei: f64, clearance: f64, w: f64, t: Vec3, kappa: Vec3) -> f64 {
     if clearance <= 0.0 {
         return f64::INFINITY;
@@ -142,14 +134,11 @@ pub fn onset(criteria: BucklingCriteria, mode: BucklingState, ei: f64, clearance
     curved_onset(ei, clearance, g, kappa, factor).max(vertical * (ei * w * w).cbrt())
 }
 
-/// Extra wall force per length of helically buckled pipe (Mitchell):
-/// `r F² / (4 EI)`, N/m; zero unless helically buckled. Sinusoidal buckling
-/// adds none (see `docs/soft-string.md`).
-pub fn extra_wall_force(state: BucklingState, f: f64, ei: f64, clearance: f64) -> f64 {
-    match state {
-        BucklingState::Helical => clearance * f * f / (4.0 * ei),
-        _ => 0.0,
-    }
+/// Mitchell's helical wall force is `r F² / (4 EI)`: this returns the
+/// coefficient `r / (4 EI)`, 1/(N·m), so the extra force per length is `coef · F²`.
+/// Sinusoidal buckling adds none (see `docs/soft-string.md`).
+pub fn helical_wall_coefficient(ei: f64, clearance: f64) -> f64 {
+    clearance.max(0.0) / (4.0 * ei)
 }
 
 #[cfg(test)]

@@ -225,7 +225,7 @@ impl<'a> SoftStringModel<'a> {
                 bottom,
                 length: e.length,
                 w: e.w_buoyed,
-                helix_coef: e.clearance.max(0.0) / (4.0 * e.ei),
+                helix_coef: buckling::helical_wall_coefficient(e.ei, e.clearance),
                 contact_radius: e.contact_radius,
                 mu_axial: e.mu_axial,
                 mu_rotational: e.mu_rotational,
