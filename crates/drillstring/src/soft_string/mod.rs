@@ -6,6 +6,7 @@
 pub mod buckling;
 mod march;
 mod operation;
+mod report;
 mod result;
 pub mod stress;
 

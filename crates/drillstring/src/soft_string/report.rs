@@ -1,0 +1,221 @@
+//! Turning a march into the full report of a load case: node profiles,
+//! buckling states and limits, stresses, per-joint wall forces, neutral
+//! points, buckled intervals and lock-up statements.
+
+use super::buckling::{self, BucklingLimits, BucklingState};
+use super::march::{March, SoftStringModel};
+use super::operation::LoadCase;
+use super::result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, WorstPoint};
+use super::stress::{self, Section};
+use crate::error::ModelError;
+use wellpath::Vec3;
+
+impl SoftStringModel<'_> {
+    /// Full solve with profiles, buckling, joints, stresses and lock-up.
+    pub fn solve(&self, load: &LoadCase) -> Result<SoftStringResult, ModelError> {
+        load.validate()?;
+        let (wob, locked, _) = self.deliverable_wob(load, self.options.friction, None);
+        let march = self.march(load, wob);
+        let nodes = self.node_results(&march);
+        let lockup = locked.then(|| self.lockup(load, wob, &march, &nodes));
+        let mut carried = load.clone();
+        carried.wob = wob;
+        // A march that ran away is no equilibrium: its profile is kept (up to
+        // the run-away) for inspection, but no maxima or stresses are claimed.
+        let valid = march.runaway.is_none();
+        Ok(SoftStringResult {
+            valid,
+            load: carried,
+            top_tension_n: march.tension[0],
+            hookload_n: march.tension[0] + self.options.block_weight,
+            surface_torque_n_m: march.torque[0],
+            neutral_points_md: neutral_points(&nodes),
+            buckled: buckled_intervals(&nodes),
+            max_wall_force: nodes.iter().filter(|n| valid && n.wall_force_per_length.is_finite()).fold((0.0, 0.0), |a, n| {
+                if n.wall_force_per_length > a.0 {
+                    (n.wall_force_per_length, n.md)
+                } else {
+                    a
+                }
+            }),
+            joints: self.joint_forces(&march),
+            lockup,
+            worst: if valid { self.worst_point(&nodes) } else { None },
+            nodes,
+        })
+    }
+
+    fn lockup(&self, load: &LoadCase, wob: f64, march: &March, nodes: &[NodeResult]) -> LockUp {
+        let helical = nodes.iter().any(|n| n.buckling == BucklingState::Helical);
+        let (md, cause) = match march.runaway {
+            Some(i) => (self.mesh.nodes[i + 1].md, LockUpCause::Runaway),
+            None => {
+                let most_compressed = nodes
+                    .iter()
+                    .filter(|n| n.effective_tension.is_finite())
+                    .fold((f64::INFINITY, 0.0), |a, n| if n.effective_tension < a.0 { (n.effective_tension, n.md) } else { a })
+                    .1;
+                (most_compressed, if helical { LockUpCause::Friction } else { LockUpCause::StringWeight })
+            }
+        };
+        let what = match cause {
+            LockUpCause::Runaway => format!("the compression of helically buckled pipe runs away at {md:.1} m MD"),
+            LockUpCause::Friction => format!("friction of the compressed, buckled string takes the weight; the string locks at {md:.1} m MD"),
+            LockUpCause::StringWeight => format!("the string's weight is too small (most compressed at {md:.1} m MD)"),
+        };
+        let hookload = march.tension[0] + self.options.block_weight;
+        let push =
+            if hookload.is_finite() && hookload < 0.0 { format!("; the top would have to be pushed with {:.1} kN", -hookload / 1e3) } else { String::new() };
+        let message = if load.wob > 0.0 && wob > 0.0 {
+            format!(
+                "lock-up: {} cannot deliver the requested WOB of {:.1} kN; at most {:.1} kN reaches the bit with the hookload at zero: {what}",
+                load.name,
+                load.wob / 1e3,
+                wob / 1e3
+            )
+        } else if load.wob > 0.0 {
+            format!("lock-up: {} cannot deliver any of the requested {:.1} kN WOB, not even move the string down: {what}{push}", load.name, load.wob / 1e3)
+        } else {
+            format!("lock-up: {} cannot move the string down: {what}{push}", load.name)
+        };
+        LockUp { md, cause, requested_wob: load.wob, max_wob: wob, message }
+    }
+
+    fn node_results(&self, m: &March) -> Vec<NodeResult> {
+        let mesh = self.mesh;
+        let comps = &mesh.elements;
+        let mut last_onset: Option<((usize, f64, Vec3, Vec3), f64)> = None;
+        (0..mesh.nodes.len())
+            .map(|i| {
+                let (ei_idx, end) = if i == 0 { (0, &self.report[0].0) } else { (i - 1, &self.report[i - 1].1) };
+                let e = &comps[ei_idx];
+                let node = &mesh.nodes[i];
+                let tvd = node.position.tvd;
+                let wall = if i == 0 { m.wall_top[0] } else { m.wall_bottom[i - 1] };
+                let lumped = 0.5
+                    * (if i > 0 { m.wall_bottom[i - 1] * comps[i - 1].length } else { 0.0 }
+                        + if i < comps.len() { m.wall_top[i] * comps[i].length } else { 0.0 });
+                let f = m.tension[i];
+                let f_true = f - (mesh.fluid.annulus_pressure(tvd) * e.area_outer - mesh.fluid.inside_pressure(tvd) * e.area_inner);
+                let hot = if i == 0 { &self.prep[0].top } else { &self.prep[i - 1].bottom };
+                let limits = if self.options.buckling {
+                    let t = mesh.nodes[end.node].tangent;
+                    // Along a straight run of one component the onset repeats.
+                    let key = (e.component, e.clearance, t, end.kappa);
+                    let sinusoidal = match last_onset {
+                        Some((k, v)) if k == key => v,
+                        _ => buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, e.clearance, e.w_buoyed, t, end.kappa),
+                    };
+                    last_onset = Some((key, sinusoidal));
+                    BucklingLimits { sinusoidal, helical: hot.helical }
+                } else {
+                    BucklingLimits::NONE
+                };
+                let state = if self.options.buckling { limits.state(f) } else { BucklingState::None };
+                let section = self.section(e);
+                let helix = (state == BucklingState::Helical).then_some(e.clearance);
+                NodeResult {
+                    md: node.md,
+                    tvd,
+                    component: e.component,
+                    effective_tension: f,
+                    true_tension: f_true,
+                    torque: m.torque[i],
+                    wall_force_per_length: wall,
+                    wall_force_node: lumped,
+                    limits,
+                    buckling: state,
+                    stress: stress::stresses(&section, f_true, f, m.torque[i], end.curvature, helix),
+                }
+            })
+            .collect()
+    }
+
+    fn section(&self, e: &crate::mesh::Element) -> Section {
+        let c = &self.component(e.component);
+        Section {
+            od: c.spec.od,
+            area: c.area_body,
+            inertia: c.inertia,
+            youngs_modulus: c.spec.material.youngs_modulus,
+            yield_strength: c.spec.material.yield_strength,
+            half_span: c.spec.tool_joint.and(c.spec.joint_length).map(|l| l / 2.0),
+        }
+    }
+
+    fn component(&self, i: usize) -> &crate::component::Component {
+        &self.mesh.components[i]
+    }
+
+    fn joint_forces(&self, m: &March) -> Vec<JointForce> {
+        let mut out: Vec<JointForce> = Vec::new();
+        for (i, e) in self.mesh.elements.iter().enumerate() {
+            let Some(j) = e.joint else { continue };
+            let f = 0.5 * (m.wall_top[i] + m.wall_bottom[i]) * e.length;
+            let (top, bottom) = (self.mesh.nodes[i].md, self.mesh.nodes[i + 1].md);
+            match out.last_mut() {
+                Some(last) if last.component == e.component && last.joint == j => {
+                    last.wall_force += f;
+                    last.bottom_md = bottom;
+                }
+                _ => out.push(JointForce { component: e.component, joint: j, top_md: top, bottom_md: bottom, wall_force: f }),
+            }
+        }
+        out
+    }
+
+    fn worst_point(&self, nodes: &[NodeResult]) -> Option<WorstPoint> {
+        nodes.iter().filter(|n| n.stress.safety_factor.is_finite()).min_by(|a, b| a.stress.safety_factor.total_cmp(&b.stress.safety_factor)).map(|n| {
+            WorstPoint {
+                md: n.md,
+                component: self.component(n.component).spec.name.clone(),
+                safety_factor: n.stress.safety_factor,
+                percent_yield: n.stress.percent_yield,
+            }
+        })
+    }
+}
+
+/// Tension below which the string counts as neutral (round-off of an
+/// unloaded horizontal section), N.
+const NEUTRAL_BAND: f64 = 1.0;
+
+/// MDs where the effective tension changes sign between values outside
+/// ±[`NEUTRAL_BAND`]; a long near-zero stretch (rotating in a horizontal)
+/// gives one point, where it is left.
+fn neutral_points(nodes: &[NodeResult]) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut last: Option<(f64, f64)> = None;
+    for n in nodes.iter().filter(|n| n.effective_tension.is_finite() && n.effective_tension.abs() > NEUTRAL_BAND) {
+        let (md, f) = (n.md, n.effective_tension);
+        if let Some((m0, f0)) = last {
+            if f0.signum() != f.signum() {
+                out.push(m0 + (md - m0) * f0 / (f0 - f));
+            }
+        }
+        last = Some((md, f));
+    }
+    out
+}
+
+fn buckled_intervals(nodes: &[NodeResult]) -> Vec<BuckledInterval> {
+    let mut out: Vec<BuckledInterval> = Vec::new();
+    for n in nodes {
+        if n.buckling == BucklingState::None {
+            continue;
+        }
+        match out.last_mut() {
+            Some(last) if last.state == n.buckling && last.bottom_md_is_previous(nodes, n.md) => last.bottom_md = n.md,
+            _ => out.push(BuckledInterval { top_md: n.md, bottom_md: n.md, state: n.buckling }),
+        }
+    }
+    out
+}
+
+impl BuckledInterval {
+    /// True when `md` is the node right after this interval's bottom.
+    fn bottom_md_is_previous(&self, nodes: &[NodeResult], md: f64) -> bool {
+        let i = nodes.partition_point(|n| n.md < md);
+        i > 0 && nodes[i - 1].md == self.bottom_md
+    }
+}
