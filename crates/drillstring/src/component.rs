@@ -33,6 +33,21 @@ pub enum ComponentKind {
 }
 
 impl ComponentKind {
+    /// All kinds, from the bit up in their usual order.
+    pub const ALL: [ComponentKind; 11] = [
+        Self::Bit,
+        Self::Motor,
+        Self::MwdLwd,
+        Self::DrillCollar,
+        Self::Stabilizer,
+        Self::Jar,
+        Self::Hwdp,
+        Self::DrillPipe,
+        Self::Casing,
+        Self::Liner,
+        Self::Other,
+    ];
+
     /// Parses the names used in case files (case-insensitive).
     pub fn parse(s: &str) -> Option<Self> {
         Some(match s.trim().to_ascii_lowercase().replace(['-', '_', ' ', '/'], "").as_str() {

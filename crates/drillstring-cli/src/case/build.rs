@@ -323,12 +323,8 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
     for (i, e) in entries.iter().enumerate() {
         let label = entry_label("string", i, &e.name);
         let f = |name: &str| format!("{label}.{name}");
-        let kind = ComponentKind::parse(&e.kind).ok_or_else(|| {
-            c.err(
-                &f("kind"),
-                format!("'{}' is not a component kind (bit, motor, mwd, drill_collar, stabilizer, jar, hwdp, drill_pipe, casing, liner, other)", e.kind),
-            )
-        })?;
+        let kind = ComponentKind::parse(&e.kind)
+            .ok_or_else(|| c.err(&f("kind"), format!("'{}' is not a component kind ({})", e.kind, names(ComponentKind::ALL.iter().map(|k| k.name())))))?;
         let joint_length = c.opt(&f("joint_length"), &e.joint_length, Quantity::Length)?;
         let length = match (c.opt(&f("length"), &e.length, Quantity::Length)?, joint_length, e.count) {
             (Some(l), None, None) => l,
@@ -381,6 +377,11 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
     DrillString::new(specs).map_err(|e| c.err("string", e))
 }
 
+/// "a, b, c": the accepted names for a message.
+fn names<'a>(list: impl Iterator<Item = &'a str>) -> String {
+    list.collect::<Vec<_>>().join(", ")
+}
+
 /// A length for messages in both unit systems: "2.4 m (8.0 ft)".
 fn m_ft(m: f64) -> String {
     format!("{m:.1} m ({:.1} ft)", m / 0.3048)
@@ -394,12 +395,8 @@ fn entry_label(list: &str, i: usize, name: &Option<String>) -> String {
 fn operation(c: &Ctx, i: usize, o: &OperationSpec) -> Result<LoadCase, InputError> {
     let label = entry_label("operations", i, &o.name);
     let f = |name: &str| format!("{label}.{name}");
-    let kind = OperationKind::parse(&o.kind).ok_or_else(|| {
-        c.err(
-            &f("kind"),
-            format!("'{}' is not an operation (trip_out, trip_in, rotate_off_bottom, rotary_drilling, slide_drilling, reaming, back_reaming, static)", o.kind),
-        )
-    })?;
+    let kind = OperationKind::parse(&o.kind)
+        .ok_or_else(|| c.err(&f("kind"), format!("'{}' is not an operation ({})", o.kind, names(OperationKind::ALL.iter().map(|k| k.name())))))?;
     let need = |name: &str, v: &Option<String>, q: Quantity| -> Result<f64, InputError> {
         let t = v.as_ref().ok_or_else(|| c.err(&f(name), format!("missing: {} needs {name}", kind.name())))?;
         c.q(&f(name), t, q)
