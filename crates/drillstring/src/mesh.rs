@@ -151,27 +151,14 @@ impl Mesh {
     /// Lays `string` from the bit at `bit_depth` m up to the top of the
     /// trajectory (string above it is cut off and reported).
     pub fn build(traj: &dyn Trajectory, string: &DrillString, hole: &Hole, fluid: &Fluid, bit_depth: f64, options: &MeshOptions) -> Result<Mesh, ModelError> {
-        Self::build_cached(traj, string, hole, fluid, bit_depth, options, None)
-    }
-
-    /// As [`Mesh::build`], taking grid nodes from `cache` (built with the same step).
-    #[allow(clippy::too_many_arguments)]
-    pub fn build_cached(
-        traj: &dyn Trajectory,
-        string: &DrillString,
-        hole: &Hole,
-        fluid: &Fluid,
-        bit_depth: f64,
-        options: &MeshOptions,
-        cache: Option<&NodeCache>,
-    ) -> Result<Mesh, ModelError> {
         let mut mesh = Mesh { nodes: Vec::new(), elements: Vec::new(), bit_depth, fluid: *fluid, string_above_surface: 0.0, components: Vec::new() };
-        mesh.rebuild(traj, string, hole, fluid, bit_depth, options, cache)?;
+        mesh.rebuild(traj, string, hole, fluid, bit_depth, options, None)?;
         Ok(mesh)
     }
 
-    /// Rebuilds this mesh in place for a new layout, reusing its storage
-    /// (a trip schedule rebuilds one mesh per depth on each worker).
+    /// Rebuilds this mesh in place for a new layout, reusing its storage and
+    /// taking grid nodes from `cache` when given (built with the same step);
+    /// a trip schedule rebuilds one mesh per depth on each worker.
     #[allow(clippy::too_many_arguments)]
     pub fn rebuild(
         &mut self,
@@ -354,7 +341,8 @@ mod tests {
         let cache = NodeCache::new(&traj, o.step).unwrap();
         for bit in [700.3, 1500.0, 1999.99] {
             let a = Mesh::build(&traj, &string, &hole, &f, bit, &o).unwrap();
-            let b = Mesh::build_cached(&traj, &string, &hole, &f, bit, &o, Some(&cache)).unwrap();
+            let mut b = Mesh::build(&traj, &string, &hole, &f, 100.0, &o).unwrap();
+            b.rebuild(&traj, &string, &hole, &f, bit, &o, Some(&cache)).unwrap();
             assert_eq!(a.nodes, b.nodes);
             assert_eq!(a.elements, b.elements);
         }

@@ -81,12 +81,10 @@ pub fn run(
     // Each worker keeps one mesh and one model's storage and rebuilds them per depth.
     let per_depth = |work: &mut (Option<Mesh>, ModelBuffers), &d: &f64| -> Result<Vec<SchedulePoint>, ModelError> {
         let mesh = match &mut work.0 {
-            Some(m) => {
-                m.rebuild(traj, string, hole, fluid, d, mesh_options, Some(&cache))?;
-                m
-            }
-            slot => slot.insert(Mesh::build_cached(traj, string, hole, fluid, d, mesh_options, Some(&cache))?),
+            Some(m) => m,
+            slot => slot.insert(Mesh::build(traj, string, hole, fluid, d, mesh_options)?),
         };
+        mesh.rebuild(traj, string, hole, fluid, d, mesh_options, Some(&cache))?;
         let model = SoftStringModel::with_buffers(mesh, options, std::mem::take(&mut work.1))?;
         let summaries = model.summaries(&cases);
         work.1 = model.into_buffers();
