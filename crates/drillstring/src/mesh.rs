@@ -5,6 +5,7 @@
 use crate::error::ModelError;
 use crate::fluid::Fluid;
 use crate::hole::Hole;
+use crate::soft_string::BucklingClearance;
 use crate::string::DrillString;
 use wellpath::trajectory::Side;
 use wellpath::{Position, Trajectory, Vec3};
@@ -73,6 +74,8 @@ pub struct Element {
     /// Radial clearance between the contact diameter and the wall, m
     /// (zero or negative means the component fills the hole).
     pub clearance: f64,
+    /// Radial clearance between the pipe body and the wall, m.
+    pub body_clearance: f64,
     /// Axial friction factor.
     pub mu_axial: f64,
     /// Rotational friction factor.
@@ -144,6 +147,16 @@ impl NodeCache {
             return None;
         }
         self.nodes.get(k as usize).filter(|n| n.md == md).copied()
+    }
+}
+
+impl Element {
+    /// The radial clearance the buckling criteria use, m.
+    pub fn buckling_clearance(&self, choice: BucklingClearance) -> f64 {
+        match choice {
+            BucklingClearance::PipeBody => self.body_clearance,
+            BucklingClearance::ToolJoint => self.clearance,
+        }
     }
 }
 
@@ -275,6 +288,7 @@ impl Mesh {
                 area_inner: c.area_inner,
                 contact_radius: c.contact_od / 2.0,
                 clearance: (s.diameter - c.contact_od) / 2.0,
+                body_clearance: (s.diameter - c.spec.od) / 2.0,
                 mu_axial: s.mu_axial,
                 mu_rotational: s.mu_rotational,
                 cased: s.kind == crate::hole::HoleKind::Cased,

@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use drillstring::prelude::*;
 use drillstring::soft_string::{BucklingCriteria, BucklingState};
-use wellpath::MinCurve;
+use wellpath::{MinCurve, Vec3};
 
 fn straight(inc_deg: f64, l: f64) -> MinCurve {
     MinCurve::new(&survey(&[(0.0, inc_deg, 0.0), (l, inc_deg, 0.0)]))
@@ -52,9 +52,11 @@ fn vertical_onsets_are_lubinski_and_wu() {
 }
 
 #[test]
-fn helical_wall_force_is_mitchell_plus_weight() {
+fn helical_wall_force_is_mitchells_averaged_force() {
     // Straight hole at 60°; 230 kN WOB while sliding exceeds the helical
-    // onset (≈ 215 kN) near the bit: w_c = w sin θ + r F² / (4 EI).
+    // onset (≈ 175 kN with the pipe-body clearance) near the bit. Averaged
+    // over a pitch the weight term (weighted by cos θ) vanishes: w_c = r F²/(4EI)
+    // (seed 003 eq. 43 with R → ∞; derivation in docs/soft-string.md).
     let l = 3000.0;
     let traj = straight(60.0, l);
     let string = dp_string(l);
@@ -64,13 +66,50 @@ fn helical_wall_force_is_mitchell_plus_weight() {
     let res = soft_string::solve(&mesh, &LoadCase::slide_drilling(230e3, 0.0, 0.003), &SoftStringOptions::default()).unwrap();
     assert!(res.lockup.is_none());
     let c = &string.components()[0];
-    let w = c.buoyed_weight_per_length(1198.0, 1198.0);
     let r = (0.2159 - 0.127) / 2.0;
     let n = &res.nodes[res.nodes.len() - 20];
     assert_eq!(n.buckling, BucklingState::Helical, "F = {} vs helical onset {}", n.effective_tension, n.limits.helical);
-    let expect = w * 60f64.to_radians().sin() + r * n.effective_tension.powi(2) / (4.0 * c.ei);
+    let expect = r * n.effective_tension.powi(2) / (4.0 * c.ei);
     assert!(rel(n.wall_force_per_length, expect) < 1e-9, "{} vs {expect}", n.wall_force_per_length);
     assert!(res.buckled.iter().any(|b| b.state == BucklingState::Helical));
+}
+
+#[test]
+fn helical_wall_force_at_onset_is_twice_the_weight() {
+    // At the Chen–Cheatham onset F² = 8 EI w sin θ / r, so r F²/(4EI) = 2 w sin θ:
+    // the buckled pipe presses twice as hard as straight pipe, not three times.
+    let (ei, r, w, inc) = (1.23e6, 0.0445, 250.0, 88f64.to_radians());
+    let f_h = 2f64.sqrt() * 2.0 * (ei * w * inc.sin() / r).sqrt();
+    let wc = drillstring::soft_string::buckling::helical_wall_force(ei, r, f_h, 0.0);
+    assert!(rel(wc, 2.0 * w * inc.sin()) < 1e-12, "{wc}");
+    // Above onset the force grows with F²: at 1.5 × onset, 4.5 w sin θ.
+    let wc = drillstring::soft_string::buckling::helical_wall_force(ei, r, 1.5 * f_h, 0.0);
+    assert!(rel(wc, 4.5 * w * inc.sin()) < 1e-12);
+}
+
+#[test]
+fn helical_wall_force_in_a_curved_hole_keeps_the_curvature_term() {
+    // A 2°/30 m build to 85° below 3 km of vertical hole, 600 kN WOB while
+    // sliding with no friction: where helically buckled on the arc,
+    // w_c = r P²/(4EI) + r P κ²/2.
+    let kop = 3000.0;
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (kop, 0.0, 0.0), (kop + 85.0 * 15.0, 85.0, 0.0), (kop + 2000.0, 85.0, 0.0)]));
+    let l = kop + 2000.0;
+    let string = dp_string(l);
+    let fluid = Fluid::uniform(1198.0);
+    let mesh = Mesh::build(&traj, &string, &open_hole(l, 0.0), &fluid, l, &MeshOptions::default()).unwrap();
+    let res = soft_string::solve(&mesh, &LoadCase::slide_drilling(600e3, 0.0, 0.003), &SoftStringOptions::default()).unwrap();
+    let c = &string.components()[0];
+    let r = (0.2159 - 0.127) / 2.0;
+    let kappa = 2f64.to_radians() / 30.0;
+    assert!(res.lockup.is_none() && res.load.wob == 600e3);
+    let on_arc: Vec<_> = res.nodes.iter().filter(|n| n.md > kop + 1.0 && n.md < kop + 1274.0 && n.buckling == BucklingState::Helical).collect();
+    assert!(on_arc.len() > 500, "{} helical nodes on the arc", on_arc.len());
+    for n in on_arc {
+        let p = -n.effective_tension;
+        let expect = r * p * p / (4.0 * c.ei) + 0.5 * r * p * kappa * kappa;
+        assert!(rel(n.wall_force_per_length, expect) < 1e-9, "at {} m: {} vs {expect}", n.md, n.wall_force_per_length);
+    }
 }
 
 #[test]
@@ -107,11 +146,105 @@ fn stresses_in_a_vertical_well() {
     let c = &string.components()[0];
     let p = fluid.annulus_pressure(l);
     let bottom = res.nodes.last().unwrap();
-    let f_true = -(p * c.area_outer - p * c.area_inner);
+    // The pressure acts on the body's own areas, π/4 (OD² − ID²), not on
+    // the displacement area smeared over the joints.
+    let f_true = -p * c.area_body;
     assert!(rel(bottom.true_tension, f_true) < 1e-9);
     assert!(rel(bottom.stress.axial, f_true / c.area_body) < 1e-9);
     let top = &res.nodes[0];
     assert!(rel(top.stress.axial, string.buoyed_weight(&fluid) / c.area_body) < 1e-6);
     assert!(rel(top.stress.safety_factor, c.spec.material.yield_strength / top.stress.von_mises) < 1e-12);
     assert!(res.worst.as_ref().unwrap().md == 0.0, "worst point at surface in a vertical pickup");
+}
+
+/// The smallest positive root of `c P² − |g − P b|` by a fine scan from P = 0
+/// (10⁶ steps up to the bound where the root must lie) and bisection.
+fn scanned_onset(ei: f64, r: f64, g: Vec3, b: Vec3, factor: f64) -> f64 {
+    let c = r / (4.0 * factor * factor * ei);
+    let h = |p: f64| c * p * p - (g - b * p).norm();
+    let p_max = (b.norm() + (b.norm().powi(2) + 4.0 * c * g.norm()).sqrt()) / (2.0 * c);
+    let n = 1_000_000;
+    let mut lo = 0.0;
+    for k in 1..=n {
+        let hi = p_max * k as f64 / n as f64;
+        if h(hi) >= 0.0 {
+            let (mut a, mut z) = (lo, hi);
+            for _ in 0..100 {
+                let m = 0.5 * (a + z);
+                if h(m) < 0.0 {
+                    a = m
+                } else {
+                    z = m
+                }
+            }
+            return 0.5 * (a + z);
+        }
+        lo = hi;
+    }
+    p_max
+}
+
+#[test]
+fn curved_onset_is_the_smallest_root_in_drops_builds_and_turns() {
+    // 5-in pipe body in 8.5-in hole, 250 N/m buoyed, at 80° and 60°: drops of
+    // 1–6°/30 m (where the onset function can have three roots), builds, turns
+    // and a 3-D build-and-turn, against the brute-force scan (10⁻⁹).
+    let (ei, r, w) = (1.23e6, 0.04445, 250.0);
+    for inc in [80f64, 60.0] {
+        let t = Vec3::from_inc_azi(inc.to_radians(), 0.0);
+        let g = Vec3::DOWN.reject(t) * w;
+        let high = (-Vec3::DOWN).reject(t).normalized();
+        let right = t.cross(high).normalized();
+        let mut cases = Vec::new();
+        for dls in 1..=6 {
+            let k = (dls as f64).to_radians() / 30.0;
+            cases.push(("drop", -high * k));
+            cases.push(("build", high * k));
+            cases.push(("turn", right * k));
+            cases.push(("build-turn", (high * 0.6 + right * 0.8) * k));
+            cases.push(("drop-turn", (-high * 0.8 + right * 0.6) * k));
+        }
+        for (what, b) in cases {
+            for factor in [1.0, 2f64.sqrt()] {
+                let got = drillstring::soft_string::buckling::curved_onset(ei, r, g, b, factor);
+                let want = scanned_onset(ei, r, g, b, factor);
+                assert!(rel(got, want) < 1e-9, "{what} at {inc}°, |κ| = {:.2e}, factor {factor}: {got} vs scan {want}", b.norm());
+            }
+        }
+    }
+}
+
+#[test]
+fn drop_section_onsets_keep_the_helical_ratio_and_flag_lift_off() {
+    // The reviewed case: an 80° tangent with a 3°/30 m drop. The onsets are
+    // the smallest roots of c P² + P κ − w sin θ = 0 (c = r / (4 f² EI)), below
+    // the lift-off load, so helical / sinusoidal lies between 1 and √2 (the
+    // curvature term pulls both towards lift-off; it was 3.3 with the largest root).
+    let kop = 2000.0;
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (kop, 0.0, 0.0), (kop + 800.0, 80.0, 0.0), (kop + 1300.0, 80.0, 0.0), (kop + 1500.0, 60.0, 0.0)]));
+    let l = kop + 1500.0;
+    let string = dp_string(l);
+    let fluid = Fluid::uniform(1198.0);
+    let mesh = Mesh::build(&traj, &string, &open_hole(l, 0.0), &fluid, l, &MeshOptions::default()).unwrap();
+    let res = soft_string::solve(&mesh, &LoadCase::slide_drilling(400e3, 0.0, 0.003), &SoftStringOptions::default()).unwrap();
+    let n = res.nodes.iter().find(|n| n.md > kop + 1400.0).unwrap();
+    let c = &string.components()[0];
+    let w = c.buoyed_weight_per_length(1198.0, 1198.0);
+    let kappa = 3f64.to_radians() / 30.0;
+    let inc = (80.0 - 20.0 * (n.md - kop - 1300.0) / 200.0f64).to_radians();
+    let r = (0.2159 - 0.127) / 2.0;
+    let root = |f: f64| {
+        let c2 = r / (4.0 * f * f * c.ei);
+        (-kappa + (kappa * kappa + 4.0 * c2 * w * inc.sin()).sqrt()) / (2.0 * c2)
+    };
+    assert!(rel(n.limits.sinusoidal, root(1.0)) < 1e-6, "{} vs {}", n.limits.sinusoidal, root(1.0));
+    assert!(rel(n.limits.helical, root(2f64.sqrt())) < 1e-6, "{} vs {}", n.limits.helical, root(2f64.sqrt()));
+    let ratio = n.limits.helical / n.limits.sinusoidal;
+    assert!(ratio > 1.0 && ratio < 2f64.sqrt(), "{ratio}");
+    // Lift-off compression in a planar drop: w sin θ / κ.
+    assert!(rel(n.limits.lift_off, w * inc.sin() / kappa) < 1e-3, "{} vs {}", n.limits.lift_off, w * inc.sin() / kappa);
+    assert!(n.lifted_off == (-n.effective_tension > n.limits.lift_off));
+    assert!(!res.lifted_off.is_empty(), "400 kN lifts the pipe in the drop: {:?}", res.nodes.last().map(|n| (n.effective_tension, n.limits.lift_off)));
+    // No lift-off outside the drop.
+    assert!(res.nodes.iter().filter(|n| n.md < kop + 1300.0).all(|n| !n.lifted_off && n.limits.lift_off.is_infinite()));
 }

@@ -78,7 +78,7 @@ fn weightless_arc_is_the_capstan() {
 fn vertical_well_is_buoyed_weight() {
     let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (3000.0, 0.0, 0.0)]));
     let string = dp_string(3000.0);
-    let fluid = Fluid { inside_density: 1100.0, annulus_density: 1300.0 };
+    let fluid = Fluid::new(1100.0, 1300.0);
     let hole = open_hole(3000.0, 0.4);
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, 3000.0, &MeshOptions::default()).unwrap();
     let block = 350e3;
@@ -123,5 +123,25 @@ fn build_arc_with_weight() {
         let expect = f_kop + w * kop;
         println!("build arc {}: rel. error {:.2e}", load.name, rel(res.hookload_n, expect));
         assert!(rel(res.hookload_n, expect) < TOL, "{}: {} vs {}", load.name, res.hookload_n, expect);
+    }
+}
+
+#[test]
+fn rotating_and_static_hookloads_are_exact_on_arcs() {
+    // Without axial friction the hookload is w × ΔTVD whatever the mesh: the
+    // weight term uses each element's exact ΔTVD (nodes on minimum-curvature
+    // arcs are exact), so even 30 m elements on a 3°/30 m build and a turn
+    // give it to round-off (the trapezoid on w cos θ was off by ≈ h² w / (12 R)).
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (500.0, 0.0, 0.0), (1400.0, 90.0, 0.0), (2000.0, 90.0, 60.0), (3000.0, 90.0, 60.0)]));
+    let l = 3000.0;
+    let string = dp_string(l);
+    let fluid = Fluid::uniform(1198.0);
+    let w = string.components()[0].buoyed_weight_per_length(1198.0, 1198.0);
+    let tvd = wellpath::Trajectory::point_at(&traj, l, wellpath::trajectory::Side::Below).unwrap().position.tvd;
+    for step in [30.0, 7.0] {
+        for load in [LoadCase::static_case(), LoadCase::rotate_off_bottom(120.0)] {
+            let r = run(&traj, &string, &open_hole(l, 0.3), &fluid, l, step, &load);
+            assert!(rel(r.hookload_n, w * tvd) < 1e-12, "step {step} m, {}: {} vs {}", load.name, r.hookload_n, w * tvd);
+        }
     }
 }

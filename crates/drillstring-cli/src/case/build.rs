@@ -310,7 +310,7 @@ fn fluid(c: &Ctx, f: &FluidSpec) -> Result<Fluid, InputError> {
     let (Some(inside_density), Some(annulus_density)) = (inside, annulus) else {
         return Err(c.err("fluid", "give density, or inside_density and annulus_density"));
     };
-    let fluid = Fluid { inside_density, annulus_density };
+    let fluid = Fluid::new(inside_density, annulus_density);
     fluid.validate().map_err(|e| c.err("fluid", e))?;
     Ok(fluid)
 }

@@ -48,18 +48,46 @@ pub enum BucklingState {
     Helical,
 }
 
-/// Sinusoidal and helical onset compressions, N (positive numbers).
+/// Which radial clearance the onset criteria use for tool-jointed pipe.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BucklingClearance {
+    /// Between the pipe body and the wall (default, conservative): the
+    /// experiments of Duman, Miska & Kuru (SPE 72278) found tool joints do not
+    /// change the sinusoidal onset measurably.
+    #[default]
+    PipeBody,
+    /// Between the tool joints and the wall (raises the Dawson–Paslay load by
+    /// √(r_body / r_joint)).
+    ToolJoint,
+}
+
+impl BucklingClearance {
+    /// The case-file name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::PipeBody => "pipe_body",
+            Self::ToolJoint => "tool_joint",
+        }
+    }
+}
+
+/// Sinusoidal and helical onset compressions, N (positive numbers), and the
+/// compression at which the unbuckled pipe lifts off the low side.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BucklingLimits {
     /// Sinusoidal onset, N.
     pub sinusoidal: f64,
     /// Helical onset, N.
     pub helical: f64,
+    /// Compression beyond which the unbuckled pipe rests on the upper half
+    /// of the hole (a drop section pushes compressed pipe up), N; infinite
+    /// where the curvature does not lift the pipe.
+    pub lift_off: f64,
 }
 
 impl BucklingLimits {
     /// No buckling possible (no clearance).
-    pub const NONE: BucklingLimits = BucklingLimits { sinusoidal: f64::INFINITY, helical: f64::INFINITY };
+    pub const NONE: BucklingLimits = BucklingLimits { sinusoidal: f64::INFINITY, helical: f64::INFINITY, lift_off: f64::INFINITY };
 
     /// The state under effective tension `f` (N, negative in compression).
     pub fn state(&self, f: f64) -> BucklingState {
@@ -73,10 +101,44 @@ impl BucklingLimits {
     }
 }
 
-/// Compression P solving `P = factor · 2 √(EI |g − P b| / r)`: the onset in a
-/// hole whose unbuckled pipe carries the lateral load `g` (buoyed weight
-/// across the hole, N/m) and `−P b` from compression around the curvature
-/// vector `b` (1/m). For `b = 0` this is `factor` × Dawson–Paslay.
+/// Compression at which the lateral load `|g − P b|` of unbuckled pipe is
+/// smallest, when compression reduces it (`g·b > 0`, a drop section), N.
+pub fn lift_off(g: Vec3, b: Vec3) -> f64 {
+    let gb = g.dot(b);
+    let bb = b.dot(b);
+    if gb > 0.0 && bb > 0.0 {
+        gb / bb
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Real roots of the depressed cubic `x³ + p x + q = 0` with `p ≤ 0`.
+fn depressed_cubic_roots(p: f64, q: f64) -> Vec<f64> {
+    let disc = q * q / 4.0 + p * p * p / 27.0;
+    if disc > 0.0 || p == 0.0 {
+        let s = disc.max(0.0).sqrt();
+        return vec![(-q / 2.0 + s).cbrt() + (-q / 2.0 - s).cbrt()];
+    }
+    let m = 2.0 * (-p / 3.0).sqrt();
+    let arg = (3.0 * q / (p * m)).clamp(-1.0, 1.0);
+    let phi = arg.acos() / 3.0;
+    (0..3).map(|k| m * (phi - std::f64::consts::TAU * k as f64 / 3.0).cos()).collect()
+}
+
+/// The smallest positive compression P solving `P = factor · 2 √(EI |g − P b| / r)`:
+/// the onset in a hole whose unbuckled pipe carries the lateral load `g`
+/// (buoyed weight across the hole, N/m) and `−P b` from compression around
+/// the curvature vector `b` (1/m). For `b = 0` this is `factor` ×
+/// Dawson–Paslay.
+///
+/// The roots are those of `h(P) = c P² − |g − P b|` (c = r / (4 factor² EI)),
+/// which has the sign of the quartic `c² P⁴ − |g − P b|²`. That quartic's
+/// derivative is a depressed cubic, solved in closed form; its roots cut
+/// `(0, P_max]` into pieces on which h is monotone, and the first piece whose
+/// right end has `h ≥ 0` brackets the smallest root. In a drop section h
+/// can have three roots (the pipe lifts off the low side, rests on the high
+/// side, then buckles again): the smallest is the onset.
 pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f64 {
     let c = clearance / (4.0 * factor * factor * ei);
     let (gn, bn) = (g.norm(), b.norm());
@@ -84,33 +146,58 @@ pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f
         // Straight hole: factor × Dawson–Paslay in closed form.
         return (gn / c).sqrt();
     }
-    // Start right of the root: c P² = |g| + P |b| bounds |g − P b| from above.
-    let mut p = (bn + (bn * bn + 4.0 * c * gn).sqrt()) / (2.0 * c);
-    if p <= 0.0 || !p.is_finite() {
+    // c P² = |g| + P |b| bounds |g − P b| from above, so h(p_max) ≥ 0.
+    let p_max = (bn + (bn * bn + 4.0 * c * gn).sqrt()) / (2.0 * c);
+    if !(p_max.is_finite() && p_max > 0.0) {
         return 0.0;
     }
-    // Planar build (compression pushes the pipe the way gravity does, b
-    // antiparallel to g): |g − P b| = |g| + P |b| and the start is the root.
-    if g.dot(b) <= 0.0 && g.cross(b).norm() <= 1e-12 * gn * bn {
-        return p;
-    }
-    // h(P) = c P² − |g − P b| is convex with h(0) ≤ 0: Newton from the right
-    // converges monotonically.
-    for _ in 0..60 {
-        let v = g - b * p;
-        let vn = v.norm();
-        let h = c * p * p - vn;
-        let dh = 2.0 * c * p + if vn > 0.0 { v.dot(b) / vn } else { bn };
-        if dh <= 0.0 {
-            break;
+    let h = |p: f64| c * p * p - (g - b * p).norm();
+    let cc = 2.0 * c * c;
+    let mut ends: Vec<f64> = depressed_cubic_roots(-b.dot(b) / cc, g.dot(b) / cc).into_iter().filter(|&x| x > 0.0 && x < p_max).collect();
+    ends.sort_by(f64::total_cmp);
+    ends.push(p_max);
+    let mut lo = 0.0;
+    for hi in ends {
+        if h(hi) >= 0.0 {
+            return bracketed_root(h, lo, hi);
         }
-        let next = p - h / dh;
-        if (next - p).abs() <= 1e-13 * p {
-            return next;
-        }
-        p = next.max(0.0);
+        lo = hi;
     }
-    p
+    p_max
+}
+
+/// Root of `h` in `[lo, hi]` with `h(lo) ≤ 0 ≤ h(hi)` and h monotone there,
+/// by the Illinois variant of false position to 10⁻¹³ relative.
+fn bracketed_root(h: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    let (mut h_lo, mut h_hi) = (h(lo), h(hi));
+    if h_hi == 0.0 {
+        return hi;
+    }
+    let mut side = 0i8;
+    for _ in 0..200 {
+        let x = if h_hi != h_lo { (lo * h_hi - hi * h_lo) / (h_hi - h_lo) } else { 0.5 * (lo + hi) };
+        let x = if x > lo && x < hi { x } else { 0.5 * (lo + hi) };
+        let hx = h(x);
+        if hx == 0.0 || (hi - lo) <= 1e-13 * hi {
+            return x;
+        }
+        if hx < 0.0 {
+            lo = x;
+            h_lo = hx;
+            if side == -1 {
+                h_hi *= 0.5;
+            }
+            side = -1;
+        } else {
+            hi = x;
+            h_hi = hx;
+            if side == 1 {
+                h_lo *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 /// The onset compression (N) of `mode` (Sinusoidal or Helical) for a pipe of
@@ -134,11 +221,14 @@ pub fn onset(criteria: BucklingCriteria, mode: BucklingState, ei: f64, clearance
     curved_onset(ei, clearance, g, kappa, factor).max(vertical * (ei * w * w).cbrt())
 }
 
-/// Mitchell's helical wall force is `r F² / (4 EI)`: this returns the
-/// coefficient `r / (4 EI)`, 1/(N·m), so the extra force per length is `coef · F²`.
-/// Sinusoidal buckling adds none (see `docs/soft-string.md`).
-pub fn helical_wall_coefficient(ei: f64, clearance: f64) -> f64 {
-    clearance.max(0.0) / (4.0 * ei)
+/// Averaged wall force per length of helically buckled pipe under
+/// compression `p` (N) in a hole of curvature `curvature` (1/m), N/m:
+/// `r P² / (4 EI) + r P κ² / 2` (seed 003 eq. 43 averaged over a pitch of
+/// Mitchell's helix; the weight and curvature terms weighted by cos θ
+/// average to zero, see `docs/soft-string.md`).
+pub fn helical_wall_force(ei: f64, clearance: f64, p: f64, curvature: f64) -> f64 {
+    let r = clearance.max(0.0);
+    r * p * p / (4.0 * ei) + 0.5 * r * p.abs() * curvature * curvature
 }
 
 #[cfg(test)]

@@ -25,8 +25,6 @@ const MAX_HALVINGS: u32 = 8;
 /// Geometry and loads at one end of an element: what the march reads.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct End {
-    /// e_v · t.
-    pub(super) cos_inc: f64,
     /// With k = κn (1/m) and g = w (e_v − (e_v·t) t) (N/m), the unbuckled wall
     /// force is |F k + g| = √(F² k·k + 2F k·g + |g|²): these are k·k, 2 k·g, |g|.
     pub(super) kk: f64,
@@ -39,13 +37,13 @@ pub(super) struct End {
 impl End {
     /// Unbuckled wall force per length under tension `f`, N/m.
     #[inline]
-    fn wall(&self, f: f64) -> f64 {
+    pub(super) fn wall(&self, f: f64) -> f64 {
         (f * (f * self.kk + self.kg2) + self.g * self.g).max(0.0).sqrt()
     }
 
     fn lerp(a: &End, b: &End, s: f64) -> End {
         let l = |x: f64, y: f64| x + (y - x) * s;
-        End { cos_inc: l(a.cos_inc, b.cos_inc), kk: l(a.kk, b.kk), kg2: l(a.kg2, b.kg2), g: l(a.g, b.g), helical: l(a.helical, b.helical) }
+        End { kk: l(a.kk, b.kk), kg2: l(a.kg2, b.kg2), g: l(a.g, b.g), helical: l(a.helical, b.helical) }
     }
 }
 
@@ -66,8 +64,12 @@ pub(super) struct Prep {
     pub(super) bottom: End,
     pub(super) length: f64,
     pub(super) w: f64,
-    /// Clearance / (4 EI): helical wall force = coef · F², 1/(N·m).
-    pub(super) helix_coef: f64,
+    /// ΔTVD / length: the weight term integrates exactly on any element
+    /// (on minimum-curvature arcs the node positions are exact).
+    pub(super) cos_mean: f64,
+    /// Bending stiffness, N·m², and the clearance used for buckling, m.
+    pub(super) ei: f64,
+    pub(super) buckling_clearance: f64,
     pub(super) contact_radius: f64,
     /// The hole's own friction factors here.
     pub(super) mu_axial: f64,
@@ -196,12 +198,12 @@ impl<'a> SoftStringModel<'a> {
         let end = |i: usize, kappa: Vec3, e: &crate::mesh::Element| {
             let t = mesh.nodes[i].tangent;
             let helical = if options.buckling {
-                buckling::onset(options.criteria, BucklingState::Helical, e.ei, e.clearance, e.w_buoyed, t, kappa)
+                buckling::onset(options.criteria, BucklingState::Helical, e.ei, e.buckling_clearance(options.clearance), e.w_buoyed, t, kappa)
             } else {
                 f64::INFINITY
             };
             let g = Vec3::DOWN.reject(t) * e.w_buoyed;
-            let hot = End { cos_inc: Vec3::DOWN.dot(t), kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), g: g.norm(), helical };
+            let hot = End { kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), g: g.norm(), helical };
             (hot, EndReport { node: i, kappa, curvature: kappa.norm() })
         };
         let ModelBuffers { mut prep, mut report } = buffers;
@@ -224,7 +226,9 @@ impl<'a> SoftStringModel<'a> {
                 bottom,
                 length: e.length,
                 w: e.w_buoyed,
-                helix_coef: buckling::helical_wall_coefficient(e.ei, e.clearance),
+                cos_mean: (mesh.nodes[i + 1].position.tvd - node.position.tvd) / e.length,
+                ei: e.ei,
+                buckling_clearance: e.buckling_clearance(options.clearance),
                 contact_radius: e.contact_radius,
                 mu_axial: e.mu_axial,
                 mu_rotational: e.mu_rotational,
@@ -246,15 +250,17 @@ impl<'a> SoftStringModel<'a> {
         self.options.friction = friction;
     }
 
-    /// Wall force per length and dF/dσ at an end under tension `f`: the
-    /// unbuckled force plus, where helically buckled, Mitchell's r F²/(4EI).
+    /// Wall force per length and dF/dσ at an end of element `p` under
+    /// tension `f`: the unbuckled force, or where helically buckled the
+    /// force averaged over a pitch of the helix.
     #[inline]
-    fn rates(&self, end: &End, f: f64, w: f64, helix_coef: f64, axial: f64) -> (f64, f64) {
-        let mut wc = end.wall(f);
-        if self.options.buckling && f < -end.helical {
-            wc += helix_coef * f * f;
-        }
-        (w * end.cos_inc + axial * wc, wc)
+    fn rates(&self, end: &End, f: f64, p: &Prep, axial: f64) -> (f64, f64) {
+        let wc = if self.options.buckling && f < -end.helical {
+            buckling::helical_wall_force(p.ei, p.buckling_clearance, f, end.kk.sqrt())
+        } else {
+            end.wall(f)
+        };
+        (p.w * p.cos_mean + axial * wc, wc)
     }
 
     /// One element from its bottom tension `f_b`: the closed form on a
@@ -266,33 +272,33 @@ impl<'a> SoftStringModel<'a> {
         if p.straight() {
             let (wc_b, wc_t) = (p.bottom.g, p.top.g);
             let wall = 0.5 * p.length * (wc_b + wc_t);
-            let f_t = f_b + 0.5 * p.length * p.w * (p.top.cos_inc + p.bottom.cos_inc) + axial * wall;
+            let f_t = f_b + p.length * p.w * p.cos_mean + axial * wall;
             if !buckling || (f_b >= -p.bottom.helical && f_t >= -p.top.helical) {
                 return Some((f_t, wall, wc_b, wc_t));
             }
         }
-        let (d_b, wc_b) = self.rates(&p.bottom, f_b, p.w, p.helix_coef, axial);
+        let (d_b, wc_b) = self.rates(&p.bottom, f_b, p, axial);
         let f_pred = f_b + p.length * d_b;
         if !buckling || (f_b >= -p.bottom.helical && f_pred >= -p.top.helical) {
-            let (d_t, wc_t) = self.rates(&p.top, f_pred, p.w, p.helix_coef, axial);
+            let (d_t, wc_t) = self.rates(&p.top, f_pred, p, axial);
             let f_t = f_b + 0.5 * p.length * (d_b + d_t);
             if !buckling || f_t >= -p.top.helical {
                 return Some((f_t, 0.5 * p.length * (wc_b + wc_t), wc_b, wc_t));
             }
         }
-        self.step(f_b, &p.bottom, &p.top, p.length, p.w, p.helix_coef, axial, 0)
+        self.step(f_b, &p.bottom, &p.top, p.length, p, axial, 0)
     }
 
     /// One trapezoidal step over `length` from `bottom` up to `top`; halves
     /// itself where the fixed point does not converge. Returns
     /// (F_top, ∫w_c dσ, w_c at bottom, w_c at top), or None on runaway.
     #[allow(clippy::too_many_arguments)]
-    fn step(&self, f_b: f64, bottom: &End, top: &End, length: f64, w: f64, helix_coef: f64, axial: f64, depth: u32) -> Option<(f64, f64, f64, f64)> {
-        let (d_b, wc_b) = self.rates(bottom, f_b, w, helix_coef, axial);
+    fn step(&self, f_b: f64, bottom: &End, top: &End, length: f64, p: &Prep, axial: f64, depth: u32) -> Option<(f64, f64, f64, f64)> {
+        let (d_b, wc_b) = self.rates(bottom, f_b, p, axial);
         let mut f_t = f_b + length * d_b;
-        let scale = f_b.abs() + w.abs() * length + 1.0;
+        let scale = f_b.abs() + p.w.abs() * length + 1.0;
         for _ in 0..self.options.max_iterations {
-            let (d_t, wc_t) = self.rates(top, f_t, w, helix_coef, axial);
+            let (d_t, wc_t) = self.rates(top, f_t, p, axial);
             let next = f_b + 0.5 * length * (d_b + d_t);
             if !next.is_finite() || next.abs() > RUNAWAY_FORCE {
                 // The compression runs away: a smaller step cannot help.
@@ -309,8 +315,8 @@ impl<'a> SoftStringModel<'a> {
             return None;
         }
         let mid = End::lerp(bottom, top, 0.5);
-        let (f_m, i1, wc_b, _) = self.step(f_b, bottom, &mid, length / 2.0, w, helix_coef, axial, depth + 1)?;
-        let (f_t, i2, _, wc_t) = self.step(f_m, &mid, top, length / 2.0, w, helix_coef, axial, depth + 1)?;
+        let (f_m, i1, wc_b, _) = self.step(f_b, bottom, &mid, length / 2.0, p, axial, depth + 1)?;
+        let (f_t, i2, _, wc_t) = self.step(f_m, &mid, top, length / 2.0, p, axial, depth + 1)?;
         Some((f_t, i1 + i2, wc_b, wc_t))
     }
 

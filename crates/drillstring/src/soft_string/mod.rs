@@ -10,7 +10,7 @@ mod report;
 mod result;
 pub mod stress;
 
-pub use buckling::{BucklingCriteria, BucklingLimits, BucklingState};
+pub use buckling::{BucklingClearance, BucklingCriteria, BucklingLimits, BucklingState};
 pub use march::{ModelBuffers, SoftStringModel};
 pub use operation::{LoadCase, OperationKind};
 pub use result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, Summary, WorstPoint};
@@ -36,6 +36,9 @@ pub struct SoftStringOptions {
     pub buckling: bool,
     /// Onset criteria (default Chen–Cheatham / Dawson–Paslay / Lubinski).
     pub criteria: BucklingCriteria,
+    /// Clearance of tool-jointed pipe used by the onset criteria and the
+    /// helical wall force (default the pipe body's).
+    pub clearance: BucklingClearance,
     /// Travelling-block weight added to the top tension to give the hookload, N (default 0).
     pub block_weight: f64,
     /// Relative tolerance of the implicit (trapezoidal) step (default 1e-10).
@@ -48,7 +51,7 @@ pub struct SoftStringOptions {
 
 impl Default for SoftStringOptions {
     fn default() -> Self {
-        SoftStringOptions { buckling: true, criteria: BucklingCriteria::default(), block_weight: 0.0, tolerance: 1e-10, max_iterations: 30, friction: None }
+        SoftStringOptions { buckling: true, criteria: BucklingCriteria::default(), clearance: BucklingClearance::default(), block_weight: 0.0, tolerance: 1e-10, max_iterations: 30, friction: None }
     }
 }
 

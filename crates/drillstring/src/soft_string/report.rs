@@ -6,7 +6,7 @@ use super::buckling::{self, BucklingLimits, BucklingState};
 use super::march::{March, SoftStringModel};
 use super::operation::LoadCase;
 use super::result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, WorstPoint};
-use super::stress::{self, Section};
+use super::stress::{self, NodeLoads, Section};
 use crate::error::ModelError;
 use wellpath::Vec3;
 
@@ -31,6 +31,7 @@ impl SoftStringModel<'_> {
             surface_torque_n_m: march.torque[0],
             neutral_points_md: neutral_points(&nodes),
             buckled: buckled_intervals(&nodes),
+            lifted_off: intervals(&nodes, |n| n.lifted_off),
             max_wall_force: nodes.iter().filter(|n| valid && n.wall_force_per_length.is_finite()).fold((0.0, 0.0), |a, n| {
                 if n.wall_force_per_length > a.0 {
                     (n.wall_force_per_length, n.md)
@@ -96,24 +97,38 @@ impl SoftStringModel<'_> {
                     * (if i > 0 { m.wall_bottom[i - 1] * comps[i - 1].length } else { 0.0 }
                         + if i < comps.len() { m.wall_top[i] * comps[i].length } else { 0.0 });
                 let f = m.tension[i];
-                let f_true = f - (mesh.fluid.annulus_pressure(tvd) * e.area_outer - mesh.fluid.inside_pressure(tvd) * e.area_inner);
+                let section = self.section(e);
+                let (p_in, p_out) = (mesh.fluid.inside_pressure(tvd), mesh.fluid.annulus_pressure(tvd));
+                // True force from the body's own pressure areas at the node.
+                let quarter_pi = std::f64::consts::FRAC_PI_4;
+                let f_true = f - quarter_pi * (p_out * section.od * section.od - p_in * section.id * section.id);
                 let hot = if i == 0 { &self.prep[0].top } else { &self.prep[i - 1].bottom };
+                let clearance = e.buckling_clearance(self.options.clearance);
+                let t = mesh.nodes[end.node].tangent;
                 let limits = if self.options.buckling {
-                    let t = mesh.nodes[end.node].tangent;
                     // Along a straight run of one component the onset repeats.
-                    let key = (e.component, e.clearance, t, end.kappa);
+                    let key = (e.component, clearance, t, end.kappa);
                     let sinusoidal = match last_onset {
                         Some((k, v)) if k == key => v,
-                        _ => buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, e.clearance, e.w_buoyed, t, end.kappa),
+                        _ => buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, clearance, e.w_buoyed, t, end.kappa),
                     };
                     last_onset = Some((key, sinusoidal));
-                    BucklingLimits { sinusoidal, helical: hot.helical }
+                    let g = Vec3::DOWN.reject(t) * e.w_buoyed.max(0.0);
+                    BucklingLimits { sinusoidal, helical: hot.helical, lift_off: buckling::lift_off(g, end.kappa) }
                 } else {
                     BucklingLimits::NONE
                 };
                 let state = if self.options.buckling { limits.state(f) } else { BucklingState::None };
-                let section = self.section(e);
-                let helix = (state == BucklingState::Helical).then_some(e.clearance);
+                let loads = NodeLoads {
+                    true_tension: f_true,
+                    effective_tension: f,
+                    torque: m.torque[i],
+                    curvature: end.curvature,
+                    lateral_load: hot.wall(f),
+                    helix_clearance: (state == BucklingState::Helical).then_some(clearance),
+                    inside_pressure: p_in,
+                    outside_pressure: p_out,
+                };
                 NodeResult {
                     md: node.md,
                     tvd,
@@ -125,7 +140,8 @@ impl SoftStringModel<'_> {
                     wall_force_node: lumped,
                     limits,
                     buckling: state,
-                    stress: stress::stresses(&section, f_true, f, m.torque[i], end.curvature, helix),
+                    lifted_off: -f > limits.lift_off,
+                    stress: stress::stresses(&section, &loads),
                 }
             })
             .collect()
@@ -133,13 +149,14 @@ impl SoftStringModel<'_> {
 
     fn section(&self, e: &crate::mesh::Element) -> Section {
         let c = &self.component(e.component);
+        let standoff = c.spec.tool_joint.map(|tj| (tj.od - c.spec.od) / 2.0);
         Section {
             od: c.spec.od,
-            area: c.area_body,
+            id: c.spec.id,
             inertia: c.inertia,
             youngs_modulus: c.spec.material.youngs_modulus,
             yield_strength: c.spec.material.yield_strength,
-            half_span: c.spec.tool_joint.and(c.spec.joint_length).map(|l| l / 2.0),
+            joints: standoff.zip(c.spec.joint_length).map(|(s, l)| (l / 2.0, s)),
         }
     }
 
@@ -194,6 +211,21 @@ fn neutral_points(nodes: &[NodeResult]) -> Vec<f64> {
             }
         }
         last = Some((md, f));
+    }
+    out
+}
+
+/// MD intervals (top, bottom) of consecutive nodes where `flag` holds.
+fn intervals(nodes: &[NodeResult], flag: impl Fn(&NodeResult) -> bool) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    let mut open = false;
+    for n in nodes {
+        match (flag(n), open) {
+            (true, true) => out.last_mut().expect("an interval is open").1 = n.md,
+            (true, false) => out.push((n.md, n.md)),
+            _ => {}
+        }
+        open = flag(n);
     }
     out
 }

@@ -27,6 +27,9 @@ pub struct NodeResult {
     pub limits: BucklingLimits,
     /// Buckled state.
     pub buckling: BucklingState,
+    /// The compression exceeds the lift-off load: the unbuckled pipe rests on
+    /// the upper half of the hole (drop sections).
+    pub lifted_off: bool,
     /// Stresses.
     pub stress: Stresses,
 }
@@ -134,6 +137,9 @@ pub struct SoftStringResult {
     pub neutral_points_md: Vec<f64>,
     /// Buckled intervals.
     pub buckled: Vec<BuckledInterval>,
+    /// Intervals (top, bottom MD, m) where compression lifts the pipe off the
+    /// low side of a drop section.
+    pub lifted_off: Vec<(f64, f64)>,
     /// Largest wall force per length (N/m) and its MD (m).
     pub max_wall_force: (f64, f64),
     /// Wall force per joint of jointed pipe.
