@@ -1,5 +1,6 @@
 //! The `drillstring` command-line tool. Exit codes: 0 success, 2 bad input
 //! or failed computation (one line on stderr naming file, row or field).
+#![recursion_limit = "256"]
 
 mod case;
 mod cli;

@@ -27,6 +27,8 @@ pub enum Quantity {
     Rotation,
     /// Stress or modulus, Pa.
     Stress,
+    /// Pressure, Pa.
+    Pressure,
 }
 
 impl fmt::Display for Quantity {
@@ -42,6 +44,7 @@ impl fmt::Display for Quantity {
             Quantity::Speed => "a speed",
             Quantity::Rotation => "a rotary speed",
             Quantity::Stress => "a stress",
+            Quantity::Pressure => "a pressure",
         })
     }
 }
@@ -86,6 +89,7 @@ pub fn units(q: Quantity) -> &'static [(&'static str, f64)] {
         ],
         Quantity::Rotation => &[("rpm", 1.0)],
         Quantity::Stress => &[("pa", 1.0), ("kpa", 1e3), ("mpa", 1e6), ("gpa", 1e9), ("psi", PSI), ("ksi", 1e3 * PSI)],
+        Quantity::Pressure => &[("pa", 1.0), ("kpa", 1e3), ("mpa", 1e6), ("bar", 1e5), ("psi", PSI)],
     }
 }
 

@@ -51,9 +51,22 @@ fn td_json_on_the_embedded_example() {
     let v = json(&run(&["td", "--example", "--json", "--no-plots", "--out", out_dir.to_str().unwrap()]));
     let ops = v["operations"].as_array().unwrap();
     assert_eq!(ops.len(), 7);
+    fn no_nulls(v: &serde_json::Value, path: &str) {
+        match v {
+            serde_json::Value::Null => panic!("null at {path}"),
+            serde_json::Value::Object(m) => m.iter().for_each(|(k, v)| no_nulls(v, &format!("{path}.{k}"))),
+            serde_json::Value::Array(a) => a.iter().enumerate().for_each(|(i, v)| no_nulls(v, &format!("{path}[{i}]"))),
+            _ => {}
+        }
+    }
+    no_nulls(&v, "td");
+    assert!(v["warnings"].as_array().is_some_and(|w| !w.is_empty()), "case warnings in the JSON");
+    assert_eq!(v["buckling_clearance"], "pipe_body");
     for op in ops {
-        for key in ["name", "kind", "hookload_n", "surface_torque_n_m"] {
-            assert!(!op[key].is_null(), "{key}");
+        // An operation with no equilibrium (locked) has no hookload to report.
+        let keys: &[&str] = if op["valid"] == true { &["name", "kind", "hookload_n", "surface_torque_n_m"] } else { &["name", "kind", "lockup"] };
+        for key in keys {
+            assert!(!op[key].is_null(), "{key} in {}", op["name"]);
         }
         let p = &op["profile"][100];
         for key in ["md_m", "effective_tension_n", "torque_n_m", "wall_force_n_per_m"] {

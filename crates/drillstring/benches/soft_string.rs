@@ -29,10 +29,10 @@ fn er_well() -> (MinCurve, DrillString, Hole, Fluid) {
     let pipe = |kind, name: &str, od: f64, id: f64, len_ft: f64, w: f64| ComponentSpec::pipe(kind, name, od * INCH, id * INCH, len_ft * FT, w * LB_PER_FT);
     let mut dp = pipe(ComponentKind::DrillPipe, "DP", 5.0, 4.276, 695.0 * 30.917, 19.5);
     dp.joint_length = Some(30.917 * FT);
-    dp.tool_joint = Some(ToolJoint { od: 6.625 * INCH, id: 2.75 * INCH, length: 1.75 * FT });
+    dp.tool_joint = Some(ToolJoint::new(6.625 * INCH, 2.75 * INCH, 1.75 * FT));
     let mut hw = pipe(ComponentKind::Hwdp, "HWDP", 5.0, 3.0, 40.0 * 29.9, 59.0);
     hw.joint_length = Some(29.9 * FT);
-    hw.tool_joint = Some(ToolJoint { od: 6.5 * INCH, id: 3.0 * INCH, length: 2.5 * FT });
+    hw.tool_joint = Some(ToolJoint::new(6.5 * INCH, 3.0 * INCH, 2.5 * FT));
     let string = DrillString::new(vec![
         pipe(ComponentKind::Motor, "motor", 6.75, 0.0, 30.0, 86.8),
         pipe(ComponentKind::DrillCollar, "DC", 6.25, 2.25, 30.0, 91.0),

@@ -92,6 +92,38 @@ pub struct ToolJoint {
     pub id: f64,
     /// Length of one tool joint (box + pin), m.
     pub length: f64,
+    /// Make-up torque of the connection, N·m (default
+    /// [`DEFAULT_MAKE_UP_FRACTION`] of the torsional yield).
+    pub make_up_torque: Option<f64>,
+    /// Torsional yield of the connection, N·m (default
+    /// [`DEFAULT_CONNECTION_RATIO`] × the pipe body's torsional yield).
+    pub torsional_yield: Option<f64>,
+}
+
+impl ToolJoint {
+    /// A tool joint of the given dimensions (m) with the default torque limits.
+    pub fn new(od: f64, id: f64, length: f64) -> Self {
+        ToolJoint { od, id, length, make_up_torque: None, torsional_yield: None }
+    }
+}
+
+/// Connection torsional yield over the pipe body's when none is given: the
+/// smallest tool-joint-to-tube torsional ratio API RP 7G recommends (0.8).
+pub const DEFAULT_CONNECTION_RATIO: f64 = 0.8;
+/// Make-up torque as a fraction of the connection's torsional yield when
+/// none is given (API RP 7G: make-up to 60 % of the torsional yield).
+pub const DEFAULT_MAKE_UP_FRACTION: f64 = 0.6;
+
+/// Torque limits of a component's connections, N·m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConnectionLimits {
+    /// Make-up torque, N·m: operating torque above it makes the connection
+    /// up further downhole.
+    pub make_up_torque: f64,
+    /// Torsional yield of the connection, N·m.
+    pub torsional_yield: f64,
+    /// True when either value is the default rather than given.
+    pub defaulted: bool,
 }
 
 /// A component as described by the user (SI units).
@@ -161,6 +193,11 @@ pub struct Component {
     pub weight_per_length: f64,
     /// Largest diameter, the one that touches the wall (tool joint or blade), m.
     pub contact_od: f64,
+    /// Torsional yield of the body, N·m: `τ_y J / (OD/2)` with the von Mises
+    /// shear yield `τ_y = Y / √3`.
+    pub torsional_yield: f64,
+    /// Torque limits of the tool joints, for jointed pipe with tool joints.
+    pub connection: Option<ConnectionLimits>,
 }
 
 fn positive(item: &str, field: &'static str, value: f64) -> Result<f64, ModelError> {
@@ -203,6 +240,14 @@ impl Component {
             if tj.length >= jl {
                 return Err(ModelError::Invalid { item, message: format!("tool-joint length {} m is not shorter than the joint length {jl} m", tj.length) });
             }
+            if tj.od < spec.od {
+                return Err(ModelError::Invalid { item, message: format!("tool-joint OD {:.4} m is smaller than the body OD {:.4} m", tj.od, spec.od) });
+            }
+            for (field, v) in [("tool-joint make-up torque", tj.make_up_torque), ("tool-joint torsional yield", tj.torsional_yield)] {
+                if let Some(v) = v {
+                    positive(&item, field, v)?;
+                }
+            }
             extra = (circle(tj.od) - circle(tj.id) - area_body) * tj.length / jl;
         } else if let Some(jl) = spec.joint_length {
             positive(&item, "joint length", jl)?;
@@ -219,7 +264,26 @@ impl Component {
         let inertia = PI / 64.0 * (spec.od.powi(4) - spec.id.powi(4));
         let polar_inertia = 2.0 * inertia;
         let contact_od = spec.od.max(spec.tool_joint.map_or(0.0, |t| t.od)).max(spec.blade_od.unwrap_or(0.0));
+        let torsional_yield = m.yield_strength / 3f64.sqrt() * polar_inertia / (spec.od / 2.0);
+        let connection = spec.tool_joint.map(|tj| {
+            let yield_torque = tj.torsional_yield.unwrap_or(DEFAULT_CONNECTION_RATIO * torsional_yield);
+            ConnectionLimits {
+                make_up_torque: tj.make_up_torque.unwrap_or(DEFAULT_MAKE_UP_FRACTION * yield_torque),
+                torsional_yield: yield_torque,
+                defaulted: tj.make_up_torque.is_none() || tj.torsional_yield.is_none(),
+            }
+        });
+        if let Some(c) = connection {
+            if c.make_up_torque > c.torsional_yield {
+                return Err(ModelError::Invalid {
+                    item,
+                    message: format!("tool-joint make-up torque {:.0} N·m exceeds its torsional yield {:.0} N·m", c.make_up_torque, c.torsional_yield),
+                });
+            }
+        }
         Ok(Component {
+            torsional_yield,
+            connection,
             area_body,
             area_inner,
             area_outer,
@@ -264,7 +328,7 @@ mod tests {
         let body = Component::new(s.clone()).unwrap().weight_per_length;
         assert!((body - (circle(0.127) - circle(0.1086)) * 7850.0 * GRAVITY).abs() < 1e-9);
         s.joint_length = Some(9.4);
-        s.tool_joint = Some(ToolJoint { od: 0.168, id: 0.0826, length: 0.5 });
+        s.tool_joint = Some(ToolJoint::new(0.168, 0.0826, 0.5));
         let jointed = Component::new(s).unwrap();
         assert!(jointed.weight_per_length > body && jointed.contact_od == 0.168);
     }

@@ -74,7 +74,7 @@ fn huge_joint_count_does_not_allocate_per_joint() {
     let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (1000.0, 0.0, 0.0)]));
     let mut dp = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.1086, 9.4 * 1.0e9, DP_WEIGHT);
     dp.joint_length = Some(9.4);
-    dp.tool_joint = Some(ToolJoint { od: 0.168, id: 0.07, length: 0.5 });
+    dp.tool_joint = Some(ToolJoint::new(0.168, 0.07, 0.5));
     let string = DrillString::new(vec![dp]).unwrap();
     let mesh = Mesh::build(&traj, &string, &open_hole(1000.0, 0.2), &Fluid::uniform(1200.0), 1000.0, &MeshOptions::default()).unwrap();
     assert!(mesh.nodes.len() < 1200, "{} nodes", mesh.nodes.len());

@@ -5,7 +5,7 @@ use super::schema::*;
 use super::InputError;
 use crate::units::{parse, Quantity};
 use drillstring::prelude::*;
-use drillstring::soft_string::{BucklingCriteria, FrictionOverride};
+use drillstring::soft_string::{BucklingClearance, BucklingCriteria, FrictionOverride};
 use wellpath::builders::ProfileBuilder;
 use wellpath::csv_survey::parse_survey_csv;
 use wellpath::tortuosity::{self, Tortuosity, TortuosityKind};
@@ -143,11 +143,17 @@ pub fn build(file: CaseFile, name: &str, read: &dyn Fn(&str) -> Result<String, S
         Some(t) if t == "wu_juvkam_wold" => BucklingCriteria::WuJuvkamWold,
         Some(t) => return Err(c.err("settings.helical_criterion", format!("'{t}' is not a criterion; expected chen_cheatham or wu_juvkam_wold"))),
     };
+    let clearance = match s.buckling_clearance.as_deref().map(|t| t.trim().to_ascii_lowercase().replace(['-', ' '], "_")) {
+        None => BucklingClearance::PipeBody,
+        Some(t) if t == BucklingClearance::PipeBody.name() => BucklingClearance::PipeBody,
+        Some(t) if t == BucklingClearance::ToolJoint.name() => BucklingClearance::ToolJoint,
+        Some(t) => return Err(c.err("settings.buckling_clearance", format!("'{t}' is not a clearance; expected pipe_body or tool_joint"))),
+    };
     let block_weight = c.opt("settings.block_weight", &s.block_weight, Quantity::Force)?.unwrap_or(0.0);
     if block_weight < 0.0 {
         return Err(c.err("settings.block_weight", "must not be negative"));
     }
-    let soft = SoftStringOptions { buckling: s.buckling.unwrap_or(true), criteria, block_weight, ..SoftStringOptions::default() };
+    let soft = SoftStringOptions { buckling: s.buckling.unwrap_or(true), criteria, clearance, block_weight, ..SoftStringOptions::default() };
     let (_, traj_end) = trajectory.as_dyn().md_range();
     let bit_depth = c.opt("settings.bit_depth", &s.bit_depth, Quantity::Length)?.unwrap_or(hole.depth().min(traj_end));
     if bit_depth > hole.depth() + 1e-6 {
@@ -310,7 +316,8 @@ fn fluid(c: &Ctx, f: &FluidSpec) -> Result<Fluid, InputError> {
     let (Some(inside_density), Some(annulus_density)) = (inside, annulus) else {
         return Err(c.err("fluid", "give density, or inside_density and annulus_density"));
     };
-    let fluid = Fluid::new(inside_density, annulus_density);
+    let inside_surface_pressure = c.opt("fluid.inside_surface_pressure", &f.inside_surface_pressure, Quantity::Pressure)?.unwrap_or(0.0);
+    let fluid = Fluid { inside_surface_pressure, ..Fluid::new(inside_density, annulus_density) };
     fluid.validate().map_err(|e| c.err("fluid", e))?;
     Ok(fluid)
 }
@@ -358,6 +365,8 @@ fn string(c: &Ctx, entries: &[ComponentEntry]) -> Result<DrillString, InputError
                     od: c.q(&f("tool_joint.od"), &t.od, Quantity::Length)?,
                     id: c.q(&f("tool_joint.id"), &t.id, Quantity::Length)?,
                     length: c.q(&f("tool_joint.length"), &t.length, Quantity::Length)?,
+                    make_up_torque: c.opt(&f("tool_joint.make_up_torque"), &t.make_up_torque, Quantity::Torque)?,
+                    torsional_yield: c.opt(&f("tool_joint.torsional_yield"), &t.torsional_yield, Quantity::Torque)?,
                 })
             })
             .transpose()?;

@@ -180,6 +180,8 @@ pub struct FluidSpec {
     pub inside_density: Option<String>,
     /// Density in the annulus.
     pub annulus_density: Option<String>,
+    /// Pressure inside the string at surface (pumping, pressure test; default 0).
+    pub inside_surface_pressure: Option<String>,
 }
 
 /// A component entry.
@@ -222,6 +224,10 @@ pub struct ToolJointSpec {
     pub id: String,
     /// Length of one tool joint.
     pub length: String,
+    /// Make-up torque of the connection (default 60 % of its torsional yield).
+    pub make_up_torque: Option<String>,
+    /// Torsional yield of the connection (default 0.8 × the pipe body's).
+    pub torsional_yield: Option<String>,
 }
 
 /// Material overrides.
@@ -252,6 +258,8 @@ pub struct SettingsSpec {
     pub buckling: Option<bool>,
     /// "chen_cheatham" (default) or "wu_juvkam_wold".
     pub helical_criterion: Option<String>,
+    /// Clearance of tool-jointed pipe used for buckling: "pipe_body" (default) or "tool_joint".
+    pub buckling_clearance: Option<String>,
 }
 
 /// One operation.

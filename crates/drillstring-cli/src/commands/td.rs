@@ -20,40 +20,62 @@ fn state_name(s: BucklingState) -> &'static str {
     }
 }
 
+/// Drops every null (which is what serde_json makes of NaN and infinities)
+/// from objects, so that a key is either a number or absent: absent means
+/// "does not apply" (an onset where the pipe cannot buckle, the profile above
+/// a lock-up).
+pub fn without_nulls(v: Value) -> Value {
+    match v {
+        Value::Object(m) => Value::Object(m.into_iter().filter(|(_, v)| !v.is_null()).map(|(k, v)| (k, without_nulls(v))).collect()),
+        Value::Array(a) => Value::Array(a.into_iter().map(without_nulls).collect()),
+        v => v,
+    }
+}
+
 /// JSON of one result (SI, unit in every key).
 pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
     let comp = |i: usize| case.string.components()[i].spec.name.clone();
-    json!({
+    let equilibrium = r.valid;
+    without_nulls(json!({
         "name": r.load.name,
         "valid": r.valid,
+        "locked": r.lockup.is_some(),
         "kind": r.load.kind.name(),
-        "hookload_n": r.hookload_n,
-        "top_tension_n": r.top_tension_n,
-        "surface_torque_n_m": r.surface_torque_n_m,
+        "hookload_n": equilibrium.then_some(r.hookload_n),
+        "top_tension_n": equilibrium.then_some(r.top_tension_n),
+        "surface_torque_n_m": equilibrium.then_some(r.surface_torque_n_m),
         "wob_n": r.load.wob,
         "bit_torque_n_m": r.load.bit_torque,
         "rpm": r.load.rpm,
         "axial_speed_m_per_s": r.load.axial_speed,
         "neutral_points_md_m": r.neutral_points_md,
-        "max_wall_force_n_per_m": r.max_wall_force.0,
-        "max_wall_force_md_m": r.max_wall_force.1,
+        "max_wall_force_n_per_m": equilibrium.then_some(r.max_wall_force.0),
+        "max_wall_force_md_m": equilibrium.then_some(r.max_wall_force.1),
         "buckled": r.buckled.iter().map(|b| json!({"top_md_m": b.top_md, "bottom_md_m": b.bottom_md, "mode": state_name(b.state)})).collect::<Vec<_>>(),
+        "lifted_off": r.lifted_off.iter().map(|&(top, bottom)| json!({"top_md_m": top, "bottom_md_m": bottom})).collect::<Vec<_>>(),
         "lowest_safety_factor": r.worst.as_ref().map(|w| w.safety_factor),
         "lowest_safety_factor_md_m": r.worst.as_ref().map(|w| w.md),
         "lowest_safety_factor_component": r.worst.as_ref().map(|w| w.component.clone()),
         "max_percent_yield": r.worst.as_ref().map(|w| w.percent_yield),
-        "lockup": r.lockup.as_ref().map(|l| json!({"md_m": l.md, "cause": format!("{:?}", l.cause).to_lowercase(), "requested_wob_n": l.requested_wob, "max_wob_n": l.max_wob, "message": l.message})),
-        "joints": r.joints.iter().map(|j| json!({"component": comp(j.component), "joint": j.joint + 1, "top_md_m": j.top_md, "bottom_md_m": j.bottom_md, "wall_force_n": j.wall_force})).collect::<Vec<_>>(),
-        "profile": r.nodes.iter().map(|n| json!({
+        "tool_joint_torque": r.connection.as_ref().map(|c| json!({
+            "md_m": c.md, "component": c.component, "torque_n_m": c.torque, "make_up_torque_n_m": c.make_up_torque,
+            "torsional_yield_n_m": c.torsional_yield, "make_up_margin": c.make_up_margin(), "yield_margin": c.yield_margin(),
+            "limits_defaulted": c.defaulted,
+        })),
+        "lockup": r.lockup.as_ref().map(|l| json!({"md_m": l.md, "cause": format!("{:?}", l.cause).to_lowercase(), "requested_wob_n": l.requested_wob, "max_wob_n": l.max_wob, "push_needed_n": l.push, "message": l.message})),
+        "joints": r.joints.iter().filter(|j| j.wall_force.is_finite()).map(|j| json!({"component": comp(j.component), "joint": j.joint + 1, "top_md_m": j.top_md, "bottom_md_m": j.bottom_md, "wall_force_n": j.wall_force})).collect::<Vec<_>>(),
+        "profile": r.nodes.iter().filter(|n| n.effective_tension.is_finite()).map(|n| json!({
             "md_m": n.md, "tvd_m": n.tvd, "component": comp(n.component),
             "effective_tension_n": n.effective_tension, "true_tension_n": n.true_tension, "torque_n_m": n.torque,
             "wall_force_n_per_m": n.wall_force_per_length, "wall_force_node_n": n.wall_force_node,
-            "sinusoidal_onset_n": n.limits.sinusoidal, "helical_onset_n": n.limits.helical, "buckling": state_name(n.buckling),
+            "sinusoidal_onset_n": n.limits.sinusoidal, "helical_onset_n": n.limits.helical, "lift_off_n": n.limits.lift_off,
+            "buckling": state_name(n.buckling), "lifted_off": n.lifted_off,
             "axial_stress_pa": n.stress.axial, "bending_stress_pa": n.stress.bending, "bending_magnification": n.stress.magnification,
+            "body_contact": n.stress.body_contact, "hoop_stress_pa": n.stress.hoop, "radial_stress_pa": n.stress.radial,
             "shear_stress_pa": n.stress.shear, "von_mises_pa": n.stress.von_mises, "percent_yield": n.stress.percent_yield,
             "safety_factor": n.stress.safety_factor,
         })).collect::<Vec<_>>(),
-    })
+    }))
 }
 
 fn intervals(r: &SoftStringResult, d: &Display) -> String {
@@ -86,6 +108,8 @@ pub fn run(a: &TdArgs) -> Result<()> {
     let doc = json!({
         "title": case.title, "bit_depth_m": case.bit_depth, "trajectory_model": case.trajectory.name(),
         "block_weight_n": case.soft.block_weight, "elements": mesh.len(),
+        "buckling_clearance": case.soft.clearance.name(),
+        "warnings": case.warnings,
         "operations": results.iter().map(|r| result_json(&case, r)).collect::<Vec<_>>(),
     });
     out_dir(&a.output.out)?;
@@ -120,14 +144,15 @@ pub fn run(a: &TdArgs) -> Result<()> {
         return Ok(());
     }
     println!(
-        "{} — bit at {:.1} {l} MD, {} elements, {} trajectory",
+        "{} — bit at {:.1} {l} MD, {} elements, {} trajectory, buckling on the {} clearance",
         if case.title.is_empty() { &case.file } else { &case.title },
         d.len(case.bit_depth),
         mesh.len(),
-        case.trajectory.name()
+        case.trajectory.name(),
+        case.soft.clearance.name().replace('_', " ")
     );
     println!(
-        "{:<22} {:>10} {:>10} {:>9} {:>14} {:>18} {:>24} {:>16}",
+        "{:<22} {:>10} {:>10} {:>9} {:>14} {:>18} {:>24} {:>16} {:>10}",
         "operation",
         format!("HL {f}"),
         format!("ST {t}"),
@@ -135,23 +160,29 @@ pub fn run(a: &TdArgs) -> Result<()> {
         format!("neutral {l}"),
         format!("max wall {lf} @{l}"),
         "buckled",
-        "min SF @"
+        "min SF @",
+        "TJ/MUT"
     );
     for r in &results {
         let np = r.neutral_points_md.first().map_or("-".to_string(), |m| format!("{:.0}{}", d.len(*m), if r.neutral_points_md.len() > 1 { "+" } else { "" }));
         let worst = r.worst.as_ref().map_or("-".into(), |w| format!("{:.2} @{:.0}", w.safety_factor, d.len(w.md)));
-        let num = |v: f64, decimals: usize| if r.valid { format!("{v:.decimals$}") } else { "locked".into() };
+        // A locked operation has no hookload the rig could read: the string
+        // does not move, or only if its top were pushed (stated below).
+        let no_hookload = r.lockup.is_some() && !(r.valid && r.hookload_n >= 0.0);
+        let num = |v: f64, decimals: usize, shown: bool| if shown { format!("{v:.decimals$}") } else { "locked".into() };
         let max_wall = if r.valid { format!("{:.0} @{:.0}", d.line(r.max_wall_force.0), d.len(r.max_wall_force.1)) } else { "-".into() };
+        let tj = r.connection.as_ref().filter(|c| c.torque > 0.0).map_or("-".into(), |c| format!("{:.0}%", 100.0 / c.make_up_margin()));
         println!(
-            "{:<22} {:>10} {:>10} {:>9.1} {:>14} {:>18} {:>24} {:>16}",
+            "{:<22} {:>10} {:>10} {:>9.1} {:>14} {:>18} {:>24} {:>16} {:>10}",
             r.load.name,
-            num(d.force(r.hookload_n), 1),
-            num(d.torque(r.surface_torque_n_m), 2),
+            num(d.force(r.hookload_n), 1, !no_hookload),
+            num(d.torque(r.surface_torque_n_m), 2, r.valid),
             d.force(r.load.wob),
             np,
             max_wall,
             intervals(r, &d),
-            worst
+            worst,
+            tj
         );
         if let Some(lock) = &r.lockup {
             println!("  {}", lock.message);
@@ -161,6 +192,29 @@ pub fn run(a: &TdArgs) -> Result<()> {
                 println!("  warning: {} exceeds yield at {:.0} {l} ({} , {:.0}% of yield)", r.load.name, d.len(w.md), w.component, w.percent_yield);
             }
         }
+        if let Some(c) = &r.connection {
+            let at = format!("{} at {:.0} {l} ({})", r.load.name, d.len(c.md), c.component);
+            if c.yield_margin() < 1.0 {
+                println!(
+                    "  warning: {at}: torque {:.1} {t} exceeds the connection's torsional yield {:.1} {t}",
+                    d.torque(c.torque),
+                    d.torque(c.torsional_yield)
+                );
+            } else if c.make_up_margin() < 1.0 {
+                println!(
+                    "  warning: {at}: torque {:.1} {t} exceeds the make-up torque {:.1} {t}; the joint makes up downhole",
+                    d.torque(c.torque),
+                    d.torque(c.make_up_torque)
+                );
+            }
+        }
+        if !r.lifted_off.is_empty() {
+            let (top, bottom) = (r.lifted_off[0].0, r.lifted_off[r.lifted_off.len() - 1].1);
+            println!("  {}: compression lifts the pipe off the low side of the drop between {:.0} and {:.0} {l}", r.load.name, d.len(top), d.len(bottom));
+        }
+    }
+    if results.iter().any(|r| r.connection.as_ref().is_some_and(|c| c.defaulted)) {
+        println!("note: TJ/MUT is the largest torque over the tool joints' make-up torque; limits not given in the case are 60 % / 80 % defaults (API RP 7G)");
     }
     for w in &case.warnings {
         println!("warning: {w}");

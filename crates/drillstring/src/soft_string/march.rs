@@ -255,11 +255,8 @@ impl<'a> SoftStringModel<'a> {
     /// force averaged over a pitch of the helix.
     #[inline]
     fn rates(&self, end: &End, f: f64, p: &Prep, axial: f64) -> (f64, f64) {
-        let wc = if self.options.buckling && f < -end.helical {
-            buckling::helical_wall_force(p.ei, p.buckling_clearance, f, end.kk.sqrt())
-        } else {
-            end.wall(f)
-        };
+        let wc =
+            if self.options.buckling && f < -end.helical { buckling::helical_wall_force(p.ei, p.buckling_clearance, f, end.kk.sqrt()) } else { end.wall(f) };
         (p.w * p.cos_mean + axial * wc, wc)
     }
 

@@ -13,7 +13,7 @@ pub mod stress;
 pub use buckling::{BucklingClearance, BucklingCriteria, BucklingLimits, BucklingState};
 pub use march::{ModelBuffers, SoftStringModel};
 pub use operation::{LoadCase, OperationKind};
-pub use result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, Summary, WorstPoint};
+pub use result::{BuckledInterval, ConnectionCheck, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, Summary, WorstPoint};
 
 use crate::error::ModelError;
 use crate::mesh::Mesh;
@@ -51,7 +51,15 @@ pub struct SoftStringOptions {
 
 impl Default for SoftStringOptions {
     fn default() -> Self {
-        SoftStringOptions { buckling: true, criteria: BucklingCriteria::default(), clearance: BucklingClearance::default(), block_weight: 0.0, tolerance: 1e-10, max_iterations: 30, friction: None }
+        SoftStringOptions {
+            buckling: true,
+            criteria: BucklingCriteria::default(),
+            clearance: BucklingClearance::default(),
+            block_weight: 0.0,
+            tolerance: 1e-10,
+            max_iterations: 30,
+            friction: None,
+        }
     }
 }
 

@@ -5,7 +5,7 @@
 use super::buckling::{self, BucklingLimits, BucklingState};
 use super::march::{March, SoftStringModel};
 use super::operation::LoadCase;
-use super::result::{BuckledInterval, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, WorstPoint};
+use super::result::{BuckledInterval, ConnectionCheck, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, WorstPoint};
 use super::stress::{self, NodeLoads, Section};
 use crate::error::ModelError;
 use wellpath::Vec3;
@@ -42,6 +42,7 @@ impl SoftStringModel<'_> {
             joints: self.joint_forces(&march),
             lockup,
             worst: if valid { self.worst_point(&nodes) } else { None },
+            connection: if valid { self.connection_check(&nodes) } else { None },
             nodes,
         })
     }
@@ -65,8 +66,8 @@ impl SoftStringModel<'_> {
             LockUpCause::StringWeight => format!("the string's weight is too small (most compressed at {md:.1} m MD)"),
         };
         let hookload = march.tension[0] + self.options.block_weight;
-        let push =
-            if hookload.is_finite() && hookload < 0.0 { format!("; the top would have to be pushed with {:.1} kN", -hookload / 1e3) } else { String::new() };
+        let push_n = (hookload.is_finite() && hookload < 0.0).then_some(-hookload);
+        let push = push_n.map_or(String::new(), |p| format!("; the top would have to be pushed with {:.1} kN", p / 1e3));
         let message = if load.wob > 0.0 && wob > 0.0 {
             format!(
                 "lock-up: {} cannot deliver the requested WOB of {:.1} kN; at most {:.1} kN reaches the bit with the hookload at zero: {what}",
@@ -79,7 +80,7 @@ impl SoftStringModel<'_> {
         } else {
             format!("lock-up: {} cannot move the string down: {what}{push}", load.name)
         };
-        LockUp { md, cause, requested_wob: load.wob, max_wob: wob, message }
+        LockUp { md, cause, requested_wob: load.wob, max_wob: wob, push: push_n, message }
     }
 
     fn node_results(&self, m: &March) -> Vec<NodeResult> {
@@ -179,6 +180,21 @@ impl SoftStringModel<'_> {
             }
         }
         out
+    }
+
+    fn connection_check(&self, nodes: &[NodeResult]) -> Option<ConnectionCheck> {
+        nodes
+            .iter()
+            .filter_map(|n| self.component(n.component).connection.map(|c| (n, c)))
+            .min_by(|(a, ca), (b, cb)| (ca.make_up_torque / a.torque.abs()).total_cmp(&(cb.make_up_torque / b.torque.abs())))
+            .map(|(n, c)| ConnectionCheck {
+                md: n.md,
+                component: self.component(n.component).spec.name.clone(),
+                torque: n.torque.abs(),
+                make_up_torque: c.make_up_torque,
+                torsional_yield: c.torsional_yield,
+                defaulted: c.defaulted,
+            })
     }
 
     fn worst_point(&self, nodes: &[NodeResult]) -> Option<WorstPoint> {

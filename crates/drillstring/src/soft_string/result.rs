@@ -85,6 +85,9 @@ pub struct LockUp {
     pub requested_wob: f64,
     /// The largest WOB this operation can deliver, N (the results are for it).
     pub max_wob: f64,
+    /// How hard the top would have to be pushed down to move the string
+    /// (hookload below zero), N; None where the march ran away.
+    pub push: Option<f64>,
     /// Plain statement of what happened.
     pub message: String,
 }
@@ -100,6 +103,36 @@ pub struct WorstPoint {
     pub safety_factor: f64,
     /// Von Mises as percent of yield.
     pub percent_yield: f64,
+}
+
+/// The most loaded tool joint of a run: torque against the connection's
+/// make-up torque and torsional yield.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConnectionCheck {
+    /// MD, m.
+    pub md: f64,
+    /// Component name.
+    pub component: String,
+    /// |Torque| there, N·m.
+    pub torque: f64,
+    /// Make-up torque of the connection, N·m.
+    pub make_up_torque: f64,
+    /// Torsional yield of the connection, N·m.
+    pub torsional_yield: f64,
+    /// True when the limits are the defaults (none given in the case).
+    pub defaulted: bool,
+}
+
+impl ConnectionCheck {
+    /// Make-up torque / |torque|: below 1 the connection makes up further
+    /// downhole (infinite without torque).
+    pub fn make_up_margin(&self) -> f64 {
+        self.make_up_torque / self.torque
+    }
+    /// Torsional yield / |torque|.
+    pub fn yield_margin(&self) -> f64 {
+        self.torsional_yield / self.torque
+    }
 }
 
 /// Headline numbers of a run (what a trip schedule keeps).
@@ -148,4 +181,6 @@ pub struct SoftStringResult {
     pub lockup: Option<LockUp>,
     /// The lowest safety factor.
     pub worst: Option<WorstPoint>,
+    /// The tool joint with the smallest make-up-torque margin.
+    pub connection: Option<ConnectionCheck>,
 }

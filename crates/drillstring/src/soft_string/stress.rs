@@ -157,10 +157,8 @@ pub fn stresses(s: &Section, loads: &NodeLoads) -> Stresses {
     let outer = (hoop_at(b2), -po, 1.0);
     // A solid section has no inner fibre to check.
     let fibres: &[(f64, f64, f64)] = if a2 > 0.0 { &[outer, (hoop_at(a2), -pi, s.id / s.od)] } else { &[outer] };
-    let von_mises = fibres
-        .iter()
-        .flat_map(|&(h, r, scale)| [1.0, -1.0].map(|side| von_mises(axial + side * bending * scale, h, r, shear * scale)))
-        .fold(0.0, f64::max);
+    let von_mises =
+        fibres.iter().flat_map(|&(h, r, scale)| [1.0, -1.0].map(|side| von_mises(axial + side * bending * scale, h, r, shear * scale))).fold(0.0, f64::max);
     Stresses {
         axial,
         bending,
