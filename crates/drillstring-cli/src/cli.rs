@@ -100,9 +100,9 @@ pub struct BroomstickArgs {
     /// Measured points CSV to overlay (depth_ft, hookload_klbf, torque_kft.lbf, operation).
     #[arg(long)]
     pub measured: Option<PathBuf>,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
+    /// Worker threads, 1 to 1024 (default: all cores).
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024))]
+    pub threads: Option<u16>,
     /// Output options.
     #[command(flatten)]
     pub output: OutputArgs,

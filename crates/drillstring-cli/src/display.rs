@@ -31,6 +31,16 @@ pub struct Display {
     pub field: bool,
 }
 
+/// A number for a CSV cell with `decimals` places; empty where the value
+/// does not apply (NaN or infinite).
+pub fn cell(v: f64, decimals: usize) -> String {
+    if v.is_finite() {
+        format!("{v:.decimals$}")
+    } else {
+        String::new()
+    }
+}
+
 const LBF: f64 = 4.448_221_615_260_5;
 const FT: f64 = 0.3048;
 

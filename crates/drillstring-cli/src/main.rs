@@ -10,6 +10,7 @@ mod plot;
 mod units;
 
 use clap::Parser;
+use std::io::Write;
 
 fn main() {
     // Rust ignores SIGPIPE, so printing into a closed pipe (`| head`) would
@@ -19,9 +20,18 @@ fn main() {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
-    let args = cli::Cli::parse();
+    let args = match cli::Cli::try_parse() {
+        Ok(a) => a,
+        Err(e) => {
+            // Help and version go to stdout with exit 0, usage errors to stderr
+            // with exit 2; a failed write is a failure either way.
+            let code = if e.print().is_err() { 2 } else { e.exit_code() };
+            std::process::exit(code);
+        }
+    };
     if let Err(e) = commands::run(args) {
-        eprintln!("error: {e}");
+        // Nothing more can be done if stderr itself cannot be written.
+        let _ = writeln!(std::io::stderr(), "error: {e}");
         std::process::exit(2);
     }
 }

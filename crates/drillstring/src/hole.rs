@@ -69,6 +69,43 @@ impl Hole {
         Ok(Hole { sections })
     }
 
+    /// Checks that every component of `string` laid from the bit at
+    /// `bit_depth` m fits through every section it has passed: its largest
+    /// diameter (tool joint, blade, bit) must not exceed the smallest casing
+    /// ID or hole diameter above its bottom.
+    pub fn check_passage(&self, string: &crate::string::DrillString, bit_depth: f64) -> Result<(), ModelError> {
+        for (i, c) in string.components().iter().enumerate() {
+            let bottom = bit_depth - string.offset(i);
+            if bottom <= 0.0 {
+                break;
+            }
+            let mut top = 0.0;
+            for (k, s) in self.sections.iter().enumerate() {
+                if top >= bottom {
+                    break;
+                }
+                if c.contact_od > s.diameter * (1.0 + 1e-9) {
+                    return Err(ModelError::Invalid {
+                        item: format!("component '{}'", c.spec.name),
+                        message: format!(
+                            "its largest diameter {:.3} in ({:.1} mm) cannot pass hole section {} ({} of {:.3} in, {:.1}–{:.1} m) on the way to {:.1} m",
+                            c.contact_od / 0.0254,
+                            c.contact_od * 1e3,
+                            k + 1,
+                            if s.kind == HoleKind::Cased { "casing ID" } else { "open hole" },
+                            s.diameter / 0.0254,
+                            top,
+                            s.bottom_md,
+                            bottom
+                        ),
+                    });
+                }
+                top = s.bottom_md;
+            }
+        }
+        Ok(())
+    }
+
     /// Sections, surface down.
     pub fn sections(&self) -> &[HoleSection] {
         &self.sections

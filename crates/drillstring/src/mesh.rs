@@ -204,6 +204,16 @@ impl Mesh {
         if top_of_string > start + 1e-6 {
             return Err(ModelError::StringTooShort { string_m: string.length(), bit_m: bit_depth });
         }
+        hole.check_passage(string, bit_depth)?;
+        for c in string.components() {
+            let w = c.buoyed_weight_per_length(fluid.inside_density, fluid.annulus_density);
+            if w < 0.0 {
+                return Err(ModelError::Invalid {
+                    item: format!("component '{}'", c.spec.name),
+                    message: format!("floats in this fluid (buoyed weight {w:.1} N/m): the soft-string model needs pipe heavier than the fluid it displaces"),
+                });
+            }
+        }
         let top = start;
         if (bit_depth - top) / options.step > MAX_ELEMENTS as f64 {
             return Err(ModelError::Invalid {

@@ -65,9 +65,13 @@ impl ProfileBuilder {
         Ok(self)
     }
 
-    /// Holds until MD `md` m (no-op if already there).
+    /// Holds until MD `md` m (no-op if already there; an MD above the
+    /// current end is an error, a profile never goes back up in MD).
     pub fn hold_to(self, md: f64) -> Result<Self, SurveyError> {
         let l = md - self.last().md;
+        if !l.is_finite() || l < -1e-9 {
+            return Err(SurveyError::InvalidParameter(format!("hold to MD {md} m is above the end of the profile so far ({} m)", self.last().md)));
+        }
         if l > 1e-9 {
             self.hold(l)
         } else {

@@ -144,6 +144,42 @@ impl MinCurve {
         MinCurve { points, mds, arcs }
     }
 
+    /// The shallowest point of the path: (TVD, MD), m. Between stations an
+    /// arc that turns from going up to going down peaks where its tangent is
+    /// horizontal; that point counts too.
+    pub fn shallowest(&self) -> (f64, f64) {
+        let mut best = (f64::INFINITY, 0.0);
+        for (k, p) in self.points.iter().enumerate() {
+            if p.position.tvd < best.0 {
+                best = (p.position.tvd, p.md);
+            }
+            let Some(arc) = self.arcs.get(k) else { continue };
+            let t2 = arc.eval(arc.length).1;
+            if arc.t1.d < 0.0 && t2.d > 0.0 {
+                // t·e_v = t1.d cos φ + u.d sin φ vanishes at the peak.
+                let phi = (-arc.t1.d).atan2(arc.u.d).clamp(0.0, arc.dogleg);
+                let l = phi / arc.dogleg * arc.length;
+                let tvd = p.position.tvd + arc.eval(l).0.d;
+                if tvd < best.0 {
+                    best = (tvd, p.md + l);
+                }
+            }
+        }
+        best
+    }
+
+    /// Checks that the path never rises above the surface (TVD < 0 beyond
+    /// 1 mm): a survey that does has a wrong inclination or tie-on.
+    pub fn check_below_surface(&self) -> Result<(), SurveyError> {
+        let (tvd, md) = self.shallowest();
+        if tvd < -1e-3 {
+            return Err(SurveyError::InvalidParameter(format!(
+                "the well rises above the surface: TVD {tvd:.2} m at MD {md:.2} m (check inclinations above 90° and the tie-on)"
+            )));
+        }
+        Ok(())
+    }
+
     /// The computed stations.
     pub fn points(&self) -> &[StationPoint] {
         &self.points

@@ -3,6 +3,7 @@
 
 use crate::error::SurveyError;
 use crate::survey::{Station, Survey};
+use crate::Vec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -38,26 +39,63 @@ pub struct Tortuosity {
     pub kind: TortuosityKind,
 }
 
+/// Steepest dogleg severity a tortuosity interval may imply, rad/m
+/// (30°/30 m: beyond anything a drilled hole carries).
+pub const MAX_TORTUOSITY_DLS: f64 = std::f64::consts::PI / 180.0;
+
 /// Applies the tortuosity intervals to the survey's stations. Stations must be
-/// dense enough to carry the perturbation (resample first: at most a quarter
-/// of the sinusoid's period). The azimuth change is divided by sin(inc) (where
-/// inc > 1°) so that the lateral dogleg has the same amplitude as the vertical.
+/// dense enough to carry the perturbation: at least four per period of a
+/// sinusoid. Each station's tangent is tilted by the perturbation's angles
+/// towards the high side and to the right (so a vertical hole is perturbed
+/// like any other, without clamping the inclination). Amplitudes must be
+/// non-negative and imply at most [`MAX_TORTUOSITY_DLS`].
 pub fn apply(survey: &Survey, intervals: &[Tortuosity]) -> Result<Survey, SurveyError> {
     let mut stations: Vec<Station> = survey.stations().to_vec();
     for t in intervals {
         if !(t.top.is_finite() && t.bottom.is_finite() && t.bottom > t.top) {
             return Err(SurveyError::InvalidParameter(format!("tortuosity interval {}..{} m is empty or not finite", t.top, t.bottom)));
         }
+        let inside: Vec<usize> = (0..stations.len()).filter(|&i| stations[i].md >= t.top && stations[i].md <= t.bottom).collect();
+        let spacing = inside.windows(2).map(|w| stations[w[1]].md - stations[w[0]].md).fold(0.0, f64::max);
+        let dls_of = |rate: f64| format!("{:.1}°/30 m", rate.to_degrees() * 30.0);
+        let (amplitude, implied_dls) = match t.kind {
+            TortuosityKind::Sinusoidal { amplitude, period } => {
+                if !(period.is_finite() && period > 0.0) {
+                    return Err(SurveyError::InvalidParameter("sinusoidal tortuosity needs a positive period".into()));
+                }
+                if spacing > period / 4.0 {
+                    return Err(SurveyError::InvalidParameter(format!(
+                        "a tortuosity period of {period} m needs stations at most {:.2} m apart; they are {spacing:.2} m apart (lower the tortuosity step)",
+                        period / 4.0
+                    )));
+                }
+                // A corkscrew of amplitude A and period P turns at 2πA/P.
+                (amplitude, std::f64::consts::TAU * amplitude / period)
+            }
+            // Neighbours differ by up to 2A in each of two directions.
+            TortuosityKind::Random { amplitude, .. } => (amplitude, if spacing > 0.0 { 2.0 * std::f64::consts::SQRT_2 * amplitude / spacing } else { 0.0 }),
+        };
+        if !(amplitude.is_finite() && amplitude >= 0.0) {
+            return Err(SurveyError::InvalidParameter(format!("tortuosity amplitude {amplitude} rad must be a non-negative angle")));
+        }
+        if implied_dls > MAX_TORTUOSITY_DLS {
+            return Err(SurveyError::InvalidParameter(format!(
+                "tortuosity of amplitude {:.2}° over {t_top}..{t_bottom} m implies a dogleg severity of {}, above the {} a hole can have",
+                amplitude.to_degrees(),
+                dls_of(implied_dls),
+                dls_of(MAX_TORTUOSITY_DLS),
+                t_top = t.top,
+                t_bottom = t.bottom
+            )));
+        }
         let mut rng = match t.kind {
             TortuosityKind::Random { seed, .. } => Some(ChaCha8Rng::seed_from_u64(seed)),
             TortuosityKind::Sinusoidal { .. } => None,
         };
-        for s in stations.iter_mut().filter(|s| s.md >= t.top && s.md <= t.bottom) {
-            let (d_inc, d_lat) = match t.kind {
+        for &i in &inside {
+            let s = &mut stations[i];
+            let (d_high, d_right) = match t.kind {
                 TortuosityKind::Sinusoidal { amplitude, period } => {
-                    if !(period.is_finite() && period > 0.0 && amplitude.is_finite()) {
-                        return Err(SurveyError::InvalidParameter("sinusoidal tortuosity needs a finite amplitude and a positive period".into()));
-                    }
                     let phase = std::f64::consts::TAU * (s.md - t.top) / period;
                     (amplitude * phase.sin(), amplitude * phase.cos() - amplitude)
                 }
@@ -66,9 +104,17 @@ pub fn apply(survey: &Survey, intervals: &[Tortuosity]) -> Result<Survey, Survey
                     (amplitude * r.gen_range(-1.0..=1.0), amplitude * r.gen_range(-1.0..=1.0))
                 }
             };
-            let sin_inc = s.inc.sin().max(1f64.to_radians().sin());
-            s.inc = (s.inc + d_inc).clamp(0.0, std::f64::consts::PI);
-            s.azi += d_lat / sin_inc;
+            // High-side and right-hand unit vectors of the tangent (defined by
+            // the station's azimuth even where the hole is vertical).
+            let (si, ci) = s.inc.sin_cos();
+            let (sa, ca) = s.azi.sin_cos();
+            let t0 = Vec3::new(si * ca, si * sa, ci);
+            let high = Vec3::new(ci * ca, ci * sa, -si);
+            let right = Vec3::new(-sa, ca, 0.0);
+            let tilted = t0 * (d_high.cos() * d_right.cos()) + high * d_high.sin() + right * d_right.sin();
+            let (inc, azi) = tilted.normalized().inc_azi();
+            // A vertical result keeps the station's azimuth.
+            (s.inc, s.azi) = (inc, if inc < 1e-12 { s.azi } else { azi });
         }
     }
     Survey::with_tie_on(stations, survey.tie_on())

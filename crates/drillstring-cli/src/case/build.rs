@@ -215,6 +215,12 @@ fn survey(c: &Ctx, w: &WellSpec, read: &dyn Fn(&str) -> Result<String, String>) 
     if given != 1 {
         return Err(c.err("well", "give exactly one of survey_file, stations or profile"));
     }
+    if w.profile.is_some() && tie_on.is_some() {
+        return Err(c.err("well.tie_on", "a profile starts vertical at MD 0 at the surface; tie_on applies to survey_file and stations only"));
+    }
+    if w.profile.is_none() && w.station_step.is_some() {
+        return Err(c.err("well.station_step", "applies to a profile only"));
+    }
     let geo = |field: &str, e: wellpath::SurveyError| c.err(field, e);
     let base = if let Some(f) = &w.survey_file {
         let text = read(f).map_err(|m| c.err("well.survey_file", m))?;
@@ -254,8 +260,15 @@ fn survey(c: &Ctx, w: &WellSpec, read: &dyn Fn(&str) -> Result<String, String>) 
         }
         b.build().map_err(|e| geo("well.profile", e))?
     };
+    let checked = |s: Survey| -> Result<Survey, InputError> {
+        MinCurve::new(&s).check_below_surface().map_err(|e| geo("well", e))?;
+        Ok(s)
+    };
     if w.tortuosity.is_empty() {
-        return Ok(base);
+        if w.tortuosity_step.is_some() {
+            return Err(c.err("well.tortuosity_step", "applies only with tortuosity intervals"));
+        }
+        return checked(base);
     }
     let step = c.opt("well.tortuosity_step", &w.tortuosity_step, Quantity::Length)?.unwrap_or(10.0 * 0.3048);
     let mc = MinCurve::new(&base);
@@ -283,7 +296,7 @@ fn survey(c: &Ctx, w: &WellSpec, read: &dyn Fn(&str) -> Result<String, String>) 
     }
     let mds = mc.resample_mds(step, &keep).map_err(|e| geo("well.tortuosity_step", e))?;
     let dense = mc.resample(&mds).map_err(|e| geo("well.tortuosity", e))?;
-    tortuosity::apply(&dense, &intervals).map_err(|e| geo("well.tortuosity", e))
+    checked(tortuosity::apply(&dense, &intervals).map_err(|e| geo("well.tortuosity", e))?)
 }
 
 fn hole(c: &Ctx, h: &HoleSpec) -> Result<Hole, InputError> {

@@ -1,10 +1,10 @@
 //! `drillstring broomstick CASE`: trip schedules over bit depth for every
 //! friction pair, with measured points overlaid.
 
-use super::{load_case, out_dir, write_file};
+use super::{load_case, out_dir, schedule_depths, without_nulls, write_file};
 use crate::case::measured_points;
 use crate::cli::BroomstickArgs;
-use crate::display::Display;
+use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use anyhow::Result;
 use drillstring::schedule::{self, Schedule};
@@ -34,7 +34,7 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         measured.extend(measured_points(&text, &name)?);
     }
     let ops: Vec<_> = b.operations.iter().map(|&i| case.operations[i].clone()).collect();
-    let sched = Schedule { bit_depths: schedule::depths(b.depth_step, case.bit_depth)?, friction: b.friction.clone(), operations: ops.clone() };
+    let sched = Schedule { bit_depths: schedule_depths(&case, b.depth_step)?, friction: b.friction.clone(), operations: ops.clone() };
     let bar = if !a.output.json && std::io::stderr().is_terminal() && sched.bit_depths.len() > 20 {
         let pb = ProgressBar::new(sched.bit_depths.len() as u64);
         pb.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} depths {eta}").expect("valid template"));
@@ -47,21 +47,23 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
             pb.inc(1);
         }
     };
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build()?;
-    let points = pool.install(|| schedule::run(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, &case.soft, &sched, &tick))?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.map_or(0, usize::from)).build()?;
+    let points = pool
+        .install(|| schedule::run(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, &case.soft, &sched, &tick))
+        .map_err(|e| anyhow::anyhow!("{}: broomstick: {e}", case.file))?;
     if let Some(pb) = bar {
         pb.finish_and_clear();
     }
     let d = Display::new(a.output.units);
     let (l, f, t) = (d.length.0, d.force.0, d.torque.0);
-    let doc = json!({
+    let doc = without_nulls(json!({
         "title": case.title,
         "points": points.iter().map(|p| json!({
             "bit_depth_m": p.bit_depth, "operation": ops[p.operation].name, "kind": ops[p.operation].kind.name(),
             "friction_cased": b.friction[p.friction].cased, "friction_open": b.friction[p.friction].open,
             "hookload_n": p.summary.hookload, "surface_torque_n_m": p.summary.surface_torque, "wob_n": p.summary.wob, "locked": p.summary.locked,
         })).collect::<Vec<_>>(),
-    });
+    }));
     out_dir(&a.output.out)?;
     write_file(&a.output.out.join("broomstick.json"), &serde_json::to_string(&doc)?)?;
     let mut csv = format!("bit_depth_{l},operation,friction_cased,friction_open,hookload_{f},surface_torque_{t},wob_{f},locked\n");
@@ -69,14 +71,14 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         let fr = b.friction[p.friction];
         writeln!(
             csv,
-            "{:.2},{},{},{},{:.4},{:.4},{:.4},{}",
-            d.len(p.bit_depth),
+            "{},{},{},{},{},{},{},{}",
+            cell(d.len(p.bit_depth), 2),
             ops[p.operation].name,
             fr.cased,
             fr.open,
-            d.force(p.summary.hookload),
-            d.torque(p.summary.surface_torque),
-            d.force(p.summary.wob),
+            cell(d.force(p.summary.hookload), 4),
+            cell(d.torque(p.summary.surface_torque), 4),
+            cell(d.force(p.summary.wob), 4),
             p.summary.locked
         )?;
     }
@@ -139,17 +141,17 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         }
     }
     if a.output.json {
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        outln!("{}", serde_json::to_string_pretty(&doc)?);
         return Ok(());
     }
-    println!("broomstick: {} depths × {} friction pairs × {} operations = {} runs", sched.bit_depths.len(), b.friction.len(), ops.len(), points.len());
+    outln!("broomstick: {} depths × {} friction pairs × {} operations = {} runs", sched.bit_depths.len(), b.friction.len(), ops.len(), points.len());
     // Hookload vs bit depth per operation, one column per friction pair, at
     // about 12 depths (every depth is in broomstick.csv).
     let stride = (sched.bit_depths.len() / 12).max(1);
     for (oi, op) in ops.iter().enumerate() {
-        println!("{} — hookload ({f}) by friction pair (cased/open):", op.name);
+        outln!("{} — hookload ({f}) by friction pair (cased/open):", op.name);
         let header: Vec<String> = b.friction.iter().map(|fr| format!("{:.2}/{:.2}", fr.cased, fr.open)).collect();
-        println!("{:>12} {}", format!("depth {l}"), header.iter().map(|h| format!("{h:>11}")).collect::<String>());
+        outln!("{:>12} {}", format!("depth {l}"), header.iter().map(|h| format!("{h:>11}")).collect::<String>());
         for (k, &depth) in sched.bit_depths.iter().enumerate() {
             if k % stride != 0 && k + 1 != sched.bit_depths.len() {
                 continue;
@@ -158,7 +160,8 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
                 .map(|fi| {
                     let p = points.iter().find(|p| p.operation == oi && p.friction == fi && p.bit_depth == depth).expect("every point computed");
                     let v = d.force(p.summary.hookload);
-                    let cell = if !v.is_finite() {
+                    // A locked run with no (or a negative) hookload cannot be read on the rig.
+                    let cell = if !(v.is_finite() && v >= 0.0) {
                         "locked".to_string()
                     } else if p.summary.locked {
                         format!("{v:.1}*")
@@ -168,16 +171,16 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
                     format!("{cell:>11}")
                 })
                 .collect();
-            println!("{:>12.0} {cells}", d.len(depth));
+            outln!("{:>12.0} {cells}", d.len(depth));
         }
     }
-    println!("(* = the requested load is not carried: lock-up or a string too light for the WOB)");
-    println!("at bit depth {:.1} {l}:", d.len(case.bit_depth));
-    println!("{:<22} {:>12} {:>12} {:>12} {:>8}", "operation", "μ cased/open", format!("HL {f}"), format!("ST {t}"), "limited");
+    outln!("(* = the requested load is not carried: lock-up or a string too light for the WOB)");
+    outln!("at bit depth {:.1} {l}:", d.len(case.bit_depth));
+    outln!("{:<22} {:>12} {:>12} {:>12} {:>8}", "operation", "μ cased/open", format!("HL {f}"), format!("ST {t}"), "limited");
     for p in points.iter().filter(|p| (p.bit_depth - case.bit_depth).abs() < 1e-6) {
         let fr = b.friction[p.friction];
-        let num = |v: f64, decimals: usize| if v.is_finite() { format!("{v:.decimals$}") } else { "locked".into() };
-        println!(
+        let num = |v: f64, decimals: usize| if v.is_finite() && !(p.summary.locked && v < 0.0) { format!("{v:.decimals$}") } else { "locked".into() };
+        outln!(
             "{:<22} {:>12} {:>12} {:>12} {:>8}",
             ops[p.operation].name,
             format!("{:.2}/{:.2}", fr.cased, fr.open),
@@ -188,7 +191,7 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
     }
     let locked: Vec<_> = points.iter().filter(|p| p.summary.locked).collect();
     if let Some(first) = locked.iter().min_by(|a, b| a.bit_depth.total_cmp(&b.bit_depth)) {
-        println!(
+        outln!(
             "{} of {} runs cannot carry the requested load (lock-up, or a string too light for the WOB); the shallowest: {} at μ {:.2}/{:.2}, bit depth {:.0} {l}",
             locked.len(),
             points.len(),
@@ -199,8 +202,8 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         );
     }
     if !measured.is_empty() {
-        println!("{} measured points overlaid", measured.len());
+        outln!("{} measured points overlaid", measured.len());
     }
-    println!("CSV, JSON and charts in {}", a.output.out.display());
+    outln!("CSV, JSON and charts in {}", a.output.out.display());
     Ok(())
 }

@@ -1,5 +1,14 @@
 //! The commands behind the CLI.
 
+/// `println!` that returns the write error (a full disk, a closed file)
+/// from the enclosing function instead of panicking.
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        std::io::Write::write_fmt(&mut std::io::stdout().lock(), format_args!("{}\n", format_args!($($arg)*)))
+            .map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?
+    };
+}
+
 mod broomstick;
 mod check;
 mod survey;
@@ -8,6 +17,7 @@ mod td;
 use crate::case::{self, Case, Source};
 use crate::cli::{CaseSource, Cli, Command};
 use anyhow::Result;
+use std::io::Write;
 use std::path::Path;
 
 /// Runs the parsed command.
@@ -18,9 +28,23 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Td(a) => td::run(&a),
         Command::Broomstick(a) => broomstick::run(&a),
         Command::Example => {
-            print!("{}", case::EXAMPLE_CASE);
+            std::io::stdout().lock().write_all(case::EXAMPLE_CASE.as_bytes()).map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?;
             Ok(())
         }
+    }?;
+    std::io::stdout().flush().map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))
+}
+
+/// Drops every null (which is what serde_json makes of NaN and infinities)
+/// from objects, so that a key is either a number or absent: absent means
+/// "does not apply" (an onset where the pipe cannot buckle, the profile above
+/// a lock-up, the hookload of a run with no equilibrium).
+pub fn without_nulls(v: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value;
+    match v {
+        Value::Object(m) => Value::Object(m.into_iter().filter(|(_, v)| !v.is_null()).map(|(k, v)| (k, without_nulls(v))).collect()),
+        Value::Array(a) => Value::Array(a.into_iter().map(without_nulls).collect()),
+        v => v,
     }
 }
 
@@ -32,6 +56,21 @@ pub fn load_case(src: &CaseSource) -> Result<Case> {
         (None, false) => anyhow::bail!("give a case file or --example"),
     };
     Ok(case::load(source)?)
+}
+
+/// The mesh of the case at its bit depth, every model validation run on it
+/// (what `td` solves and `check` verifies).
+pub fn case_model_mesh(case: &Case) -> Result<drillstring::mesh::Mesh> {
+    let mesh = drillstring::mesh::Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
+    drillstring::soft_string::SoftStringModel::new(&mesh, &case.soft).map_err(|e| anyhow::anyhow!("{}: settings: {e}", case.file))?;
+    Ok(mesh)
+}
+
+/// The bit depths of the case's trip schedule (what `broomstick` runs and
+/// `check` verifies).
+pub fn schedule_depths(case: &Case, step: f64) -> Result<Vec<f64>> {
+    drillstring::schedule::depths(step, case.bit_depth).map_err(|e| anyhow::anyhow!("{}: broomstick.depth_step: {e}", case.file))
 }
 
 /// Creates the output directory.

@@ -19,6 +19,7 @@ pub fn run(a: &SurveyArgs) -> Result<()> {
     }
     let survey = parse_survey_csv(&text, &name, None)?;
     let mc = MinCurve::new(&survey);
+    mc.check_below_surface().map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
     let vs_azi = a.vs_azimuth_deg.to_radians();
     let stations: Vec<serde_json::Value> = mc
         .points()
@@ -114,10 +115,10 @@ pub fn run(a: &SurveyArgs) -> Result<()> {
         .map_err(anyhow::Error::msg)?;
     }
     if a.output.json {
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        outln!("{}", serde_json::to_string_pretty(&doc)?);
     } else {
         print!("{table}");
-        println!("closure {:.2} {l} at {:.2}°; files in {}", d.len(closure), closure_azi.to_degrees(), a.output.out.display());
+        outln!("closure {:.2} {l} at {:.2}°; files in {}", d.len(closure), closure_azi.to_degrees(), a.output.out.display());
     }
     Ok(())
 }

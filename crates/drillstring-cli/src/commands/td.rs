@@ -1,9 +1,9 @@
 //! `drillstring td CASE`: every operation of the case at its bit depth.
 
-use super::{load_case, out_dir, write_file};
+use super::{case_model_mesh, load_case, out_dir, without_nulls, write_file};
 use crate::case::Case;
 use crate::cli::TdArgs;
-use crate::display::Display;
+use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use anyhow::Result;
 use drillstring::prelude::*;
@@ -17,18 +17,6 @@ fn state_name(s: BucklingState) -> &'static str {
         BucklingState::None => "none",
         BucklingState::Sinusoidal => "sinusoidal",
         BucklingState::Helical => "helical",
-    }
-}
-
-/// Drops every null (which is what serde_json makes of NaN and infinities)
-/// from objects, so that a key is either a number or absent: absent means
-/// "does not apply" (an onset where the pipe cannot buckle, the profile above
-/// a lock-up).
-pub fn without_nulls(v: Value) -> Value {
-    match v {
-        Value::Object(m) => Value::Object(m.into_iter().filter(|(_, v)| !v.is_null()).map(|(k, v)| (k, without_nulls(v))).collect()),
-        Value::Array(a) => Value::Array(a.into_iter().map(without_nulls).collect()),
-        v => v,
     }
 }
 
@@ -99,8 +87,7 @@ pub fn run(a: &TdArgs) -> Result<()> {
     if case.operations.is_empty() {
         anyhow::bail!("{}: operations: the case lists no operations; add [[operations]] tables", case.file);
     }
-    let mesh = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
+    let mesh = case_model_mesh(&case)?;
     let model = SoftStringModel::new(&mesh, &case.soft)?;
     let results: Vec<SoftStringResult> = case.operations.par_iter().map(|op| model.solve(op)).collect::<Result<_, _>>()?;
     let d = Display::new(a.output.units);
@@ -116,23 +103,23 @@ pub fn run(a: &TdArgs) -> Result<()> {
     write_file(&a.output.out.join("td.json"), &serde_json::to_string(&doc)?)?;
     for r in &results {
         let mut csv = format!("md_{l},tvd_{l},effective_tension_{f},true_tension_{f},torque_{t},wall_force_{lf},sinusoidal_onset_{f},helical_onset_{f},buckling,von_mises_{s},percent_yield,safety_factor\n", lf = lf.replace('/', "_per_"), s = d.stress.0);
-        for n in &r.nodes {
-            writeln!(
-                csv,
-                "{:.3},{:.3},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.4},{:.3},{:.4}",
-                d.len(n.md),
-                d.len(n.tvd),
-                d.force(n.effective_tension),
-                d.force(n.true_tension),
-                d.torque(n.torque),
-                d.line(n.wall_force_per_length),
-                d.force(n.limits.sinusoidal),
-                d.force(n.limits.helical),
-                state_name(n.buckling),
-                d.stress(n.stress.von_mises),
-                n.stress.percent_yield,
-                n.stress.safety_factor
-            )?;
+        for n in r.nodes.iter().filter(|n| n.effective_tension.is_finite()) {
+            // A limit that does not apply (no buckling possible) is an empty cell.
+            let cells = [
+                cell(d.len(n.md), 3),
+                cell(d.len(n.tvd), 3),
+                cell(d.force(n.effective_tension), 4),
+                cell(d.force(n.true_tension), 4),
+                cell(d.torque(n.torque), 4),
+                cell(d.line(n.wall_force_per_length), 4),
+                cell(d.force(n.limits.sinusoidal), 4),
+                cell(d.force(n.limits.helical), 4),
+                state_name(n.buckling).to_string(),
+                cell(d.stress(n.stress.von_mises), 4),
+                cell(n.stress.percent_yield, 3),
+                cell(n.stress.safety_factor, 4),
+            ];
+            writeln!(csv, "{}", cells.join(","))?;
         }
         write_file(&a.output.out.join(format!("profile_{}.csv", slug(&r.load.name))), &csv)?;
     }
@@ -140,10 +127,10 @@ pub fn run(a: &TdArgs) -> Result<()> {
         plots(&case, &results, &d, &a.output.out)?;
     }
     if a.output.json {
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        outln!("{}", serde_json::to_string_pretty(&doc)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "{} — bit at {:.1} {l} MD, {} elements, {} trajectory, buckling on the {} clearance",
         if case.title.is_empty() { &case.file } else { &case.title },
         d.len(case.bit_depth),
@@ -151,7 +138,7 @@ pub fn run(a: &TdArgs) -> Result<()> {
         case.trajectory.name(),
         case.soft.clearance.name().replace('_', " ")
     );
-    println!(
+    outln!(
         "{:<22} {:>10} {:>10} {:>9} {:>14} {:>18} {:>24} {:>16} {:>10}",
         "operation",
         format!("HL {f}"),
@@ -172,7 +159,7 @@ pub fn run(a: &TdArgs) -> Result<()> {
         let num = |v: f64, decimals: usize, shown: bool| if shown { format!("{v:.decimals$}") } else { "locked".into() };
         let max_wall = if r.valid { format!("{:.0} @{:.0}", d.line(r.max_wall_force.0), d.len(r.max_wall_force.1)) } else { "-".into() };
         let tj = r.connection.as_ref().filter(|c| c.torque > 0.0).map_or("-".into(), |c| format!("{:.0}%", 100.0 / c.make_up_margin()));
-        println!(
+        outln!(
             "{:<22} {:>10} {:>10} {:>9.1} {:>14} {:>18} {:>24} {:>16} {:>10}",
             r.load.name,
             num(d.force(r.hookload_n), 1, !no_hookload),
@@ -185,23 +172,19 @@ pub fn run(a: &TdArgs) -> Result<()> {
             tj
         );
         if let Some(lock) = &r.lockup {
-            println!("  {}", lock.message);
+            outln!("  {}", lock.message);
         }
         if let Some(w) = &r.worst {
             if w.safety_factor < 1.0 {
-                println!("  warning: {} exceeds yield at {:.0} {l} ({} , {:.0}% of yield)", r.load.name, d.len(w.md), w.component, w.percent_yield);
+                outln!("  warning: {} exceeds yield at {:.0} {l} ({} , {:.0}% of yield)", r.load.name, d.len(w.md), w.component, w.percent_yield);
             }
         }
         if let Some(c) = &r.connection {
             let at = format!("{} at {:.0} {l} ({})", r.load.name, d.len(c.md), c.component);
             if c.yield_margin() < 1.0 {
-                println!(
-                    "  warning: {at}: torque {:.1} {t} exceeds the connection's torsional yield {:.1} {t}",
-                    d.torque(c.torque),
-                    d.torque(c.torsional_yield)
-                );
+                outln!("  warning: {at}: torque {:.1} {t} exceeds the connection's torsional yield {:.1} {t}", d.torque(c.torque), d.torque(c.torsional_yield));
             } else if c.make_up_margin() < 1.0 {
-                println!(
+                outln!(
                     "  warning: {at}: torque {:.1} {t} exceeds the make-up torque {:.1} {t}; the joint makes up downhole",
                     d.torque(c.torque),
                     d.torque(c.make_up_torque)
@@ -210,17 +193,29 @@ pub fn run(a: &TdArgs) -> Result<()> {
         }
         if !r.lifted_off.is_empty() {
             let (top, bottom) = (r.lifted_off[0].0, r.lifted_off[r.lifted_off.len() - 1].1);
-            println!("  {}: compression lifts the pipe off the low side of the drop between {:.0} and {:.0} {l}", r.load.name, d.len(top), d.len(bottom));
+            outln!("  {}: compression lifts the pipe off the low side of the drop between {:.0} and {:.0} {l}", r.load.name, d.len(top), d.len(bottom));
         }
     }
     if results.iter().any(|r| r.connection.as_ref().is_some_and(|c| c.defaulted)) {
-        println!("note: TJ/MUT is the largest torque over the tool joints' make-up torque; limits not given in the case are 60 % / 80 % defaults (API RP 7G)");
+        outln!("note: TJ/MUT is the largest torque over the tool joints' make-up torque; limits not given in the case are 60 % / 80 % defaults (API RP 7G)");
     }
     for w in &case.warnings {
-        println!("warning: {w}");
+        outln!("warning: {w}");
     }
-    println!("profiles, JSON and plots in {}", a.output.out.display());
+    outln!("profiles, JSON and plots in {}", a.output.out.display());
     Ok(())
+}
+
+/// The nodes of a result worth plotting: all of them, or for a march that ran
+/// away those below the point where its compression left any physical
+/// scale (twice the string's weight in air plus the WOB).
+fn plotted<'r>(case: &Case, r: &'r SoftStringResult) -> &'r [NodeResult] {
+    if r.valid {
+        return &r.nodes;
+    }
+    let scale = 2.0 * case.string.weight_in_air() + r.load.wob;
+    let first = r.nodes.iter().rposition(|n| !(n.effective_tension.is_finite() && n.effective_tension.abs() <= scale)).map_or(0, |k| k + 1);
+    &r.nodes[first.min(r.nodes.len())..]
 }
 
 fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path::Path) -> Result<()> {
@@ -229,10 +224,31 @@ fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path
         results
             .iter()
             .enumerate()
-            .map(|(i, r)| Series { label: r.load.name.clone(), points: r.nodes.iter().map(|n| (map(n), d.len(n.md))).collect(), style: Style::Line, color: i })
+            .map(|(i, r)| Series {
+                label: r.load.name.clone(),
+                points: plotted(case, r).iter().map(|n| (map(n), d.len(n.md))).filter(|p| p.0.is_finite()).collect(),
+                style: Style::Line,
+                color: i,
+            })
             .collect()
     };
     let mut tension = by_op(&|n| d.force(n.effective_tension));
+    // Lock points, marked on the tension chart: where a run-away march left
+    // the chart, or the most compressed point.
+    for (i, r) in results.iter().enumerate() {
+        if let Some(lock) = &r.lockup {
+            let nodes = plotted(case, r);
+            let at = if r.valid { nodes.iter().find(|n| n.md >= lock.md) } else { nodes.first() };
+            if let Some(n) = at {
+                tension.push(Series {
+                    label: format!("{} locks", r.load.name),
+                    points: vec![(d.force(n.effective_tension), d.len(n.md))],
+                    style: Style::Points,
+                    color: i,
+                });
+            }
+        }
+    }
     if let Some(r) = results.first() {
         tension.push(Series {
             label: "sinusoidal onset".into(),
@@ -284,6 +300,7 @@ fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path
                         points: r
                             .joints
                             .iter()
+                            .filter(|j| j.wall_force.is_finite())
                             .map(|j| (j.wall_force / if d.field { 4.448_221_615_260_5 } else { 1.0 }, d.len(0.5 * (j.top_md + j.bottom_md))))
                             .collect(),
                         style: Style::Points,
