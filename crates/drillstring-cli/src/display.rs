@@ -31,13 +31,56 @@ pub struct Display {
     pub field: bool,
 }
 
-/// A number for a CSV cell with `decimals` places; empty where the value
-/// does not apply (NaN or infinite).
-pub fn cell(v: f64, decimals: usize) -> String {
-    if v.is_finite() {
-        format!("{v:.decimals$}")
-    } else {
-        String::new()
+/// A number with a fixed count of decimals, formatted without the cost of
+/// std's exact decimal expansion (10⁶-row tables are written in a fraction
+/// of a second); empty where the value does not apply (NaN or infinite).
+/// Honours width and alignment (`{:>10}`).
+#[derive(Debug, Clone, Copy)]
+pub struct Fixed(pub f64, pub usize);
+
+/// `Fixed(v, decimals)`: a CSV cell or table number.
+pub fn cell(v: f64, decimals: usize) -> Fixed {
+    Fixed(v, decimals)
+}
+
+impl std::fmt::Display for Fixed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let Fixed(v, decimals) = *self;
+        if !v.is_finite() {
+            return f.pad("");
+        }
+        let decimals = decimals.min(9);
+        let scale = 10u64.pow(decimals as u32);
+        let scaled = (v.abs() * scale as f64).round_ties_even();
+        if scaled >= 9.0e15 {
+            return f.pad(&format!("{v:.decimals$}"));
+        }
+        let n = scaled as u64;
+        let mut buf = [0u8; 48];
+        let mut end = buf.len();
+        let mut push = |b: u8| {
+            end -= 1;
+            buf[end] = b;
+        };
+        let (mut int, mut frac) = (n / scale, n % scale);
+        for _ in 0..decimals {
+            push(b'0' + (frac % 10) as u8);
+            frac /= 10;
+        }
+        if decimals > 0 {
+            push(b'.');
+        }
+        loop {
+            push(b'0' + (int % 10) as u8);
+            int /= 10;
+            if int == 0 {
+                break;
+            }
+        }
+        if v < 0.0 && n > 0 {
+            push(b'-');
+        }
+        f.pad(std::str::from_utf8(&buf[end..]).expect("ASCII digits"))
     }
 }
 
@@ -95,5 +138,24 @@ impl Display {
         } else {
             wellpath::units::dls_deg_per_30m(rad_per_m)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fixed_matches_std_formatting() {
+        for &v in &[0.0, 1.0, -1.0, 0.5, 123.456_789, -0.000_04, 9_999.999_96, 1e14 + 0.25, 3.0e-7, -2.5e6] {
+            for d in [0, 2, 4] {
+                let ours = format!("{}", Fixed(v, d));
+                let std = format!("{v:.d$}");
+                let std = if std.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') { std.trim_start_matches('-').to_string() } else { std };
+                assert_eq!(ours, std, "{v} to {d} places");
+            }
+        }
+        assert_eq!(format!("{:>8}", Fixed(-1.5, 1)), "    -1.5");
+        assert_eq!(format!("{}", Fixed(f64::NAN, 2)), "");
     }
 }

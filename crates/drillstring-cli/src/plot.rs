@@ -108,6 +108,32 @@ fn bounds(chart: &Chart) -> ((f64, f64), (f64, f64)) {
     (xr, yr)
 }
 
+/// Most points drawn per line: a line of more points is thinned first.
+const MAX_LINE_POINTS: usize = 4000;
+
+/// Thins a line to about `max` points, keeping in each run of consecutive
+/// points the one with the smallest and the one with the largest x (so that
+/// spikes of a depth chart survive), and the two ends.
+fn thin(pts: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
+    if pts.len() <= max {
+        return pts;
+    }
+    let per_bin = pts.len().div_ceil(max / 2);
+    let mut out = Vec::with_capacity(max + 2);
+    out.push(pts[0]);
+    for bin in pts.chunks(per_bin) {
+        let lo = bin.iter().enumerate().min_by(|a, b| a.1 .0.total_cmp(&b.1 .0)).map_or(0, |m| m.0);
+        let hi = bin.iter().enumerate().max_by(|a, b| a.1 .0.total_cmp(&b.1 .0)).map_or(0, |m| m.0);
+        let (first, second) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+        out.push(bin[first]);
+        if second != first {
+            out.push(bin[second]);
+        }
+    }
+    out.push(pts[pts.len() - 1]);
+    out
+}
+
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, chart: &Chart) -> Result<(), String>
 where
     DB::ErrorType: 'static,
@@ -134,6 +160,7 @@ where
     for s in &chart.series {
         let color = PALETTE[s.color % PALETTE.len()];
         let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        let pts = if s.style == Style::Points { pts } else { thin(pts, MAX_LINE_POINTS) };
         let legend_style = color.stroke_width(2);
         match s.style {
             Style::Line => {
@@ -177,4 +204,19 @@ pub fn write(base: &Path, chart: &Chart) -> Result<(), String> {
     draw(BitMapBackend::new(&png, (1100, 800)).into_drawing_area(), chart).map_err(|m| format!("{}: {m}", png.display()))?;
     draw(SVGBackend::new(&svg, (1100, 800)).into_drawing_area(), chart).map_err(|m| format!("{}: {m}", svg.display()))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thinning_keeps_ends_and_spikes() {
+        let mut pts: Vec<(f64, f64)> = (0..100_000).map(|k| (0.0, k as f64)).collect();
+        pts[54_321].0 = 9.0;
+        let t = thin(pts, 1000);
+        assert!(t.len() <= 1002 && t.first() == Some(&(0.0, 0.0)) && t.last() == Some(&(0.0, 99_999.0)));
+        assert!(t.contains(&(9.0, 54_321.0)), "the spike survives");
+        assert!(t.windows(2).all(|w| w[0].1 <= w[1].1), "order kept");
+    }
 }

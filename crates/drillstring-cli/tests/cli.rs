@@ -132,22 +132,29 @@ fn help_on_every_command() {
     }
 }
 
-/// Runs `td` on the small case with `from` replaced by `to`; expects exit
-/// code 2 and one stderr line containing every `expect` fragment.
+/// Runs `td`, `check` and `broomstick` on the small case with `from`
+/// replaced by `to`; expects from each exit code 2 and one stderr line
+/// containing every `expect` fragment (`check` rejects what the models reject).
 fn bad_case(name: &str, from: &str, to: &str, expect: &[&str]) {
     let text = std::fs::read_to_string(data("small.toml")).unwrap();
     assert!(text.contains(from), "{name}: fixture lacks '{from}'");
     let dir = tmp(name);
     let path = dir.join("case.toml");
     std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
-    let out = run(&["td", path.to_str().unwrap(), "--no-plots", "--out", dir.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(2), "{name}: exit code");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(err.trim().lines().count(), 1, "{name}: one line, got {err}");
-    for e in expect {
-        assert!(err.contains(e), "{name}: '{e}' missing from: {err}");
+    for command in ["td", "check", "broomstick"] {
+        let mut args = vec![command, path.to_str().unwrap()];
+        if command != "check" {
+            args.extend(["--no-plots", "--out", dir.to_str().unwrap()]);
+        }
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(2), "{name}: {command} exit code; stdout {}", String::from_utf8_lossy(&out.stdout));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim().lines().count(), 1, "{name}: {command}: one line, got {err}");
+        for e in expect {
+            assert!(err.contains(e), "{name}: {command}: '{e}' missing from: {err}");
+        }
+        assert!(!err.contains("panicked"), "{name}: {err}");
     }
-    assert!(!err.contains("panicked"), "{name}: {err}");
 }
 
 #[test]
@@ -170,6 +177,70 @@ fn bad_inputs_give_one_clear_line_and_exit_2() {
     bad_case("unknown-kind", r#"kind = "drill_collar""#, r#"kind = "drill_colar""#, &["string[1].kind", "not a component kind"]);
     bad_case("bad-operation", r#"speed = "0.5 m/s""#, r#"speed = "-0.5 m/s""#, &["operations[1]", "positive trip speed"]);
     bad_case("short-string", "count = 220", "count = 20", &["string", "shorter than the bit depth"]);
+    // Components that cannot pass the hole: a collar, a stabiliser's blades, a bit.
+    bad_case("wide-collar", r#"od = "6.5 in""#, r#"od = "8.7 in""#, &["case.toml", "component 'drill_collar'", "cannot pass hole section 2"]);
+    bad_case(
+        "wide-blades",
+        "[[string]]\nkind = \"drill_collar\"",
+        "[[string]]\nkind = \"stabilizer\"\nod = \"6.5 in\"\nlength = \"2 m\"\nblade_od = \"8.8 in\"\n\n[[string]]\nkind = \"drill_collar\"",
+        &["component 'stabilizer'", "cannot pass"],
+    );
+    bad_case(
+        "wide-bit",
+        "[[string]]\nkind = \"drill_collar\"",
+        "[[string]]\nkind = \"bit\"\nod = \"8.75 in\"\nlength = \"0.3 m\"\n\n[[string]]\nkind = \"drill_collar\"",
+        &["component 'bit'", "8.750 in", "cannot pass"],
+    );
+    bad_case("joint-below-body", r#"tool_joint = { od = "6.625 in""#, r#"tool_joint = { od = "4.5 in""#, &["tool-joint OD", "smaller than the body OD"]);
+    bad_case("dense-fluid", r#"density = "1.2 sg""#, r#"density = "8 sg""#, &["fluid", "denser than any drilling fluid"]);
+    bad_case("floating-pipe", r#"density = "1.2 sg""#, "inside_density = \"0 sg\"\nannulus_density = \"2.6 sg\"", &["floats in this fluid"]);
+    bad_case(
+        "above-surface",
+        "[[0, 0, 0], [500, 0, 0], [800, 30, 45], [2000, 30, 45]]",
+        "[[0, 0, 0], [100, 170, 0], [800, 170, 45], [2000, 30, 45]]",
+        &["well", "rises above the surface"],
+    );
+    bad_case(
+        "tie-on-ignored",
+        "stations = { md_unit",
+        "profile = [{ type = \"hold\", length = \"2000 m\" }]\ntie_on = { md = \"0 m\", tvd = \"0 m\", north = \"0 m\", east = \"0 m\" }\n#",
+        &["well.tie_on", "profile"],
+    );
+    bad_case(
+        "profile-up",
+        "stations = { md_unit",
+        "profile = [{ type = \"hold\", length = \"2000 m\" }, { type = \"hold_to\", md = \"1500 m\" }]\n#",
+        &["well.profile[2]", "above the end of the profile"],
+    );
+    bad_case(
+        "tortuosity-too-big",
+        "stations = { md_unit",
+        "tortuosity = [{ type = \"sinusoidal\", top = \"600 m\", bottom = \"1500 m\", amplitude = \"20 deg\", period = \"30 m\" }]\nstations = { md_unit",
+        &["well.tortuosity", "dogleg severity"],
+    );
+    bad_case("tiny-depth-step", r#"depth_step = "100 m""#, r#"depth_step = "0.001 m""#, &["case.toml", "broomstick.depth_step"]);
+}
+
+#[test]
+fn write_errors_do_not_panic() {
+    // A full disk (/dev/full) on stdout: one error line, exit code 2.
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full");
+    let Ok(full) = full else { return };
+    let dir = tmp("devfull");
+    for args in [vec!["example"], vec!["td", "--example", "--no-plots", "--out", dir.to_str().unwrap()], vec!["--help"]] {
+        let out = bin().args(&args).stdout(full.try_clone().unwrap()).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn threads_are_bounded() {
+    for n in ["0", "100000"] {
+        let out = run(&["broomstick", data("small.toml").to_str().unwrap(), "--threads", n, "--no-plots"]);
+        assert_eq!(out.status.code(), Some(2), "--threads {n}");
+    }
 }
 
 #[test]

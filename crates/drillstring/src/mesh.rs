@@ -124,6 +124,55 @@ fn node_at(traj: &dyn Trajectory, breakpoints: &[f64], md: f64) -> Result<Node, 
     Ok(Node { md, position: below.position, tangent: below.tangent, curvature_above: above_curv, curvature_below: below.curvature })
 }
 
+/// Splits the trajectory's breakpoints into those that become nodes and
+/// those closer than half a mesh step to a neighbouring breakpoint.
+fn split_breakpoints(breakpoints: &[f64], step: f64) -> (Vec<f64>, Vec<f64>) {
+    let (mut kept, mut dropped) = (Vec::new(), Vec::new());
+    for (k, &b) in breakpoints.iter().enumerate() {
+        let gap_above = if k > 0 { b - breakpoints[k - 1] } else { f64::INFINITY };
+        let gap_below = breakpoints.get(k + 1).map_or(f64::INFINITY, |&n| n - b);
+        if gap_above.min(gap_below) < 0.5 * step {
+            dropped.push(b);
+        } else {
+            kept.push(b);
+        }
+    }
+    (kept, dropped)
+}
+
+/// Where an element spans breakpoints that are not nodes, its curvature is
+/// that of the circular arc joining its end tangents (the dogleg between
+/// them over its length), at both ends.
+fn equivalent_arcs_over(nodes: &mut [Node], dropped: &[f64]) {
+    if dropped.is_empty() {
+        return;
+    }
+    let mut next = 0;
+    for i in 0..nodes.len().saturating_sub(1) {
+        let (top, bottom) = (nodes[i].md, nodes[i + 1].md);
+        while next < dropped.len() && dropped[next] <= top + 1e-9 {
+            next += 1;
+        }
+        if next >= dropped.len() {
+            break;
+        }
+        if dropped[next] >= bottom - 1e-9 {
+            continue;
+        }
+        let (ta, tb) = (nodes[i].tangent, nodes[i + 1].tangent);
+        let dogleg = wellpath::min_curve::dogleg_between(ta, tb);
+        let kappa = dogleg / (bottom - top);
+        let (at_top, at_bottom) = if dogleg > 1e-12 {
+            let c = ta.dot(tb);
+            ((tb - ta * c).normalized() * kappa, (tb * c - ta).normalized() * kappa)
+        } else {
+            (Vec3::ZERO, Vec3::ZERO)
+        };
+        nodes[i].curvature_below = at_top;
+        nodes[i + 1].curvature_above = at_bottom;
+    }
+}
+
 impl NodeCache {
     /// Nodes at every multiple of `step` inside the trajectory.
     pub fn new(traj: &dyn Trajectory, step: f64) -> Result<Self, ModelError> {
@@ -236,7 +285,12 @@ impl Mesh {
         }
         hard.extend(hole.sections().iter().map(|s| s.bottom_md));
         let breakpoints = traj.breakpoints();
-        hard.extend(breakpoints.iter().copied());
+        // Stations closer than half a step to a neighbour are not nodes (a
+        // survey denser than the mesh would otherwise set the mesh): the
+        // elements over them take the equivalent arc between their end
+        // tangents, with exact node positions.
+        let (kept, dropped) = split_breakpoints(&breakpoints, options.step);
+        hard.extend(kept.iter().copied());
         hard.retain(|&m| m == top || m == bit_depth || inside(m));
         let hard = sorted_unique(hard, 1e-6);
         // Grid points every `step` from MD 0, dropped where a boundary is close.
@@ -273,6 +327,8 @@ impl Mesh {
                 None => nodes.push(node_at(traj, &breakpoints, md)?),
             }
         }
+
+        equivalent_arcs_over(nodes, &dropped);
 
         let elements = &mut self.elements;
         elements.clear();

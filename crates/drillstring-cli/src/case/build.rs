@@ -51,8 +51,8 @@ pub struct MeasuredPoint {
 
 /// Broomstick settings in SI.
 pub struct Broomstick {
-    /// Bit-depth step, m.
-    pub depth_step: f64,
+    /// The bit depths of the schedule, m (every step to the case's bit depth).
+    pub depths: Vec<f64>,
     /// Friction pairs.
     pub friction: Vec<FrictionOverride>,
     /// Indices of the operations to run.
@@ -179,7 +179,7 @@ pub fn build(file: CaseFile, name: &str, read: &dyn Fn(&str) -> Result<String, S
         warnings.push(format!("{} of string stands above the rotary table at bit depth {}", m_ft(string.length() - bit_depth), m_ft(bit_depth)));
     }
     let operations = file.operations.iter().enumerate().map(|(i, o)| operation(&c, i, o)).collect::<Result<Vec<_>, _>>()?;
-    let broomstick = file.broomstick.as_ref().map(|b| broomstick(&c, b, &operations, read)).transpose()?;
+    let broomstick = file.broomstick.as_ref().map(|b| broomstick(&c, b, &operations, bit_depth, read)).transpose()?;
     Ok(Case {
         title: file.title,
         file: name.to_string(),
@@ -449,11 +449,12 @@ fn operation(c: &Ctx, i: usize, o: &OperationSpec) -> Result<LoadCase, InputErro
     Ok(load)
 }
 
-fn broomstick(c: &Ctx, b: &BroomstickSpec, ops: &[LoadCase], read: &dyn Fn(&str) -> Result<String, String>) -> Result<Broomstick, InputError> {
+fn broomstick(c: &Ctx, b: &BroomstickSpec, ops: &[LoadCase], bit_depth: f64, read: &dyn Fn(&str) -> Result<String, String>) -> Result<Broomstick, InputError> {
     let depth_step = match &b.depth_step {
         Some(t) => c.positive("broomstick.depth_step", t, Quantity::Length)?,
         None => 100.0 * 0.3048,
     };
+    let depths = drillstring::schedule::depths(depth_step, bit_depth).map_err(|e| c.err("broomstick.depth_step", e))?;
     if b.friction.is_empty() {
         return Err(c.err("broomstick.friction", "give at least one [cased, open] friction pair"));
     }
@@ -479,7 +480,7 @@ fn broomstick(c: &Ctx, b: &BroomstickSpec, ops: &[LoadCase], read: &dyn Fn(&str)
             measured_points(&text, f)?
         }
     };
-    Ok(Broomstick { depth_step, friction: b.friction.iter().map(|p| FrictionOverride { cased: p[0], open: p[1] }).collect(), operations, measured })
+    Ok(Broomstick { depths, friction: b.friction.iter().map(|p| FrictionOverride { cased: p[0], open: p[1] }).collect(), operations, measured })
 }
 
 /// Reads measured points: columns `depth_<unit>` (or `bit_depth_<unit>`),

@@ -1,7 +1,7 @@
 //! `drillstring broomstick CASE`: trip schedules over bit depth for every
 //! friction pair, with measured points overlaid.
 
-use super::{load_case, out_dir, schedule_depths, without_nulls, write_file};
+use super::{load_case, out_dir, without_nulls, write_file};
 use crate::case::measured_points;
 use crate::cli::BroomstickArgs;
 use crate::display::{cell, Display};
@@ -34,7 +34,7 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         measured.extend(measured_points(&text, &name)?);
     }
     let ops: Vec<_> = b.operations.iter().map(|&i| case.operations[i].clone()).collect();
-    let sched = Schedule { bit_depths: schedule_depths(&case, b.depth_step)?, friction: b.friction.clone(), operations: ops.clone() };
+    let sched = Schedule { bit_depths: b.depths.clone(), friction: b.friction.clone(), operations: ops.clone() };
     let bar = if !a.output.json && std::io::stderr().is_terminal() && sched.bit_depths.len() > 20 {
         let pb = ProgressBar::new(sched.bit_depths.len() as u64);
         pb.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} depths {eta}").expect("valid template"));

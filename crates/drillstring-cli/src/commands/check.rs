@@ -1,6 +1,6 @@
 //! `drillstring check CASE`.
 
-use super::{case_model_mesh, load_case, schedule_depths};
+use super::{case_model_mesh, load_case};
 use crate::cli::CaseArgs;
 use crate::display::Display;
 use anyhow::Result;
@@ -8,13 +8,10 @@ use drillstring::hole::HoleKind;
 
 pub fn run(a: &CaseArgs) -> Result<()> {
     let case = load_case(&a.source)?;
-    // Every validation the models run: the mesh and model at the bit depth
-    // (passage through the hole, floating pipe, solver settings) and the
-    // trip schedule's depths.
+    // Every validation the models run (loading the case validated its
+    // operations and trip schedule): the mesh and model at the bit depth
+    // (passage through the hole, floating pipe, solver settings).
     let mesh = case_model_mesh(&case)?;
-    if let Some(b) = &case.broomstick {
-        schedule_depths(&case, b.depth_step)?;
-    }
     let d = Display::new(a.units);
     let (l, f) = (d.length.0, d.force.0);
     outln!("case: {} ({})", if case.title.is_empty() { "untitled" } else { &case.title }, case.file);

@@ -67,12 +67,6 @@ pub fn case_model_mesh(case: &Case) -> Result<drillstring::mesh::Mesh> {
     Ok(mesh)
 }
 
-/// The bit depths of the case's trip schedule (what `broomstick` runs and
-/// `check` verifies).
-pub fn schedule_depths(case: &Case, step: f64) -> Result<Vec<f64>> {
-    drillstring::schedule::depths(step, case.bit_depth).map_err(|e| anyhow::anyhow!("{}: broomstick.depth_step: {e}", case.file))
-}
-
 /// Creates the output directory.
 pub fn out_dir(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| anyhow::anyhow!("{}: cannot create output directory: {e}", dir.display()))

@@ -105,7 +105,9 @@ pub fn run(a: &TdArgs) -> Result<()> {
         let mut csv = format!("md_{l},tvd_{l},effective_tension_{f},true_tension_{f},torque_{t},wall_force_{lf},sinusoidal_onset_{f},helical_onset_{f},buckling,von_mises_{s},percent_yield,safety_factor\n", lf = lf.replace('/', "_per_"), s = d.stress.0);
         for n in r.nodes.iter().filter(|n| n.effective_tension.is_finite()) {
             // A limit that does not apply (no buckling possible) is an empty cell.
-            let cells = [
+            writeln!(
+                csv,
+                "{},{},{},{},{},{},{},{},{},{},{},{}",
                 cell(d.len(n.md), 3),
                 cell(d.len(n.tvd), 3),
                 cell(d.force(n.effective_tension), 4),
@@ -114,12 +116,11 @@ pub fn run(a: &TdArgs) -> Result<()> {
                 cell(d.line(n.wall_force_per_length), 4),
                 cell(d.force(n.limits.sinusoidal), 4),
                 cell(d.force(n.limits.helical), 4),
-                state_name(n.buckling).to_string(),
+                state_name(n.buckling),
                 cell(d.stress(n.stress.von_mises), 4),
                 cell(n.stress.percent_yield, 3),
                 cell(n.stress.safety_factor, 4),
-            ];
-            writeln!(csv, "{}", cells.join(","))?;
+            )?;
         }
         write_file(&a.output.out.join(format!("profile_{}.csv", slug(&r.load.name))), &csv)?;
     }
