@@ -93,6 +93,25 @@ pub fn units(q: Quantity) -> &'static [(&'static str, f64)] {
     }
 }
 
+/// Largest magnitude (SI) of each quantity a case can hold: far beyond any
+/// well or string, so that only a wrong unit or a typo trips it, and every
+/// product the models form stays finite.
+pub fn limit(q: Quantity) -> f64 {
+    match q {
+        Quantity::Length => 1e6,
+        Quantity::Density => 1e5,
+        Quantity::LinearWeight => 1e6,
+        Quantity::Force => 1e9,
+        Quantity::Torque => 1e8,
+        Quantity::Angle => 100.0,
+        Quantity::Dls => 1.0,
+        Quantity::Speed => 100.0,
+        Quantity::Rotation => 1e4,
+        Quantity::Stress => 1e13,
+        Quantity::Pressure => 1e10,
+    }
+}
+
 /// Normalises a unit spelling: lower case, no spaces, `·`/`-`/`*` → `.`, `³` → 3, `°` → deg.
 fn normalise(unit: &str) -> String {
     unit.trim()
@@ -128,7 +147,11 @@ pub fn parse(text: &str, q: Quantity) -> Result<f64, String> {
         .find(|(name, _)| *name == u)
         .map(|u| u.1)
         .ok_or_else(|| format!("'{t}': unknown unit '{}' for {q}; expected one of: {}", unit.trim(), accepted()))?;
-    Ok(value * factor)
+    let si = value * factor;
+    if si.abs() > limit(q) {
+        return Err(format!("'{t}' is beyond any {q} a case can hold (at most {:e} in SI units)", limit(q)));
+    }
+    Ok(si)
 }
 
 #[cfg(test)]
@@ -154,5 +177,6 @@ mod tests {
         assert!(parse("8.5 furlong", Quantity::Length).unwrap_err().contains("unknown unit"));
         assert!(parse("ppg", Quantity::Density).unwrap_err().contains("number"));
         assert!(parse("NaN m", Quantity::Length).is_err());
+        assert!(parse("1e300 lb/ft", Quantity::LinearWeight).unwrap_err().contains("beyond"));
     }
 }

@@ -124,20 +124,51 @@ fn node_at(traj: &dyn Trajectory, breakpoints: &[f64], md: f64) -> Result<Node, 
     Ok(Node { md, position: below.position, tangent: below.tangent, curvature_above: above_curv, curvature_below: below.curvature })
 }
 
-/// Splits the trajectory's breakpoints into those that become nodes and
-/// those closer than half a mesh step to a neighbouring breakpoint.
-fn split_breakpoints(breakpoints: &[f64], step: f64) -> (Vec<f64>, Vec<f64>) {
-    let (mut kept, mut dropped) = (Vec::new(), Vec::new());
+/// Splits the trajectory's breakpoints into nodes and the rest. A
+/// breakpoint at least half a step from its neighbours is a node. Among
+/// closer ones (a survey denser than the mesh), those where the curvature
+/// changes markedly (by more than a tenth of its size: a kick-off, the end
+/// of a build) are nodes too, the largest changes first, at most one per half
+/// step; the rest are spanned by equivalent arcs.
+fn split_breakpoints(traj: &dyn Trajectory, breakpoints: &[f64], step: f64) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
+    let half = 0.5 * step;
+    let isolated = |k: usize| {
+        let gap_above = if k > 0 { breakpoints[k] - breakpoints[k - 1] } else { f64::INFINITY };
+        let gap_below = breakpoints.get(k + 1).map_or(f64::INFINITY, |&n| n - breakpoints[k]);
+        gap_above.min(gap_below) >= half
+    };
+    let mut keep: Vec<bool> = (0..breakpoints.len()).map(isolated).collect();
+    let mut candidates = Vec::new();
     for (k, &b) in breakpoints.iter().enumerate() {
-        let gap_above = if k > 0 { b - breakpoints[k - 1] } else { f64::INFINITY };
-        let gap_below = breakpoints.get(k + 1).map_or(f64::INFINITY, |&n| n - b);
-        if gap_above.min(gap_below) < 0.5 * step {
-            dropped.push(b);
-        } else {
-            kept.push(b);
+        if keep[k] {
+            continue;
+        }
+        let (above, below) = (traj.point_at(b, Side::Above)?.curvature, traj.point_at(b, Side::Below)?.curvature);
+        let jump = (below - above).norm();
+        if jump > 0.1 * above.norm().max(below.norm()) && jump > 1e-9 {
+            candidates.push((jump, k));
         }
     }
-    (kept, dropped)
+    candidates.sort_by(|a, b| b.0.total_cmp(&a.0));
+    // MDs as integers that sort like the numbers (sign-aware bit patterns).
+    let key = |x: f64| {
+        let bits = x.to_bits();
+        if bits >> 63 == 1 {
+            !bits
+        } else {
+            bits | 1 << 63
+        }
+    };
+    let mut taken: std::collections::BTreeSet<u64> = breakpoints.iter().zip(&keep).filter(|(_, &k)| k).map(|(&b, _)| key(b)).collect();
+    for (_, k) in candidates {
+        let b = breakpoints[k];
+        if taken.range(key(b - half)..=key(b + half)).next().is_none() {
+            keep[k] = true;
+            taken.insert(key(b));
+        }
+    }
+    let (kept, dropped): (Vec<(f64, bool)>, Vec<(f64, bool)>) = breakpoints.iter().copied().zip(keep).partition(|&(_, k)| k);
+    Ok((kept.into_iter().map(|p| p.0).collect(), dropped.into_iter().map(|p| p.0).collect()))
 }
 
 /// Where an element spans breakpoints that are not nodes, its curvature is
@@ -289,7 +320,7 @@ impl Mesh {
         // survey denser than the mesh would otherwise set the mesh): the
         // elements over them take the equivalent arc between their end
         // tangents, with exact node positions.
-        let (kept, dropped) = split_breakpoints(&breakpoints, options.step);
+        let (kept, dropped) = split_breakpoints(traj, &breakpoints, options.step)?;
         hard.extend(kept.iter().copied());
         hard.retain(|&m| m == top || m == bit_depth || inside(m));
         let hard = sorted_unique(hard, 1e-6);

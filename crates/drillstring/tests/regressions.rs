@@ -80,3 +80,27 @@ fn huge_joint_count_does_not_allocate_per_joint() {
     assert!(mesh.nodes.len() < 1200, "{} nodes", mesh.nodes.len());
     assert!(drillstring::schedule::depths(1e-9, 1000.0).is_err());
 }
+
+/// Bug: every survey station was a mesh node, so a survey of 10⁶ stations
+/// (a gyro run every few centimetres) made a mesh of 10⁶ elements whatever
+/// the step, and `td` did not finish. Stations closer than half a step are
+/// no longer nodes: elements over them take the equivalent arc between their
+/// end tangents. On an arc surveyed every 0.05 m the results equal those of
+/// the same arc surveyed at its ends (10⁻⁹) with the same number of elements.
+#[test]
+fn dense_surveys_are_resampled_to_the_mesh() {
+    let sparse = MinCurve::new(&builders::build_hold(500.0, 3f64.to_radians() / 30.0, 1.4, 0.7, 3000.0, 30.0).unwrap());
+    let dense = MinCurve::new(&builders::build_hold(500.0, 3f64.to_radians() / 30.0, 1.4, 0.7, 3000.0, 0.05).unwrap());
+    let string = dp_string(3000.0);
+    let hole = open_hole(3000.0, 0.25);
+    let fluid = Fluid::uniform(1200.0);
+    let mesh_of = |t: &MinCurve| Mesh::build(t, &string, &hole, &fluid, 3000.0, &MeshOptions::default()).unwrap();
+    let (ms, md) = (mesh_of(&sparse), mesh_of(&dense));
+    assert!(md.len() <= ms.len() + 2, "dense survey: {} elements vs {}", md.len(), ms.len());
+    for load in [LoadCase::trip_out(0.3), LoadCase::trip_in(0.3), LoadCase::rotate_off_bottom(120.0)] {
+        let a = soft_string::solve(&ms, &load, &SoftStringOptions::default()).unwrap();
+        let b = soft_string::solve(&md, &load, &SoftStringOptions::default()).unwrap();
+        assert!(rel(b.hookload_n, a.hookload_n) < 1e-9, "{}: {} vs {}", load.name, b.hookload_n, a.hookload_n);
+        assert!((b.surface_torque_n_m - a.surface_torque_n_m).abs() <= 1e-9 * a.surface_torque_n_m.abs().max(1.0));
+    }
+}

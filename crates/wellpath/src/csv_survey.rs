@@ -78,10 +78,12 @@ pub fn parse_survey_csv(text: &str, file: &str, tie_on: Option<TieOn>) -> Result
     for q in 0..3 {
         idx[q] = cols[q].ok_or_else(|| err(file, format!("header has no {} column", names[q])))?;
     }
-    let mut stations = Vec::new();
-    for (r, record) in reader.records().enumerate() {
-        let row = r + 2;
-        let record = record.map_err(|e| err(file, format!("row {row}: {e}")))?;
+    let mut stations = Vec::with_capacity(text.len() / 16);
+    let mut record = csv::StringRecord::new();
+    for row in 2.. {
+        if !reader.read_record(&mut record).map_err(|e| err(file, format!("row {row}: {e}")))? {
+            break;
+        }
         let mut v = [0.0; 3];
         for q in 0..3 {
             let (c, k) = idx[q];

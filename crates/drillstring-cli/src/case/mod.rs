@@ -73,8 +73,8 @@ mod tests {
     }
 
     /// Rotating off bottom there is no axial friction, so the hookload of the
-    /// example is exactly Σ w_b ΔTVD over the string (10⁻⁶: the trapezoidal
-    /// rule on the arcs), and every operation of the example runs.
+    /// example is exactly Σ w_b ΔTVD over the string (10⁻¹⁰: each element's
+    /// weight uses its exact ΔTVD), and every operation of the example runs.
     #[test]
     fn example_rotating_hookload_is_the_vertical_weight() {
         use drillstring::prelude::*;
@@ -84,7 +84,7 @@ mod tests {
         let model = SoftStringModel::new(&mesh, &case.soft).unwrap();
         let rob = case.operations.iter().find(|o| o.kind == OperationKind::RotateOffBottom).unwrap();
         let r = model.solve(rob).unwrap();
-        assert!((r.hookload_n - expect).abs() < 1e-6 * expect, "{} vs {expect}", r.hookload_n);
+        assert!((r.hookload_n - expect).abs() < 1e-10 * expect, "{} vs {expect}", r.hookload_n);
         for op in &case.operations {
             let r = model.solve(op).unwrap();
             assert!(r.lockup.is_some() || r.hookload_n.is_finite(), "{}", op.name);
@@ -97,6 +97,45 @@ mod tests {
         #[test]
         fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..600)) {
             let _ = parse_text(&String::from_utf8_lossy(&bytes));
+        }
+
+        #[test]
+        fn random_json_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..600)) {
+            let text = String::from_utf8_lossy(&bytes);
+            if let Ok(file) = serde_json::from_str::<schema::CaseFile>(&text) {
+                let _ = build::build(file, "fuzz.json", &|_| Err("no files".into()));
+            }
+        }
+
+        #[test]
+        fn measured_csv_never_panics_on_bytes(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
+            let text = String::from_utf8_lossy(&bytes);
+            let _ = measured_points(&text, "m.csv");
+            let _ = measured_points(&format!("depth_ft,hookload_klbf,torque_kft.lbf,operation\n{text}"), "m.csv");
+        }
+
+        /// The small test case with one quoted value's number replaced by an
+        /// extreme one builds and solves every operation, or fails with a
+        /// message; a solved run reports finite hookloads or a lock-up.
+        #[test]
+        fn mutated_values_run_the_models_without_panic(pick in 0usize..200, value in prop::sample::select(vec![
+            "0", "-1", "1e-9", "1e9", "1e300", "-1e300", "3", "0.001", "100000", "7e3", "12.5",
+        ])) {
+            use drillstring::prelude::*;
+            let small = include_str!("../../tests/data/small.toml");
+            let quoted: Vec<(usize, usize)> = small.match_indices('"').map(|(i, _)| i).collect::<Vec<_>>().chunks(2).filter(|c| c.len() == 2).map(|c| (c[0] + 1, c[1])).collect();
+            let (a, b) = quoted[pick % quoted.len()];
+            let inner = &small[a..b];
+            let unit = inner.trim_start_matches(|c: char| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e'));
+            let text = format!("{}{value}{unit}{}", &small[..a], &small[b..]);
+            let Ok(case) = parse_text(&text) else { return Ok(()) };
+            let Ok(mesh) = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh) else { return Ok(()) };
+            let Ok(model) = SoftStringModel::new(&mesh, &case.soft) else { return Ok(()) };
+            for op in &case.operations {
+                if let Ok(r) = model.solve(op) {
+                    prop_assert!(r.lockup.is_some() || (r.hookload_n.is_finite() && r.surface_torque_n_m.is_finite()), "{}: {text}", op.name);
+                }
+            }
         }
 
         #[test]

@@ -194,7 +194,13 @@ pub fn run(a: &TdArgs) -> Result<()> {
         }
         if !r.lifted_off.is_empty() {
             let (top, bottom) = (r.lifted_off[0].0, r.lifted_off[r.lifted_off.len() - 1].1);
-            outln!("  {}: compression lifts the pipe off the low side of the drop between {:.0} and {:.0} {l}", r.load.name, d.len(top), d.len(bottom));
+            let total: f64 = r.lifted_off.iter().map(|(a, b)| b - a).sum();
+            let span = if r.lifted_off.len() == 1 {
+                format!("from {:.0} to {:.0} {l}", d.len(top), d.len(bottom))
+            } else {
+                format!("over {:.0} {l} in {} intervals between {:.0} and {:.0} {l}", d.len(total), r.lifted_off.len(), d.len(top), d.len(bottom))
+            };
+            outln!("  {}: compression lifts the pipe off the low side of drop sections {span}", r.load.name);
         }
     }
     if results.iter().any(|r| r.connection.as_ref().is_some_and(|c| c.defaulted)) {
