@@ -167,8 +167,15 @@ fn split_breakpoints(traj: &dyn Trajectory, breakpoints: &[f64], step: f64) -> R
             taken.insert(key(b));
         }
     }
-    let (kept, dropped): (Vec<(f64, bool)>, Vec<(f64, bool)>) = breakpoints.iter().copied().zip(keep).partition(|&(_, k)| k);
-    Ok((kept.into_iter().map(|p| p.0).collect(), dropped.into_iter().map(|p| p.0).collect()))
+    let (mut kept, mut dropped) = (Vec::new(), Vec::new());
+    for (&b, k) in breakpoints.iter().zip(keep) {
+        if k {
+            kept.push(b);
+        } else {
+            dropped.push(b);
+        }
+    }
+    Ok((kept, dropped))
 }
 
 /// Where an element spans breakpoints that are not nodes, its curvature is
