@@ -1,6 +1,7 @@
-//! Benchmarks of issue 3 on the seed-001 extended-reach well (7,010 m): one
-//! operation at 1 m mesh, and a broomstick of 4 operations × 5 friction
-//! pairs × a bit depth every 10 m on one core.
+//! Benchmarks of issues 3 and 6 on the seed-001 extended-reach well
+//! (7,010 m): one operation at 1 m mesh, the mesh from a survey of 10⁶
+//! stations, and a broomstick of 4 operations × 5 friction pairs × a bit
+//! depth every 10 m on one core.
 #![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -56,6 +57,26 @@ fn benches(c: &mut Criterion) {
     c.bench_function("soft_string_one_operation_7000m_summary", |b| b.iter(|| model.summary(&rob).unwrap()));
     c.bench_function("soft_string_one_operation_7000m_full_result", |b| b.iter(|| model.solve(&rob).unwrap()));
     c.bench_function("mesh_7000m_1m", |b| b.iter(|| Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions::default()).unwrap()));
+    // Scale (issue 6): the same well surveyed every 7 mm (10⁶ stations); the
+    // mesh follows the 1 m step, not the survey.
+    let dense = MinCurve::new(
+        &ProfileBuilder::new(0.007)
+            .unwrap()
+            .hold(1600.0 * FT)
+            .unwrap()
+            .curve_to(8.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(0.151))
+            .unwrap()
+            .curve_to(90.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(6.31))
+            .unwrap()
+            .hold_to(23_000.0 * FT)
+            .unwrap()
+            .build()
+            .unwrap(),
+    );
+    let mut large = c.benchmark_group("large");
+    large.sample_size(10);
+    large.bench_function("mesh_7000m_1m_from_1e6_stations", |b| b.iter(|| Mesh::build(&dense, &string, &hole, &fluid, bit, &MeshOptions::default()).unwrap()));
+    large.finish();
     let sched = Schedule {
         bit_depths: schedule::depths(10.0, bit).unwrap(),
         friction: [0.1, 0.15, 0.2, 0.25, 0.3].iter().map(|&m| FrictionOverride { cased: m, open: m + 0.05 }).collect(),

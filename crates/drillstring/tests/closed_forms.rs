@@ -145,3 +145,37 @@ fn rotating_and_static_hookloads_are_exact_on_arcs() {
         }
     }
 }
+
+#[test]
+fn tool_joint_torque_is_checked_against_api_defaults_and_given_limits() {
+    // Rotating off bottom in a 60° hole: the largest torque on jointed pipe is
+    // the surface torque, at the top node. Without given limits the torsional
+    // yield is 0.8 × the body's (Y/√3) J/(OD/2) and the make-up torque 60 % of
+    // it (API RP 7G); given limits are used as they are.
+    let l = 3000.0;
+    let traj = MinCurve::new(&survey(&[(0.0, 60.0, 0.0), (l, 60.0, 0.0)]));
+    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
+    spec.joint_length = Some(9.4);
+    spec.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
+    let fluid = Fluid::uniform(1198.0);
+    let solve = |spec: ComponentSpec| {
+        let string = DrillString::new(vec![spec]).unwrap();
+        let c = string.components()[0].clone();
+        let r = run(&traj, &string, &open_hole(l, 0.3), &fluid, l, 1.0, &LoadCase::rotate_off_bottom(120.0));
+        (c, r)
+    };
+    let (c, r) = solve(spec.clone());
+    let check = r.connection.as_ref().expect("jointed pipe is checked");
+    let body = c.spec.material.yield_strength / 3f64.sqrt() * c.polar_inertia / (0.127 / 2.0);
+    assert!(rel(check.torsional_yield, 0.8 * body) < 1e-12 && rel(check.make_up_torque, 0.48 * body) < 1e-12 && check.defaulted);
+    assert!(check.md == 0.0 && rel(check.torque, r.surface_torque_n_m) < 1e-12);
+    assert!(rel(check.make_up_margin(), check.make_up_torque / r.surface_torque_n_m) < 1e-12);
+    spec.tool_joint = Some(ToolJoint { make_up_torque: Some(5_000.0), torsional_yield: Some(9_000.0), ..ToolJoint::new(0.168, 0.0699, 0.5) });
+    let (_, r) = solve(spec.clone());
+    let check = r.connection.unwrap();
+    assert!(check.make_up_torque == 5_000.0 && check.torsional_yield == 9_000.0 && !check.defaulted);
+    assert!(r.surface_torque_n_m > 5_000.0 && check.make_up_margin() < 1.0, "this torque makes the joint up downhole");
+    // A make-up torque above the torsional yield cannot be right.
+    spec.tool_joint = Some(ToolJoint { make_up_torque: Some(10_000.0), torsional_yield: Some(9_000.0), ..ToolJoint::new(0.168, 0.0699, 0.5) });
+    assert!(DrillString::new(vec![spec]).is_err());
+}

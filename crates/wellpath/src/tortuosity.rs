@@ -140,4 +140,31 @@ mod tests {
         let r2 = apply(&plan, &[Tortuosity { top: 0.0, bottom: 2000.0, kind: TortuosityKind::Random { amplitude: 0.5 * DEG, seed: 7 } }]).unwrap();
         assert_eq!(r1, r2);
     }
+
+    #[test]
+    fn vertical_holes_are_perturbed_without_clamping() {
+        // Random tortuosity on a vertical hole: tilting the tangent (rather
+        // than adding to the inclination, clamped at 0) gives doglegs of the
+        // amplitude's size in every direction.
+        let plan = crate::builders::vertical(1000.0, 3.0).unwrap();
+        let t = apply(&plan, &[Tortuosity { top: 0.0, bottom: 1000.0, kind: TortuosityKind::Random { amplitude: 0.2 * DEG, seed: 3 } }]).unwrap();
+        let incs: Vec<f64> = t.stations().iter().map(|s| s.inc).collect();
+        assert!(incs.iter().all(|&i| (0.0..=0.3 * DEG).contains(&i)), "inclinations within √2 A");
+        let mean = incs.iter().sum::<f64>() / incs.len() as f64;
+        assert!(mean > 0.05 * DEG, "mean inclination {} °: not clamped to the vertical", mean / DEG);
+    }
+
+    #[test]
+    fn impossible_tortuosity_is_rejected() {
+        let plan = build_hold(300.0, 3.0 * DEG / 30.0, 60.0 * DEG, 0.0, 2000.0, 5.0).unwrap();
+        let sin = |amplitude: f64, period: f64| Tortuosity { top: 500.0, bottom: 1500.0, kind: TortuosityKind::Sinusoidal { amplitude, period } };
+        // 2π · 10° / 30 m = 62.8°/30 m: steeper than any hole.
+        let e = apply(&plan, &[sin(10.0 * DEG, 30.0)]).unwrap_err().to_string();
+        assert!(e.contains("dogleg severity"), "{e}");
+        // A period shorter than four stations aliases.
+        assert!(apply(&plan, &[sin(0.1 * DEG, 12.0)]).unwrap_err().to_string().contains("stations at most"));
+        assert!(apply(&plan, &[sin(-1.0 * DEG, 100.0)]).is_err());
+        let random = Tortuosity { top: 500.0, bottom: 1500.0, kind: TortuosityKind::Random { amplitude: 5.0 * DEG, seed: 1 } };
+        assert!(apply(&plan, &[random]).unwrap_err().to_string().contains("dogleg severity"));
+    }
 }

@@ -164,3 +164,28 @@ fn ratio_factor_is_stable_near_zero_dogleg() {
         assert!((p.tvd - expect_tvd).abs() < 1e-10, "dogleg {tiny}: tvd {} vs {}", p.tvd, expect_tvd);
     }
 }
+
+#[test]
+fn shallowest_point_includes_the_peak_inside_an_arc() {
+    use wellpath::trajectory::Side;
+    use wellpath::Trajectory;
+    // Down 10 m, round to 170° over 30 m, back to 10° over 200 m: the last
+    // arc climbs about 59 m while its inclination is above 90°, so its peak,
+    // between its stations, is above the surface.
+    let s = Survey::new(vec![
+        Station::from_degrees(0.0, 0.0, 0.0),
+        Station::from_degrees(10.0, 0.0, 0.0),
+        Station::from_degrees(40.0, 170.0, 20.0),
+        Station::from_degrees(240.0, 10.0, 20.0),
+    ])
+    .unwrap();
+    let mc = MinCurve::new(&s);
+    let (tvd, md) = mc.shallowest();
+    let sampled = (0..=24_000).map(|k| mc.point_at(k as f64 * 0.01, Side::Below).unwrap().position.tvd).fold(f64::INFINITY, f64::min);
+    assert!((tvd - sampled).abs() < 1e-6, "peak {tvd} m at {md} m vs sampled {sampled} m");
+    assert!(md > 40.0 && md < 240.0 && tvd < -40.0, "inside the last arc, above the surface: {tvd} m at {md} m");
+    assert!(mc.points().iter().all(|p| p.position.tvd > tvd + 1.0), "a station-only check would miss it");
+    assert!(mc.check_below_surface().unwrap_err().to_string().contains("rises above the surface"));
+    let down = Survey::new(vec![Station::from_degrees(0.0, 0.0, 0.0), Station::from_degrees(1000.0, 90.0, 0.0)]).unwrap();
+    assert!(MinCurve::new(&down).check_below_surface().is_ok());
+}

@@ -24,12 +24,15 @@ fn state_name(s: BucklingState) -> &'static str {
 pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
     let comp = |i: usize| case.string.components()[i].spec.name.clone();
     let equilibrium = r.valid;
+    // A locked run whose top would have to be pushed has no hookload the rig
+    // could read: the push is reported instead.
+    let readable = equilibrium && !(r.lockup.is_some() && r.hookload_n < 0.0);
     without_nulls(json!({
         "name": r.load.name,
         "valid": r.valid,
         "locked": r.lockup.is_some(),
         "kind": r.load.kind.name(),
-        "hookload_n": equilibrium.then_some(r.hookload_n),
+        "hookload_n": readable.then_some(r.hookload_n),
         "top_tension_n": equilibrium.then_some(r.top_tension_n),
         "surface_torque_n_m": equilibrium.then_some(r.surface_torque_n_m),
         "wob_n": r.load.wob,

@@ -151,6 +151,14 @@ pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f
     if !(p_max.is_finite() && p_max > 0.0) {
         return 0.0;
     }
+    // Planar bends (the curvature in the plane of the weight's lateral
+    // component) have closed forms: in a build |g − P b| = |g| + P |b|, whose
+    // root is p_max; in a drop |g| − P |b| until lift-off, whose root
+    // (−|b| + √(|b|² + 4c|g|)) / (2c) always lies before lift-off (there
+    // c P_L² > 0), so it is the smallest.
+    if g.cross(b).norm() <= 1e-12 * gn * bn {
+        return if g.dot(b) <= 0.0 { p_max } else { 2.0 * gn / (bn + (bn * bn + 4.0 * c * gn).sqrt()) };
+    }
     let h = |p: f64| c * p * p - (g - b * p).norm();
     let cc = 2.0 * c * c;
     let mut ends: Vec<f64> = depressed_cubic_roots(-b.dot(b) / cc, g.dot(b) / cc).into_iter().filter(|&x| x > 0.0 && x < p_max).collect();
@@ -207,23 +215,66 @@ fn bracketed_root(h: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
 /// so each reduces to its published formula in its limit. Infinite without
 /// clearance or for `BucklingState::None`.
 pub fn onset(criteria: BucklingCriteria, mode: BucklingState, ei: f64, clearance: f64, w: f64, t: Vec3, kappa: Vec3) -> f64 {
-    if clearance <= 0.0 {
-        return f64::INFINITY;
+    OnsetSection::new(ei, clearance, w).onset(criteria, mode, t, kappa)
+}
+
+/// A pipe section's constants for repeated onset evaluations along it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OnsetSection {
+    ei: f64,
+    clearance: f64,
+    w: f64,
+    /// (EI w²)^⅓, N.
+    vertical_base: f64,
+}
+
+impl OnsetSection {
+    /// A section of bending stiffness `ei` (N·m²), radial clearance
+    /// `clearance` (m) and buoyed weight `w` (N/m).
+    pub fn new(ei: f64, clearance: f64, w: f64) -> Self {
+        let w = w.max(0.0);
+        OnsetSection { ei, clearance, w, vertical_base: (ei * w * w).cbrt() }
     }
-    let w = w.max(0.0);
-    let g = Vec3::DOWN.reject(t) * w;
-    let (v_sin, v_hel) = criteria.vertical_coefficients();
-    let (factor, vertical) = match mode {
-        BucklingState::Sinusoidal => (1.0, v_sin),
-        BucklingState::Helical => (criteria.helical_factor(), v_hel),
-        BucklingState::None => return f64::INFINITY,
-    };
-    curved_onset(ei, clearance, g, kappa, factor).max(vertical * (ei * w * w).cbrt())
+
+    /// The onset of `mode` at a point of tangent `t` and curvature vector
+    /// `kappa`, as [`onset`].
+    pub fn onset(&self, criteria: BucklingCriteria, mode: BucklingState, t: Vec3, kappa: Vec3) -> f64 {
+        if self.clearance <= 0.0 {
+            return f64::INFINITY;
+        }
+        let g = Vec3::DOWN.reject(t) * self.w;
+        let (v_sin, v_hel) = criteria.vertical_coefficients();
+        let (factor, vertical) = match mode {
+            BucklingState::Sinusoidal => (1.0, v_sin),
+            BucklingState::Helical => (criteria.helical_factor(), v_hel),
+            BucklingState::None => return f64::INFINITY,
+        };
+        curved_onset(self.ei, self.clearance, g, kappa, factor).max(vertical * self.vertical_base)
+    }
 }
 
 /// Averaged wall force per length of helically buckled pipe under
 /// compression `p` (N) in a hole of curvature `curvature` (1/m), N/m:
 /// `r P² / (4 EI) + r P κ² / 2` (seed 003 eq. 43 averaged over a pitch of
+/// The last component's [`OnsetSection`], kept while walking the mesh
+/// (consecutive elements mostly share a component).
+#[derive(Debug, Default)]
+pub(super) struct SectionCache(Option<(usize, f64, OnsetSection)>);
+
+impl SectionCache {
+    /// The section of component `component` with clearance `clearance`.
+    pub(super) fn get(&mut self, component: usize, ei: f64, clearance: f64, w: f64) -> OnsetSection {
+        match self.0 {
+            Some((c, r, s)) if c == component && r == clearance => s,
+            _ => {
+                let s = OnsetSection::new(ei, clearance, w);
+                self.0 = Some((component, clearance, s));
+                s
+            }
+        }
+    }
+}
+
 /// Mitchell's helix; the weight and curvature terms weighted by cos θ
 /// average to zero, see `docs/soft-string.md`).
 pub fn helical_wall_force(ei: f64, clearance: f64, p: f64, curvature: f64) -> f64 {

@@ -195,13 +195,11 @@ impl<'a> SoftStringModel<'a> {
                 return Err(ModelError::Invalid { item: "friction factors".into(), message: "must be finite and non-negative".into() });
             }
         }
-        let end = |i: usize, kappa: Vec3, e: &crate::mesh::Element| {
+        let mut sections = buckling::SectionCache::default();
+        let mut end = |i: usize, kappa: Vec3, e: &crate::mesh::Element| {
             let t = mesh.nodes[i].tangent;
-            let helical = if options.buckling {
-                buckling::onset(options.criteria, BucklingState::Helical, e.ei, e.buckling_clearance(options.clearance), e.w_buoyed, t, kappa)
-            } else {
-                f64::INFINITY
-            };
+            let sec = sections.get(e.component, e.ei, e.buckling_clearance(options.clearance), e.w_buoyed);
+            let helical = if options.buckling { sec.onset(options.criteria, BucklingState::Helical, t, kappa) } else { f64::INFINITY };
             let g = Vec3::DOWN.reject(t) * e.w_buoyed;
             let hot = End { kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), g: g.norm(), helical };
             (hot, EndReport { node: i, kappa, curvature: kappa.norm() })

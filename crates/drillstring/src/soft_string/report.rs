@@ -14,8 +14,12 @@ impl SoftStringModel<'_> {
     /// Full solve with profiles, buckling, joints, stresses and lock-up.
     pub fn solve(&self, load: &LoadCase) -> Result<SoftStringResult, ModelError> {
         load.validate()?;
-        let (wob, locked, _) = self.deliverable_wob(load, self.options.friction, None);
-        let march = self.march(load, wob);
+        // March at the requested WOB first: when it is carried (the usual
+        // case) that march is the result and no search is needed.
+        let first = self.march(load, load.wob);
+        let top = first.runaway.is_none().then(|| (first.tension[0], first.torque[0]));
+        let (wob, locked, _) = self.deliverable_wob(load, self.options.friction, Some(top));
+        let march = if wob == load.wob { first } else { self.march(load, wob) };
         let nodes = self.node_results(&march);
         let lockup = locked.then(|| self.lockup(load, wob, &march, &nodes));
         let mut carried = load.clone();
@@ -31,7 +35,7 @@ impl SoftStringModel<'_> {
             surface_torque_n_m: march.torque[0],
             neutral_points_md: neutral_points(&nodes),
             buckled: buckled_intervals(&nodes),
-            lifted_off: intervals(&nodes, |n| n.lifted_off),
+            lifted_off: runs(&nodes, |n| n.lifted_off.then_some(())).into_iter().map(|(top, bottom, ())| (top, bottom)).collect(),
             max_wall_force: nodes.iter().filter(|n| valid && n.wall_force_per_length.is_finite()).fold((0.0, 0.0), |a, n| {
                 if n.wall_force_per_length > a.0 {
                     (n.wall_force_per_length, n.md)
@@ -87,6 +91,7 @@ impl SoftStringModel<'_> {
         let mesh = self.mesh;
         let comps = &mesh.elements;
         let mut last_onset: Option<((usize, f64, Vec3, Vec3), f64)> = None;
+        let mut sections = buckling::SectionCache::default();
         (0..mesh.nodes.len())
             .map(|i| {
                 let (ei_idx, end) = if i == 0 { (0, &self.report[0].0) } else { (i - 1, &self.report[i - 1].1) };
@@ -111,7 +116,7 @@ impl SoftStringModel<'_> {
                     let key = (e.component, clearance, t, end.kappa);
                     let sinusoidal = match last_onset {
                         Some((k, v)) if k == key => v,
-                        _ => buckling::onset(self.options.criteria, BucklingState::Sinusoidal, e.ei, clearance, e.w_buoyed, t, end.kappa),
+                        _ => sections.get(e.component, e.ei, clearance, e.w_buoyed).onset(self.options.criteria, BucklingState::Sinusoidal, t, end.kappa),
                     };
                     last_onset = Some((key, sinusoidal));
                     let g = Vec3::DOWN.reject(t) * e.w_buoyed.max(0.0);
@@ -183,9 +188,19 @@ impl SoftStringModel<'_> {
     }
 
     fn connection_check(&self, nodes: &[NodeResult]) -> Option<ConnectionCheck> {
-        nodes
-            .iter()
-            .filter_map(|n| self.component(n.component).connection.map(|c| (n, c)))
+        // The most loaded node of each component with connections, then the
+        // component whose make-up torque is the least margin over it.
+        let mut worst: Vec<Option<&NodeResult>> = vec![None; self.mesh.components.len()];
+        for n in nodes {
+            let slot = &mut worst[n.component];
+            if slot.is_none_or(|w| n.torque.abs() > w.torque.abs()) {
+                *slot = Some(n);
+            }
+        }
+        worst
+            .into_iter()
+            .enumerate()
+            .filter_map(|(i, n)| Some((n?, self.component(i).connection?)))
             .min_by(|(a, ca), (b, cb)| (ca.make_up_torque / a.torque.abs()).total_cmp(&(cb.make_up_torque / b.torque.abs())))
             .map(|(n, c)| ConnectionCheck {
                 md: n.md,
@@ -231,39 +246,25 @@ fn neutral_points(nodes: &[NodeResult]) -> Vec<f64> {
     out
 }
 
-/// MD intervals (top, bottom) of consecutive nodes where `flag` holds.
-fn intervals(nodes: &[NodeResult], flag: impl Fn(&NodeResult) -> bool) -> Vec<(f64, f64)> {
-    let mut out: Vec<(f64, f64)> = Vec::new();
+/// Runs of consecutive nodes with the same `Some(key)`: (top MD, bottom MD, key).
+fn runs<K: PartialEq + Copy>(nodes: &[NodeResult], key: impl Fn(&NodeResult) -> Option<K>) -> Vec<(f64, f64, K)> {
+    let mut out: Vec<(f64, f64, K)> = Vec::new();
     let mut open = false;
     for n in nodes {
-        match (flag(n), open) {
-            (true, true) => out.last_mut().expect("an interval is open").1 = n.md,
-            (true, false) => out.push((n.md, n.md)),
-            _ => {}
+        let k = key(n);
+        match (k, out.last_mut()) {
+            (Some(k), Some(last)) if open && last.2 == k => last.1 = n.md,
+            (Some(k), _) => out.push((n.md, n.md, k)),
+            (None, _) => {}
         }
-        open = flag(n);
+        open = k.is_some();
     }
     out
 }
 
 fn buckled_intervals(nodes: &[NodeResult]) -> Vec<BuckledInterval> {
-    let mut out: Vec<BuckledInterval> = Vec::new();
-    for n in nodes {
-        if n.buckling == BucklingState::None {
-            continue;
-        }
-        match out.last_mut() {
-            Some(last) if last.state == n.buckling && last.bottom_md_is_previous(nodes, n.md) => last.bottom_md = n.md,
-            _ => out.push(BuckledInterval { top_md: n.md, bottom_md: n.md, state: n.buckling }),
-        }
-    }
-    out
-}
-
-impl BuckledInterval {
-    /// True when `md` is the node right after this interval's bottom.
-    fn bottom_md_is_previous(&self, nodes: &[NodeResult], md: f64) -> bool {
-        let i = nodes.partition_point(|n| n.md < md);
-        i > 0 && nodes[i - 1].md == self.bottom_md
-    }
+    runs(nodes, |n| (n.buckling != BucklingState::None).then_some(n.buckling))
+        .into_iter()
+        .map(|(top_md, bottom_md, state)| BuckledInterval { top_md, bottom_md, state })
+        .collect()
 }

@@ -82,50 +82,58 @@ pub struct Stresses {
 /// Below this K·L the span formulas use their series (relative error (KL)⁴).
 const SERIES_KL: f64 = 1e-3;
 
-/// Mid-span deflection (m) of pipe between tool joints, relative to the
-/// wall the joints rest on, under the lateral load `lateral_load` (N/m;
-/// the hole curvature's share F κ included) with effective tension `f` (N):
-/// `δ = Φ · lateral_load / |F|` with `Φ = L²/2 − (L/K) tanh(KL/2)` in tension
-/// and `(L/K) tan(KL/2) − L²/2` in compression (clamped beam-column of span
-/// 2L, `K = √(|F|/EI)`); `q L⁴ / (24 EI)` without axial load. Infinite when
-/// the compression reaches the span's Euler load (KL ≥ π).
-pub fn span_deflection(f: f64, ei: f64, half_span: f64, lateral_load: f64) -> f64 {
+/// Response of pipe between tool joints (half span `half_span` m, bending
+/// stiffness `ei` N·m²) to effective tension `f` (N) and lateral load
+/// `lateral_load` (N/m; the hole curvature's share F κ included), as a
+/// clamped beam-column of span 2L with `K = √(|F|/EI)`:
+///
+/// - the mid-span deflection towards the wall the joints rest on,
+///   `δ = Φ · lateral_load / |F|` with `Φ = L²/2 − (L/K) tanh(KL/2)` in
+///   tension and `(L/K) tan(KL/2) − L²/2` in compression; `q L⁴ / (24 EI)`
+///   without axial load;
+/// - the bending-stress magnification in a hole of constant curvature:
+///   Lubinski `KL / tanh KL` in tension, Paslay–Cernocky `KL / sin KL`
+///   (mid-span) in compression.
+///
+/// Both are infinite when the compression reaches the span's Euler load
+/// (KL ≥ π). Returns (δ m, magnification).
+pub fn span_response(f: f64, ei: f64, half_span: f64, lateral_load: f64) -> (f64, f64) {
     let l = half_span;
     let kl = (f.abs() / ei).sqrt() * l;
-    let base = lateral_load * l.powi(4) / (24.0 * ei);
     if kl < SERIES_KL {
-        return base * (1.0 + f.signum() * -kl * kl / 10.0);
+        let base = lateral_load * l.powi(4) / (24.0 * ei);
+        let x2 = kl * kl;
+        return if f > 0.0 { (base * (1.0 - x2 / 10.0), 1.0 + x2 / 3.0) } else { (base * (1.0 + x2 / 10.0), 1.0 + x2 / 6.0) };
     }
     if f < 0.0 && kl >= std::f64::consts::PI {
-        return f64::INFINITY;
+        return (f64::INFINITY, f64::INFINITY);
     }
-    let k = kl / l;
-    let phi = if f > 0.0 { l * l / 2.0 - l / k * (kl / 2.0).tanh() } else { l / k * (kl / 2.0).tan() - l * l / 2.0 };
-    phi * lateral_load / f.abs()
-}
-
-/// Bending-stress magnification of pipe between tool joints in a hole of
-/// constant curvature: Lubinski `KL / tanh KL` in tension, Paslay–Cernocky
-/// `KL / sin KL` (mid-span) in compression, with `K = √(|F| / EI)`; infinite
-/// at and beyond KL = π in compression.
-pub fn magnification(effective_tension: f64, ei: f64, half_span: f64) -> f64 {
-    let kl = (effective_tension.abs() / ei).sqrt() * half_span;
-    if kl < 1e-6 {
-        return 1.0;
-    }
-    if effective_tension > 0.0 {
-        kl / kl.tanh()
-    } else if kl < std::f64::consts::PI {
-        kl / kl.sin()
+    let l_over_k = l * l / kl;
+    // tanh KL = 2t/(1 + t²) with t = tanh(KL/2); sin KL = 2u/(1 + u²) with u = tan(KL/2).
+    let (phi, half) = if f > 0.0 {
+        let t = (kl / 2.0).tanh();
+        (l * l / 2.0 - l_over_k * t, t)
     } else {
-        f64::INFINITY
-    }
+        let u = (kl / 2.0).tan();
+        (l_over_k * u - l * l / 2.0, u)
+    };
+    (phi * lateral_load / f.abs(), kl * (1.0 + half * half) / (2.0 * half))
 }
 
-/// Von Mises stress of axial `z`, hoop `h`, radial `r` normal stresses and
-/// shear `t` (torsion), Pa.
-fn von_mises(z: f64, h: f64, r: f64, t: f64) -> f64 {
-    (0.5 * ((z - h).powi(2) + (h - r).powi(2) + (r - z).powi(2)) + 3.0 * t * t).sqrt()
+/// Mid-span deflection of pipe between tool joints, m (see [`span_response`]).
+pub fn span_deflection(f: f64, ei: f64, half_span: f64, lateral_load: f64) -> f64 {
+    span_response(f, ei, half_span, lateral_load).0
+}
+
+/// Bending-stress magnification between tool joints (see [`span_response`]).
+pub fn magnification(effective_tension: f64, ei: f64, half_span: f64) -> f64 {
+    span_response(effective_tension, ei, half_span, 0.0).1
+}
+
+/// Square of the von Mises stress of axial `z`, hoop `h`, radial `r` normal
+/// stresses and shear `t` (torsion), Pa².
+fn von_mises_squared(z: f64, h: f64, r: f64, t: f64) -> f64 {
+    0.5 * ((z - h).powi(2) + (h - r).powi(2) + (r - z).powi(2)) + 3.0 * t * t
 }
 
 /// Stresses of the section under the node's loads.
@@ -134,11 +142,11 @@ pub fn stresses(s: &Section, loads: &NodeLoads) -> Stresses {
     let f_eff = loads.effective_tension;
     let (magnification, body_contact) = match s.joints {
         Some((half_span, standoff)) => {
-            let delta = span_deflection(f_eff, ei, half_span, loads.lateral_load);
+            let (delta, factor) = span_response(f_eff, ei, half_span, loads.lateral_load);
             if delta >= standoff {
                 (1.0, true)
             } else {
-                (magnification(f_eff, ei, half_span), false)
+                (factor, false)
             }
         }
         None => (1.0, false),
@@ -150,15 +158,19 @@ pub fn stresses(s: &Section, loads: &NodeLoads) -> Stresses {
     let axial = loads.true_tension / s.area();
     let bending = hole_bending + helix_bending;
     let shear = loads.torque.abs() * c / (2.0 * s.inertia);
-    // Lamé: σ_θ(ρ) = (p_i a² − p_o b²)/(b² − a²) + (p_i − p_o) a² b² / ((b² − a²) ρ²).
+    // Lamé, σ_θ(ρ) = (p_i a² − p_o b²)/(b² − a²) + (p_i − p_o) a² b² / ((b² − a²) ρ²),
+    // at the outside (ρ = b) and at the bore (ρ = a).
     let (a2, b2) = ((s.id / 2.0).powi(2), c * c);
     let (pi, po) = (loads.inside_pressure, loads.outside_pressure);
-    let hoop_at = |rho2: f64| (pi * a2 - po * b2) / (b2 - a2) + (pi - po) * a2 * b2 / ((b2 - a2) * rho2);
-    let outer = (hoop_at(b2), -po, 1.0);
+    let inv = 1.0 / (b2 - a2);
+    let outer = ((2.0 * pi * a2 - po * (a2 + b2)) * inv, -po, 1.0);
     // A solid section has no inner fibre to check.
-    let fibres: &[(f64, f64, f64)] = if a2 > 0.0 { &[outer, (hoop_at(a2), -pi, s.id / s.od)] } else { &[outer] };
-    let von_mises =
-        fibres.iter().flat_map(|&(h, r, scale)| [1.0, -1.0].map(|side| von_mises(axial + side * bending * scale, h, r, shear * scale))).fold(0.0, f64::max);
+    let fibres: &[(f64, f64, f64)] = if a2 > 0.0 { &[outer, ((pi * (a2 + b2) - 2.0 * po * b2) * inv, -pi, s.id / s.od)] } else { &[outer] };
+    let von_mises = fibres
+        .iter()
+        .flat_map(|&(h, r, scale)| [1.0, -1.0].map(|side| von_mises_squared(axial + side * bending * scale, h, r, shear * scale)))
+        .fold(0.0, f64::max)
+        .sqrt();
     Stresses {
         axial,
         bending,
@@ -169,7 +181,7 @@ pub fn stresses(s: &Section, loads: &NodeLoads) -> Stresses {
         radial: outer.1,
         von_mises,
         percent_yield: 100.0 * von_mises / s.yield_strength,
-        safety_factor: if von_mises > 0.0 { s.yield_strength / von_mises } else { f64::INFINITY },
+        safety_factor: s.yield_strength / von_mises,
     }
 }
 
@@ -208,7 +220,7 @@ mod tests {
         assert!((r.hoop - 2.0 * p * a2 / (b2 - a2)).abs() < 1e-9 * p && r.radial == 0.0);
         let bore_hoop = p * (a2 + b2) / (b2 - a2);
         // Worst fibre is the bore: σ_θ, σ_r = −p, σ_z = 0.
-        let expect = von_mises(0.0, bore_hoop, -p, 0.0);
+        let expect = von_mises_squared(0.0, bore_hoop, -p, 0.0).sqrt();
         assert!((r.von_mises - expect).abs() < 1e-9 * expect);
         let axial_force = -p * DP.area();
         let hydro = stresses(&DP, &NodeLoads { inside_pressure: p, outside_pressure: p, true_tension: axial_force, ..NodeLoads::default() });
