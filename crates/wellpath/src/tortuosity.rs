@@ -163,7 +163,7 @@ mod tests {
         assert!(e.contains("dogleg severity"), "{e}");
         // A period shorter than four stations aliases.
         assert!(apply(&plan, &[sin(0.1 * DEG, 12.0)]).unwrap_err().to_string().contains("stations at most"));
-        assert!(apply(&plan, &[sin(-1.0 * DEG, 100.0)]).is_err());
+        assert!(apply(&plan, &[sin(-DEG, 100.0)]).is_err());
         let random = Tortuosity { top: 500.0, bottom: 1500.0, kind: TortuosityKind::Random { amplitude: 5.0 * DEG, seed: 1 } };
         assert!(apply(&plan, &[random]).unwrap_err().to_string().contains("dogleg severity"));
     }
