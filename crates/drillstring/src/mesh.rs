@@ -10,8 +10,10 @@ use crate::string::DrillString;
 use wellpath::trajectory::Side;
 use wellpath::{Position, Trajectory, Vec3};
 
-/// Largest mesh accepted (guards memory against a step in the wrong unit).
-pub const MAX_ELEMENTS: usize = 10_000_000;
+/// Largest mesh accepted, elements (guards memory against a step or a joint
+/// length in the wrong unit: at 1 m it is 1,000 km of hole; a full report
+/// of seven operations on it takes about 1.5 GB).
+pub const MAX_ELEMENTS: usize = 1_000_000;
 
 /// Options of the discretisation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -317,8 +319,14 @@ impl Mesh {
             hard.push(bottom);
             if let (true, Some(jl)) = (options.joint_nodes, c.spec.joint_length) {
                 // Only the joints inside the hole (a long string's top stays on the rig).
-                let n = (c.spec.length.min(bottom - top) / jl).floor().max(0.0) as usize;
-                hard.extend((1..=n).map(|k| bottom - k as f64 * jl));
+                let n = (c.spec.length.min(bottom - top) / jl).floor().max(0.0);
+                if n + hard.len() as f64 > MAX_ELEMENTS as f64 {
+                    return Err(ModelError::Invalid {
+                        item: format!("component '{}'", c.spec.name),
+                        message: format!("{n:.0} joints of {jl} m would give more than {MAX_ELEMENTS} elements (is the joint length in the wrong unit?)"),
+                    });
+                }
+                hard.extend((1..=n as usize).map(|k| bottom - k as f64 * jl));
             }
         }
         hard.extend(hole.sections().iter().map(|s| s.bottom_md));

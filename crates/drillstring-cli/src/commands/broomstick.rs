@@ -58,6 +58,8 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
     let (l, f, t) = (d.length.0, d.force.0, d.torque.0);
     let doc = without_nulls(json!({
         "title": case.title,
+        "buckling_clearance": case.soft.clearance.name(),
+        "warnings": case.warnings,
         "points": points.iter().map(|p| json!({
             "bit_depth_m": p.bit_depth, "operation": ops[p.operation].name, "kind": ops[p.operation].kind.name(),
             "friction_cased": b.friction[p.friction].cased, "friction_open": b.friction[p.friction].open,
@@ -144,7 +146,14 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         outln!("{}", serde_json::to_string_pretty(&doc)?);
         return Ok(());
     }
-    outln!("broomstick: {} depths × {} friction pairs × {} operations = {} runs", sched.bit_depths.len(), b.friction.len(), ops.len(), points.len());
+    outln!(
+        "broomstick: {} depths × {} friction pairs × {} operations = {} runs; buckling on the {} clearance",
+        sched.bit_depths.len(),
+        b.friction.len(),
+        ops.len(),
+        points.len(),
+        case.soft.clearance.name().replace('_', " ")
+    );
     // Hookload vs bit depth per operation, one column per friction pair, at
     // about 12 depths (every depth is in broomstick.csv).
     let stride = (sched.bit_depths.len() / 12).max(1);

@@ -72,6 +72,13 @@ pub fn out_dir(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| anyhow::anyhow!("{}: cannot create output directory: {e}", dir.display()))
 }
 
+/// Writes a file through a buffer, naming it in the error.
+fn write_streamed(path: &std::path::Path, body: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>) -> Result<()> {
+    let named = |e: std::io::Error| anyhow::anyhow!("{}: cannot write: {e}", path.display());
+    let mut w = std::io::BufWriter::with_capacity(1 << 16, std::fs::File::create(path).map_err(named)?);
+    body(&mut w).and_then(|_| w.flush()).map_err(named)
+}
+
 /// Writes a file, naming it in the error.
 pub fn write_file(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))

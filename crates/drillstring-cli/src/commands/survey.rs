@@ -1,6 +1,6 @@
 //! `drillstring survey FILE`.
 
-use super::out_dir;
+use super::{out_dir, write_streamed};
 use crate::cli::SurveyArgs;
 use crate::display::{Display, Fixed};
 use crate::plot::{self, Chart, Series, Style};
@@ -181,11 +181,4 @@ fn write_table(w: &mut impl Write, d: &Display, mc: &MinCurve, vs_azi: f64) -> s
         writeln!(w, "{:>10} {:>7} {:>7} {:>10} {:>10} {:>10} {:>10} {:>8}", c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7])?;
     }
     Ok(())
-}
-
-/// Writes a file through a buffer, naming it in the error.
-fn write_streamed(path: &std::path::Path, body: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>) -> Result<()> {
-    let named = |e: std::io::Error| anyhow::anyhow!("{}: cannot write: {e}", path.display());
-    let mut w = std::io::BufWriter::with_capacity(1 << 16, std::fs::File::create(path).map_err(named)?);
-    body(&mut w).and_then(|_| w.flush()).map_err(named)
 }

@@ -1,6 +1,6 @@
 //! `drillstring td CASE`: every operation of the case at its bit depth.
 
-use super::{case_model_mesh, load_case, out_dir, without_nulls, write_file};
+use super::{case_model_mesh, load_case, out_dir, without_nulls, write_streamed};
 use crate::case::Case;
 use crate::cli::TdArgs;
 use crate::display::{cell, Display};
@@ -9,8 +9,9 @@ use anyhow::Result;
 use drillstring::prelude::*;
 use drillstring::soft_string::BucklingState;
 use rayon::prelude::*;
+use serde::Serialize;
 use serde_json::{json, Value};
-use std::fmt::Write;
+use std::io::Write;
 
 fn state_name(s: BucklingState) -> &'static str {
     match s {
@@ -55,18 +56,117 @@ pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
         })),
         "lockup": r.lockup.as_ref().map(|l| json!({"md_m": l.md, "cause": format!("{:?}", l.cause).to_lowercase(), "requested_wob_n": l.requested_wob, "max_wob_n": l.max_wob, "push_needed_n": l.push, "message": l.message})),
         "joints": r.joints.iter().filter(|j| j.wall_force.is_finite()).map(|j| json!({"component": comp(j.component), "joint": j.joint + 1, "top_md_m": j.top_md, "bottom_md_m": j.bottom_md, "wall_force_n": j.wall_force})).collect::<Vec<_>>(),
-        "profile": r.nodes.iter().filter(|n| n.effective_tension.is_finite()).map(|n| json!({
-            "md_m": n.md, "tvd_m": n.tvd, "component": comp(n.component),
-            "effective_tension_n": n.effective_tension, "true_tension_n": n.true_tension, "torque_n_m": n.torque,
-            "wall_force_n_per_m": n.wall_force_per_length, "wall_force_node_n": n.wall_force_node,
-            "sinusoidal_onset_n": n.limits.sinusoidal, "helical_onset_n": n.limits.helical, "lift_off_n": n.limits.lift_off,
-            "buckling": state_name(n.buckling), "lifted_off": n.lifted_off,
-            "axial_stress_pa": n.stress.axial, "bending_stress_pa": n.stress.bending, "bending_magnification": n.stress.magnification,
-            "body_contact": n.stress.body_contact, "hoop_stress_pa": n.stress.hoop, "radial_stress_pa": n.stress.radial,
-            "shear_stress_pa": n.stress.shear, "von_mises_pa": n.stress.von_mises, "percent_yield": n.stress.percent_yield,
-            "safety_factor": n.stress.safety_factor,
-        })).collect::<Vec<_>>(),
     }))
+}
+
+/// A number that applies, or None (the key is then left out).
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+/// One node of a profile in `td.json` (SI, unit in every key; a limit that
+/// does not apply, such as the onset where the pipe cannot buckle, is absent).
+#[derive(Serialize)]
+struct ProfileRow<'a> {
+    md_m: f64,
+    tvd_m: f64,
+    component: &'a str,
+    effective_tension_n: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    true_tension_n: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    torque_n_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wall_force_n_per_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wall_force_node_n: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sinusoidal_onset_n: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    helical_onset_n: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    lift_off_n: Option<f64>,
+    buckling: &'static str,
+    lifted_off: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    axial_stress_pa: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bending_stress_pa: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bending_magnification: Option<f64>,
+    body_contact: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    hoop_stress_pa: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    radial_stress_pa: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    shear_stress_pa: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    von_mises_pa: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    percent_yield: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    safety_factor: Option<f64>,
+}
+
+/// A result's profile, serialised node by node (a profile of 10⁶ nodes
+/// never exists as a JSON tree in memory); nodes above a lock-up's run-away
+/// (no tension) are left out.
+struct Profile<'a> {
+    case: &'a Case,
+    nodes: &'a [NodeResult],
+}
+
+impl Serialize for Profile<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeSeq;
+        let comps = self.case.string.components();
+        let mut seq = serializer.serialize_seq(None)?;
+        for n in self.nodes.iter().filter(|n| n.effective_tension.is_finite()) {
+            seq.serialize_element(&ProfileRow {
+                md_m: n.md,
+                tvd_m: n.tvd,
+                component: &comps[n.component].spec.name,
+                effective_tension_n: n.effective_tension,
+                true_tension_n: finite(n.true_tension),
+                torque_n_m: finite(n.torque),
+                wall_force_n_per_m: finite(n.wall_force_per_length),
+                wall_force_node_n: finite(n.wall_force_node),
+                sinusoidal_onset_n: finite(n.limits.sinusoidal),
+                helical_onset_n: finite(n.limits.helical),
+                lift_off_n: finite(n.limits.lift_off),
+                buckling: state_name(n.buckling),
+                lifted_off: n.lifted_off,
+                axial_stress_pa: finite(n.stress.axial),
+                bending_stress_pa: finite(n.stress.bending),
+                bending_magnification: finite(n.stress.magnification),
+                body_contact: n.stress.body_contact,
+                hoop_stress_pa: finite(n.stress.hoop),
+                radial_stress_pa: finite(n.stress.radial),
+                shear_stress_pa: finite(n.stress.shear),
+                von_mises_pa: finite(n.stress.von_mises),
+                percent_yield: finite(n.stress.percent_yield),
+                safety_factor: finite(n.stress.safety_factor),
+            })?;
+        }
+        seq.end()
+    }
+}
+
+/// One operation in `td.json`: its summary, then its profile.
+#[derive(Serialize)]
+struct OperationDoc<'a> {
+    #[serde(flatten)]
+    summary: Value,
+    profile: Profile<'a>,
+}
+
+/// The whole `td.json` document.
+#[derive(Serialize)]
+struct TdDoc<'a> {
+    #[serde(flatten)]
+    head: Value,
+    operations: Vec<OperationDoc<'a>>,
 }
 
 fn intervals(r: &SoftStringResult, d: &Display) -> String {
@@ -95,43 +195,61 @@ pub fn run(a: &TdArgs) -> Result<()> {
     let results: Vec<SoftStringResult> = case.operations.par_iter().map(|op| model.solve(op)).collect::<Result<_, _>>()?;
     let d = Display::new(a.output.units);
     let (l, f, t, lf) = (d.length.0, d.force.0, d.torque.0, d.line_force.0);
-    let doc = json!({
-        "title": case.title, "bit_depth_m": case.bit_depth, "trajectory_model": case.trajectory.name(),
-        "block_weight_n": case.soft.block_weight, "elements": mesh.len(),
-        "buckling_clearance": case.soft.clearance.name(),
-        "warnings": case.warnings,
-        "operations": results.iter().map(|r| result_json(&case, r)).collect::<Vec<_>>(),
-    });
+    let doc = TdDoc {
+        head: json!({
+            "title": case.title, "bit_depth_m": case.bit_depth, "trajectory_model": case.trajectory.name(),
+            "block_weight_n": case.soft.block_weight, "elements": mesh.len(),
+            "buckling_clearance": case.soft.clearance.name(),
+            "warnings": case.warnings,
+        }),
+        operations: results.iter().map(|r| OperationDoc { summary: result_json(&case, r), profile: Profile { case: &case, nodes: &r.nodes } }).collect(),
+    };
     out_dir(&a.output.out)?;
-    write_file(&a.output.out.join("td.json"), &serde_json::to_string(&doc)?)?;
+    write_streamed(&a.output.out.join("td.json"), |w| serde_json::to_writer(w, &doc).map_err(std::io::Error::other))?;
     for r in &results {
-        let mut csv = format!("md_{l},tvd_{l},effective_tension_{f},true_tension_{f},torque_{t},wall_force_{lf},sinusoidal_onset_{f},helical_onset_{f},buckling,von_mises_{s},percent_yield,safety_factor\n", lf = lf.replace('/', "_per_"), s = d.stress.0);
-        for n in r.nodes.iter().filter(|n| n.effective_tension.is_finite()) {
-            // A limit that does not apply (no buckling possible) is an empty cell.
+        write_streamed(&a.output.out.join(format!("profile_{}.csv", slug(&r.load.name))), |w| {
             writeln!(
-                csv,
-                "{},{},{},{},{},{},{},{},{},{},{},{}",
-                cell(d.len(n.md), 3),
-                cell(d.len(n.tvd), 3),
-                cell(d.force(n.effective_tension), 4),
-                cell(d.force(n.true_tension), 4),
-                cell(d.torque(n.torque), 4),
-                cell(d.line(n.wall_force_per_length), 4),
-                cell(d.force(n.limits.sinusoidal), 4),
-                cell(d.force(n.limits.helical), 4),
-                state_name(n.buckling),
-                cell(d.stress(n.stress.von_mises), 4),
-                cell(n.stress.percent_yield, 3),
-                cell(n.stress.safety_factor, 4),
+                w,
+                "md_{l},tvd_{l},effective_tension_{f},true_tension_{f},torque_{t},wall_force_{lf},sinusoidal_onset_{f},helical_onset_{f},lift_off_{f},buckling,lifted_off,body_contact,bending_magnification,von_mises_{s},percent_yield,safety_factor",
+                lf = lf.replace('/', "_per_"),
+                s = d.stress.0
             )?;
-        }
-        write_file(&a.output.out.join(format!("profile_{}.csv", slug(&r.load.name))), &csv)?;
+            for n in r.nodes.iter().filter(|n| n.effective_tension.is_finite()) {
+                // A limit that does not apply (no buckling possible) is an empty cell.
+                writeln!(
+                    w,
+                    "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                    cell(d.len(n.md), 3),
+                    cell(d.len(n.tvd), 3),
+                    cell(d.force(n.effective_tension), 4),
+                    cell(d.force(n.true_tension), 4),
+                    cell(d.torque(n.torque), 4),
+                    cell(d.line(n.wall_force_per_length), 4),
+                    cell(d.force(n.limits.sinusoidal), 4),
+                    cell(d.force(n.limits.helical), 4),
+                    cell(d.force(n.limits.lift_off), 4),
+                    state_name(n.buckling),
+                    n.lifted_off,
+                    n.stress.body_contact,
+                    cell(n.stress.magnification, 4),
+                    cell(d.stress(n.stress.von_mises), 4),
+                    cell(n.stress.percent_yield, 3),
+                    cell(n.stress.safety_factor, 4),
+                )?;
+            }
+            Ok(())
+        })?;
     }
     if !a.output.no_plots {
         plots(&case, &results, &d, &a.output.out)?;
     }
     if a.output.json {
-        outln!("{}", serde_json::to_string_pretty(&doc)?);
+        let mut w = std::io::BufWriter::new(std::io::stdout().lock());
+        serde_json::to_writer_pretty(&mut w, &doc)
+            .map_err(std::io::Error::other)
+            .and_then(|_| std::io::Write::write_all(&mut w, b"\n"))
+            .and_then(|_| std::io::Write::flush(&mut w))
+            .map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?;
         return Ok(());
     }
     outln!(
@@ -194,6 +312,10 @@ pub fn run(a: &TdArgs) -> Result<()> {
                     d.torque(c.make_up_torque)
                 );
             }
+        }
+        let contact = r.nodes.iter().filter(|n| n.stress.body_contact && n.effective_tension.is_finite()).count();
+        if contact > 0 {
+            outln!("  {}: the pipe body touches the wall between tool joints at {contact} nodes (no bending magnification there)", r.load.name);
         }
         if !r.lifted_off.is_empty() {
             let (top, bottom) = (r.lifted_off[0].0, r.lifted_off[r.lifted_off.len() - 1].1);
