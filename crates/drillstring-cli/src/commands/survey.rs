@@ -87,7 +87,8 @@ pub fn run(a: &SurveyArgs) -> Result<()> {
     let stdout = std::io::stdout();
     let mut w = std::io::BufWriter::with_capacity(1 << 16, stdout.lock());
     let written = if a.output.json {
-        write_json(&mut w, &header, &mc, vs_azi).and_then(|_| writeln!(w))
+        // The document just written, copied rather than formatted again.
+        std::fs::File::open(&json_path).and_then(|mut f| std::io::copy(&mut f, &mut w)).and_then(|_| writeln!(w))
     } else {
         write_table(&mut w, &d, &mc, vs_azi)
             .and_then(|_| writeln!(w, "closure {:.2} {l} at {:.2}°; files in {}", d.len(closure), closure_azi.to_degrees(), a.output.out.display()))
@@ -129,17 +130,20 @@ fn write_json(w: &mut impl Write, header: &JsonHeader, mc: &MinCurve, vs_azi: f6
         if k > 0 {
             w.write_all(b",")?;
         }
+        // Lengths to the micrometre and angles to 10⁻⁹ degree, far below any
+        // survey's accuracy, so that each number prints in few digits.
+        let (m, deg) = (|v: f64| (v * 1e6).round() / 1e6, |v: f64| (v * 1e9).round() / 1e9);
         let st = JsonStation {
-            md_m: p.md,
-            inc_deg: p.inc.to_degrees(),
-            azi_deg: p.azi.to_degrees(),
-            tvd_m: p.position.tvd,
-            north_m: p.position.north,
-            east_m: p.position.east,
-            vertical_section_m: p.vertical_section(vs_azi),
-            dogleg_deg: p.dogleg.to_degrees(),
-            dls_deg_per_30m: dls_deg_per_30m(p.dls),
-            dls_deg_per_100ft: dls_deg_per_100ft(p.dls),
+            md_m: m(p.md),
+            inc_deg: deg(p.inc.to_degrees()),
+            azi_deg: deg(p.azi.to_degrees()),
+            tvd_m: m(p.position.tvd),
+            north_m: m(p.position.north),
+            east_m: m(p.position.east),
+            vertical_section_m: m(p.vertical_section(vs_azi)),
+            dogleg_deg: deg(p.dogleg.to_degrees()),
+            dls_deg_per_30m: deg(dls_deg_per_30m(p.dls)),
+            dls_deg_per_100ft: deg(dls_deg_per_100ft(p.dls)),
         };
         serde_json::to_writer(&mut *w, &st).map_err(std::io::Error::other)?;
     }
