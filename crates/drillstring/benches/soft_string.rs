@@ -14,8 +14,9 @@ use wellpath::MinCurve;
 
 const LB_PER_FT: f64 = 14.593_903;
 
-fn er_well() -> (MinCurve, DrillString, Hole, Fluid) {
-    let survey = ProfileBuilder::new(100.0 * FT)
+/// The well's plan with stations every `step` m.
+fn er_plan(step: f64) -> MinCurve {
+    let survey = ProfileBuilder::new(step)
         .unwrap()
         .hold(1600.0 * FT)
         .unwrap()
@@ -27,6 +28,10 @@ fn er_well() -> (MinCurve, DrillString, Hole, Fluid) {
         .unwrap()
         .build()
         .unwrap();
+    MinCurve::new(&survey)
+}
+
+fn er_well() -> (MinCurve, DrillString, Hole, Fluid) {
     let pipe = |kind, name: &str, od: f64, id: f64, len_ft: f64, w: f64| ComponentSpec::pipe(kind, name, od * INCH, id * INCH, len_ft * FT, w * LB_PER_FT);
     let mut dp = pipe(ComponentKind::DrillPipe, "DP", 5.0, 4.276, 695.0 * 30.917, 19.5);
     dp.joint_length = Some(30.917 * FT);
@@ -44,7 +49,7 @@ fn er_well() -> (MinCurve, DrillString, Hole, Fluid) {
     ])
     .unwrap();
     let hole = Hole::new(vec![HoleSection::cased(8200.0 * FT, 8.835 * INCH, 0.2), HoleSection::open(23_000.0 * FT, 8.5 * INCH, 0.25)]).unwrap();
-    (MinCurve::new(&survey), string, hole, Fluid::uniform(1198.26))
+    (er_plan(100.0 * FT), string, hole, Fluid::uniform(1198.26))
 }
 
 fn benches(c: &mut Criterion) {
@@ -59,20 +64,7 @@ fn benches(c: &mut Criterion) {
     c.bench_function("mesh_7000m_1m", |b| b.iter(|| Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions::default()).unwrap()));
     // Scale (issue 6): the same well surveyed every 7 mm (10⁶ stations); the
     // mesh follows the 1 m step, not the survey.
-    let dense = MinCurve::new(
-        &ProfileBuilder::new(0.007)
-            .unwrap()
-            .hold(1600.0 * FT)
-            .unwrap()
-            .curve_to(8.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(0.151))
-            .unwrap()
-            .curve_to(90.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(6.31))
-            .unwrap()
-            .hold_to(23_000.0 * FT)
-            .unwrap()
-            .build()
-            .unwrap(),
-    );
+    let dense = er_plan(0.007);
     let mut large = c.benchmark_group("large");
     large.sample_size(10);
     large.bench_function("mesh_7000m_1m_from_1e6_stations", |b| b.iter(|| Mesh::build(&dense, &string, &hole, &fluid, bit, &MeshOptions::default()).unwrap()));
