@@ -179,7 +179,7 @@ pub fn build(file: CaseFile, name: &str, read: &dyn Fn(&str) -> Result<String, S
         warnings.push(format!("{} of string stands above the rotary table at bit depth {}", m_ft(string.length() - bit_depth), m_ft(bit_depth)));
     }
     let operations = file.operations.iter().enumerate().map(|(i, o)| operation(&c, i, o)).collect::<Result<Vec<_>, _>>()?;
-    let broomstick = file.broomstick.as_ref().map(|b| broomstick(&c, b, &operations, bit_depth, read)).transpose()?;
+    let broomstick = file.broomstick.as_ref().map(|b| broomstick(&c, b, &operations, bit_depth, mesh.step, read)).transpose()?;
     Ok(Case {
         title: file.title,
         file: name.to_string(),
@@ -449,7 +449,19 @@ fn operation(c: &Ctx, i: usize, o: &OperationSpec) -> Result<LoadCase, InputErro
     Ok(load)
 }
 
-fn broomstick(c: &Ctx, b: &BroomstickSpec, ops: &[LoadCase], bit_depth: f64, read: &dyn Fn(&str) -> Result<String, String>) -> Result<Broomstick, InputError> {
+/// Element steps a trip schedule may march (depths × elements at each depth
+/// × operations × friction pairs): about two minutes on one core at the
+/// measured ≈ 15 ns a step, so that no schedule runs for hours unasked.
+const MAX_SCHEDULE_STEPS: f64 = 1e10;
+
+fn broomstick(
+    c: &Ctx,
+    b: &BroomstickSpec,
+    ops: &[LoadCase],
+    bit_depth: f64,
+    mesh_step: f64,
+    read: &dyn Fn(&str) -> Result<String, String>,
+) -> Result<Broomstick, InputError> {
     let depth_step = match &b.depth_step {
         Some(t) => c.positive("broomstick.depth_step", t, Quantity::Length)?,
         None => 100.0 * 0.3048,
@@ -472,6 +484,19 @@ fn broomstick(c: &Ctx, b: &BroomstickSpec, ops: &[LoadCase], bit_depth: f64, rea
     };
     if operations.is_empty() {
         return Err(c.err("broomstick.operations", "no operations to run"));
+    }
+    // Each depth marches its own length of string: Σ depth / step elements.
+    let steps = depths.iter().map(|d| d / mesh_step).sum::<f64>() * (operations.len() * b.friction.len()) as f64;
+    if steps > MAX_SCHEDULE_STEPS {
+        return Err(c.err(
+            "broomstick.depth_step",
+            format!(
+                "{} depths × {} operations × {} friction pairs at a {mesh_step} m mesh would march {steps:.1e} element steps (at most {MAX_SCHEDULE_STEPS:.0e}, about two minutes); use a larger depth_step or mesh_step",
+                depths.len(),
+                operations.len(),
+                b.friction.len()
+            ),
+        ));
     }
     let measured = match &b.measured {
         None => Vec::new(),
