@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 use drillstring::prelude::*;
-use drillstring::soft_string::{BucklingCriteria, BucklingState};
+use drillstring::soft_string::{BucklingCriteria, BucklingLimits, BucklingState};
 use wellpath::{MinCurve, Vec3};
 
 fn straight(inc_deg: f64, l: f64) -> MinCurve {
@@ -157,31 +157,34 @@ fn stresses_in_a_vertical_well() {
     assert!(res.worst.as_ref().unwrap().md == 0.0, "worst point at surface in a vertical pickup");
 }
 
-/// The smallest positive root of `c P² − |g − P b|` by a fine scan from P = 0
-/// (10⁶ steps up to the bound where the root must lie) and bisection.
-fn scanned_onset(ei: f64, r: f64, g: Vec3, b: Vec3, factor: f64) -> f64 {
+/// The positive roots of `c P² − |g − P b|` by a fine scan from P = 0
+/// (10⁶ steps up to the bound where every root lies) and bisection.
+fn scanned_roots(ei: f64, r: f64, g: Vec3, b: Vec3, factor: f64) -> Vec<f64> {
     let c = r / (4.0 * factor * factor * ei);
     let h = |p: f64| c * p * p - (g - b * p).norm();
-    let p_max = (b.norm() + (b.norm().powi(2) + 4.0 * c * g.norm()).sqrt()) / (2.0 * c);
+    // Every root lies at or below the root of c P² = |g| + P |b|; scan a little beyond.
+    let p_max = 1.01 * (b.norm() + (b.norm().powi(2) + 4.0 * c * g.norm()).sqrt()) / (2.0 * c);
     let n = 1_000_000;
-    let mut lo = 0.0;
+    let mut roots = Vec::new();
+    let (mut lo, mut neg) = (0.0, true);
     for k in 1..=n {
         let hi = p_max * k as f64 / n as f64;
-        if h(hi) >= 0.0 {
+        let neg_hi = h(hi) < 0.0;
+        if neg_hi != neg {
             let (mut a, mut z) = (lo, hi);
             for _ in 0..100 {
                 let m = 0.5 * (a + z);
-                if h(m) < 0.0 {
+                if (h(m) < 0.0) == neg {
                     a = m
                 } else {
                     z = m
                 }
             }
-            return 0.5 * (a + z);
+            roots.push(0.5 * (a + z));
         }
-        lo = hi;
+        (lo, neg) = (hi, neg_hi);
     }
-    p_max
+    roots
 }
 
 #[test]
@@ -190,6 +193,7 @@ fn curved_onset_is_the_smallest_root_in_drops_builds_and_turns() {
     // 1–6°/30 m (where the onset function can have three roots), builds, turns
     // and a 3-D build-and-turn, against the brute-force scan (10⁻⁹).
     let (ei, r, w) = (1.23e6, 0.04445, 250.0);
+    let mut windows = 0;
     for inc in [80f64, 60.0] {
         let t = Vec3::from_inc_azi(inc.to_radians(), 0.0);
         let g = Vec3::DOWN.reject(t) * w;
@@ -206,12 +210,49 @@ fn curved_onset_is_the_smallest_root_in_drops_builds_and_turns() {
         }
         for (what, b) in cases {
             for factor in [1.0, 2f64.sqrt()] {
-                let got = drillstring::soft_string::buckling::curved_onset(ei, r, g, b, factor);
-                let want = scanned_onset(ei, r, g, b, factor);
-                assert!(rel(got, want) < 1e-9, "{what} at {inc}°, |κ| = {:.2e}, factor {factor}: {got} vs scan {want}", b.norm());
+                let (first, window) = drillstring::soft_string::buckling::curved_roots(ei, r, g, b, factor);
+                let want = scanned_roots(ei, r, g, b, factor);
+                assert!(rel(first, want[0]) < 1e-9, "{what} at {inc}°, |κ| = {:.2e}, factor {factor}: {first} vs scan {}", b.norm(), want[0]);
+                match window {
+                    Some((from, to)) => {
+                        assert!(want.len() == 3, "{what}: a window but the scan finds {want:?}");
+                        assert!(rel(from, want[1]) < 1e-9 && rel(to, want[2]) < 1e-9, "{what}: window {from}–{to} vs {want:?}");
+                        windows += 1;
+                    }
+                    None => assert_eq!(want.len(), 1, "{what} at {inc}°, |κ| = {:.2e}: scan finds {want:?}", b.norm()),
+                }
             }
         }
     }
+    // Sharp drops (5–6°/30 m here) have the three-root case.
+    assert!(windows >= 2, "{windows} windows");
+}
+
+#[test]
+fn pipe_pressed_on_the_high_side_of_a_sharp_drop_is_not_buckled() {
+    // 6°/30 m planar drop at 80°, 5-in pipe body in 8.5-in hole: the
+    // sinusoidal function has roots P₁ < P_L < P₂ < P₃; between P₂ and P₃ the
+    // pipe lies on the high side, stable.
+    use drillstring::soft_string::buckling::{BucklingCriteria, OnsetSection};
+    let (ei, r, w) = (1.23e6, 0.04445, 250.0);
+    let t = Vec3::from_inc_azi(80f64.to_radians(), 0.0);
+    let kappa = (-Vec3::DOWN).reject(t).normalized() * -(6f64.to_radians() / 30.0);
+    let sec = OnsetSection::new(ei, r, w);
+    let on = sec.onset_window(BucklingCriteria::ChenCheatham, BucklingState::Sinusoidal, t, kappa);
+    let (p2, p3) = on.stable;
+    assert!(on.load < p2 && p2 < p3 && p3.is_finite(), "{on:?}");
+    let lift = drillstring::soft_string::buckling::lift_off(Vec3::DOWN.reject(t) * w, kappa);
+    assert!(on.load < lift && lift < p2, "P₁ {} < P_L {lift} < P₂ {p2}", on.load);
+    assert!(on.buckled(0.5 * (on.load + p2)) && !on.buckled(0.5 * (p2 + p3)) && on.buckled(1.1 * p3));
+    let limits = BucklingLimits {
+        sinusoidal: on.load,
+        helical: f64::INFINITY,
+        stable_window: on.stable,
+        helical_stable_window: (f64::INFINITY, f64::INFINITY),
+        lift_off: lift,
+    };
+    assert_eq!(limits.state(-0.5 * (p2 + p3)), BucklingState::None);
+    assert_eq!(limits.state(-0.5 * (on.load + p2)), BucklingState::Sinusoidal);
 }
 
 #[test]

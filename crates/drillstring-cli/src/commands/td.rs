@@ -85,6 +85,10 @@ struct ProfileRow<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     helical_onset_n: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    stable_from_n: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stable_to_n: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     lift_off_n: Option<f64>,
     buckling: &'static str,
     lifted_off: bool,
@@ -134,6 +138,8 @@ impl Serialize for Profile<'_> {
                 wall_force_node_n: finite(n.wall_force_node),
                 sinusoidal_onset_n: finite(n.limits.sinusoidal),
                 helical_onset_n: finite(n.limits.helical),
+                stable_from_n: finite(n.limits.stable_window.0),
+                stable_to_n: finite(n.limits.stable_window.1),
                 lift_off_n: finite(n.limits.lift_off),
                 buckling: state_name(n.buckling),
                 lifted_off: n.lifted_off,

@@ -71,14 +71,44 @@ impl BucklingClearance {
     }
 }
 
-/// Sinusoidal and helical onset compressions, N (positive numbers), and the
-/// compression at which the unbuckled pipe lifts off the low side.
+/// An onset with, where the onset function has three roots (drop
+/// sections), the compression window above it in which the pipe is stable
+/// again (pressed against the high side), N.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Onset {
+    /// Onset compression, N (infinite where the pipe cannot buckle).
+    pub load: f64,
+    /// (from, to): compressions above the onset at which the pipe is stable
+    /// again; empty (∞, ∞) where there is none.
+    pub stable: (f64, f64),
+}
+
+impl Onset {
+    /// Never buckles.
+    pub const NEVER: Onset = Onset { load: f64::INFINITY, stable: (f64::INFINITY, f64::INFINITY) };
+
+    /// True when compression `p` (N) buckles the pipe in this mode.
+    #[inline]
+    pub fn buckled(&self, p: f64) -> bool {
+        p > self.load && !(p > self.stable.0 && p < self.stable.1)
+    }
+}
+
+/// Sinusoidal and helical onset compressions, N (positive numbers), their
+/// stable windows in drop sections, and the compression at which the
+/// unbuckled pipe lifts off the low side.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BucklingLimits {
     /// Sinusoidal onset, N.
     pub sinusoidal: f64,
     /// Helical onset, N.
     pub helical: f64,
+    /// Compressions above the sinusoidal onset at which the pipe, lifted off
+    /// the low side of a drop and pressed against the high side, is stable
+    /// again, N; (∞, ∞) where there are none.
+    pub stable_window: (f64, f64),
+    /// The same window for helical buckling, N.
+    pub helical_stable_window: (f64, f64),
     /// Compression beyond which the unbuckled pipe rests on the upper half
     /// of the hole (a drop section pushes compressed pipe up), N; infinite
     /// where the curvature does not lift the pipe.
@@ -87,13 +117,20 @@ pub struct BucklingLimits {
 
 impl BucklingLimits {
     /// No buckling possible (no clearance).
-    pub const NONE: BucklingLimits = BucklingLimits { sinusoidal: f64::INFINITY, helical: f64::INFINITY, lift_off: f64::INFINITY };
+    pub const NONE: BucklingLimits = BucklingLimits {
+        sinusoidal: f64::INFINITY,
+        helical: f64::INFINITY,
+        stable_window: (f64::INFINITY, f64::INFINITY),
+        helical_stable_window: (f64::INFINITY, f64::INFINITY),
+        lift_off: f64::INFINITY,
+    };
 
     /// The state under effective tension `f` (N, negative in compression).
     pub fn state(&self, f: f64) -> BucklingState {
-        if -f > self.helical {
+        let (sin, hel) = (Onset { load: self.sinusoidal, stable: self.stable_window }, Onset { load: self.helical, stable: self.helical_stable_window });
+        if hel.buckled(-f) {
             BucklingState::Helical
-        } else if -f > self.sinusoidal {
+        } else if sin.buckled(-f) {
             BucklingState::Sinusoidal
         } else {
             BucklingState::None
@@ -140,38 +177,69 @@ fn depressed_cubic_roots(p: f64, q: f64) -> Vec<f64> {
 /// can have three roots (the pipe lifts off the low side, rests on the high
 /// side, then buckles again): the smallest is the onset.
 pub fn curved_onset(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> f64 {
+    curved_roots(ei, clearance, g, b, factor).0
+}
+
+/// The positive roots of the onset function `h(P) = c P² − |g − P b|`: the
+/// smallest (the onset, as [`curved_onset`]) and, where h falls below zero
+/// again after it, the interval `(P₂, P₃)` between the second and third
+/// roots. Only a drop section has one: compressed pipe, lifted off the low
+/// side and pressed against the high side hard enough, is stable again there
+/// (the criterion's lateral load |g − P b| grows faster than c P²), and
+/// buckles once more beyond P₃.
+pub fn curved_roots(ei: f64, clearance: f64, g: Vec3, b: Vec3, factor: f64) -> (f64, Option<(f64, f64)>) {
     let c = clearance / (4.0 * factor * factor * ei);
     let (gn, bn) = (g.norm(), b.norm());
     if bn == 0.0 {
         // Straight hole: factor × Dawson–Paslay in closed form.
-        return (gn / c).sqrt();
+        return ((gn / c).sqrt(), None);
     }
-    // c P² = |g| + P |b| bounds |g − P b| from above, so h(p_max) ≥ 0.
+    // c P² = |g| + P |b| bounds |g − P b| from above, so h(p_max) ≥ 0, and h
+    // has no root beyond it.
     let p_max = (bn + (bn * bn + 4.0 * c * gn).sqrt()) / (2.0 * c);
     if !(p_max.is_finite() && p_max > 0.0) {
-        return 0.0;
+        return (0.0, None);
     }
     // Planar bends (the curvature in the plane of the weight's lateral
-    // component) have closed forms: in a build |g − P b| = |g| + P |b|, whose
-    // root is p_max; in a drop |g| − P |b| until lift-off, whose root
+    // component) have closed forms. In a build |g − P b| = |g| + P |b|, whose
+    // root is p_max. In a drop |g| − P |b| until lift-off, whose root
     // (−|b| + √(|b|² + 4c|g|)) / (2c) always lies before lift-off (there
-    // c P_L² > 0), so it is the smallest.
+    // c P_L² > 0), so it is the smallest; beyond lift-off h = c P² − P|b| + |g|
+    // is negative between its roots (|b| ∓ √(|b|² − 4c|g|)) / (2c) when they exist.
     if g.cross(b).norm() <= 1e-12 * gn * bn {
-        return if g.dot(b) <= 0.0 { p_max } else { 2.0 * gn / (bn + (bn * bn + 4.0 * c * gn).sqrt()) };
+        if g.dot(b) <= 0.0 {
+            return (p_max, None);
+        }
+        let first = 2.0 * gn / (bn + (bn * bn + 4.0 * c * gn).sqrt());
+        let disc = bn * bn - 4.0 * c * gn;
+        let window = (disc > 0.0).then(|| {
+            let root = disc.sqrt();
+            (2.0 * gn / (bn + root), (bn + root) / (2.0 * c))
+        });
+        return (first, window);
     }
     let h = |p: f64| c * p * p - (g - b * p).norm();
     let cc = 2.0 * c * c;
     let mut ends: Vec<f64> = depressed_cubic_roots(-b.dot(b) / cc, g.dot(b) / cc).into_iter().filter(|&x| x > 0.0 && x < p_max).collect();
     ends.sort_by(f64::total_cmp);
     ends.push(p_max);
-    let mut lo = 0.0;
+    // h is monotone between consecutive ends: each sign change is one root.
+    let mut roots = Vec::with_capacity(3);
+    // h(0) = −|g| ≤ 0 and h < 0 just above P = 0 even when g = 0.
+    let (mut lo, mut h_lo) = (0.0, -1.0);
     for hi in ends {
-        if h(hi) >= 0.0 {
-            return bracketed_root(h, lo, hi);
+        let h_hi = h(hi);
+        if (h_lo < 0.0) != (h_hi < 0.0) {
+            roots.push(if h_lo < 0.0 { bracketed_root(h, lo, hi) } else { bracketed_root(|p| -h(p), lo, hi) });
         }
-        lo = hi;
+        (lo, h_lo) = (hi, h_hi);
     }
-    p_max
+    match roots.as_slice() {
+        [] => (p_max, None),
+        [first] => (*first, None),
+        [first, second, third, ..] => (*first, Some((*second, *third))),
+        [first, _] => (*first, None),
+    }
 }
 
 /// Root of `h` in `[lo, hi]` with `h(lo) ≤ 0 ≤ h(hi)` and h monotone there,
@@ -239,17 +307,30 @@ impl OnsetSection {
     /// The onset of `mode` at a point of tangent `t` and curvature vector
     /// `kappa`, as [`onset`].
     pub fn onset(&self, criteria: BucklingCriteria, mode: BucklingState, t: Vec3, kappa: Vec3) -> f64 {
+        self.onset_window(criteria, mode, t, kappa).load
+    }
+
+    /// The onset of `mode` with its stable window (drop sections): the
+    /// larger of the curved/inclined and the vertical onsets; the window is
+    /// kept only where it lies above that onset.
+    pub fn onset_window(&self, criteria: BucklingCriteria, mode: BucklingState, t: Vec3, kappa: Vec3) -> Onset {
         if self.clearance <= 0.0 {
-            return f64::INFINITY;
+            return Onset::NEVER;
         }
         let g = Vec3::DOWN.reject(t) * self.w;
         let (v_sin, v_hel) = criteria.vertical_coefficients();
         let (factor, vertical) = match mode {
             BucklingState::Sinusoidal => (1.0, v_sin),
             BucklingState::Helical => (criteria.helical_factor(), v_hel),
-            BucklingState::None => return f64::INFINITY,
+            BucklingState::None => return Onset::NEVER,
         };
-        curved_onset(self.ei, self.clearance, g, kappa, factor).max(vertical * self.vertical_base)
+        let (first, window) = curved_roots(self.ei, self.clearance, g, kappa, factor);
+        let load = first.max(vertical * self.vertical_base);
+        let stable = match window {
+            Some((from, to)) if to > load => (from.max(load), to),
+            _ => (f64::INFINITY, f64::INFINITY),
+        };
+        Onset { load, stable }
     }
 }
 

@@ -9,7 +9,7 @@
 //! the tolerance, halved where that does not converge. Within an element the
 //! geometry terms vary linearly between its ends.
 
-use super::buckling::{self, BucklingState};
+use super::buckling::{self, BucklingState, Onset};
 use super::operation::LoadCase;
 use super::result::Summary;
 use super::{FrictionOverride, SoftStringOptions};
@@ -30,8 +30,8 @@ pub(super) struct End {
     pub(super) kk: f64,
     pub(super) kg2: f64,
     pub(super) g: f64,
-    /// Helical onset compression, N.
-    pub(super) helical: f64,
+    /// Helical onset, N, with its stable window (drop sections).
+    pub(super) helical: Onset,
 }
 
 impl End {
@@ -43,7 +43,15 @@ impl End {
 
     fn lerp(a: &End, b: &End, s: f64) -> End {
         let l = |x: f64, y: f64| x + (y - x) * s;
-        End { kk: l(a.kk, b.kk), kg2: l(a.kg2, b.kg2), g: l(a.g, b.g), helical: l(a.helical, b.helical) }
+        End {
+            kk: l(a.kk, b.kk),
+            kg2: l(a.kg2, b.kg2),
+            g: l(a.g, b.g),
+            helical: Onset {
+                load: l(a.helical.load, b.helical.load),
+                stable: (l(a.helical.stable.0, b.helical.stable.0), l(a.helical.stable.1, b.helical.stable.1)),
+            },
+        }
     }
 }
 
@@ -199,7 +207,7 @@ impl<'a> SoftStringModel<'a> {
         let mut end = |i: usize, kappa: Vec3, e: &crate::mesh::Element| {
             let t = mesh.nodes[i].tangent;
             let sec = sections.get(e.component, e.ei, e.buckling_clearance(options.clearance), e.w_buoyed);
-            let helical = if options.buckling { sec.onset(options.criteria, BucklingState::Helical, t, kappa) } else { f64::INFINITY };
+            let helical = if options.buckling { sec.onset_window(options.criteria, BucklingState::Helical, t, kappa) } else { Onset::NEVER };
             let g = Vec3::DOWN.reject(t) * e.w_buoyed;
             let hot = End { kk: kappa.dot(kappa), kg2: 2.0 * kappa.dot(g), g: g.norm(), helical };
             (hot, EndReport { node: i, kappa, curvature: kappa.norm() })
@@ -253,8 +261,11 @@ impl<'a> SoftStringModel<'a> {
     /// force averaged over a pitch of the helix.
     #[inline]
     fn rates(&self, end: &End, f: f64, p: &Prep, axial: f64) -> (f64, f64) {
-        let wc =
-            if self.options.buckling && f < -end.helical { buckling::helical_wall_force(p.ei, p.buckling_clearance, f, end.kk.sqrt()) } else { end.wall(f) };
+        let wc = if self.options.buckling && end.helical.buckled(-f) {
+            buckling::helical_wall_force(p.ei, p.buckling_clearance, f, end.kk.sqrt())
+        } else {
+            end.wall(f)
+        };
         (p.w * p.cos_mean + axial * wc, wc)
     }
 
@@ -268,16 +279,16 @@ impl<'a> SoftStringModel<'a> {
             let (wc_b, wc_t) = (p.bottom.g, p.top.g);
             let wall = 0.5 * p.length * (wc_b + wc_t);
             let f_t = f_b + p.length * p.w * p.cos_mean + axial * wall;
-            if !buckling || (f_b >= -p.bottom.helical && f_t >= -p.top.helical) {
+            if !buckling || (f_b >= -p.bottom.helical.load && f_t >= -p.top.helical.load) {
                 return Some((f_t, wall, wc_b, wc_t));
             }
         }
         let (d_b, wc_b) = self.rates(&p.bottom, f_b, p, axial);
         let f_pred = f_b + p.length * d_b;
-        if !buckling || (f_b >= -p.bottom.helical && f_pred >= -p.top.helical) {
+        if !buckling || (f_b >= -p.bottom.helical.load && f_pred >= -p.top.helical.load) {
             let (d_t, wc_t) = self.rates(&p.top, f_pred, p, axial);
             let f_t = f_b + 0.5 * p.length * (d_b + d_t);
-            if !buckling || f_t >= -p.top.helical {
+            if !buckling || f_t >= -p.top.helical.load {
                 return Some((f_t, 0.5 * p.length * (wc_b + wc_t), wc_b, wc_t));
             }
         }

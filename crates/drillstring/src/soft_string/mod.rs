@@ -10,7 +10,7 @@ mod report;
 mod result;
 pub mod stress;
 
-pub use buckling::{BucklingClearance, BucklingCriteria, BucklingLimits, BucklingState};
+pub use buckling::{BucklingClearance, BucklingCriteria, BucklingLimits, BucklingState, Onset};
 pub use march::{ModelBuffers, SoftStringModel};
 pub use operation::{LoadCase, OperationKind};
 pub use result::{BuckledInterval, ConnectionCheck, JointForce, LockUp, LockUpCause, NodeResult, SoftStringResult, Summary, WorstPoint};

@@ -90,7 +90,7 @@ impl SoftStringModel<'_> {
     fn node_results(&self, m: &March) -> Vec<NodeResult> {
         let mesh = self.mesh;
         let comps = &mesh.elements;
-        let mut last_onset: Option<((usize, f64, Vec3, Vec3), f64)> = None;
+        let mut last_onset: Option<((usize, f64, Vec3, Vec3), buckling::Onset)> = None;
         let mut sections = buckling::SectionCache::default();
         (0..mesh.nodes.len())
             .map(|i| {
@@ -116,11 +116,19 @@ impl SoftStringModel<'_> {
                     let key = (e.component, clearance, t, end.kappa);
                     let sinusoidal = match last_onset {
                         Some((k, v)) if k == key => v,
-                        _ => sections.get(e.component, e.ei, clearance, e.w_buoyed).onset(self.options.criteria, BucklingState::Sinusoidal, t, end.kappa),
+                        _ => {
+                            sections.get(e.component, e.ei, clearance, e.w_buoyed).onset_window(self.options.criteria, BucklingState::Sinusoidal, t, end.kappa)
+                        }
                     };
                     last_onset = Some((key, sinusoidal));
                     let g = Vec3::DOWN.reject(t) * e.w_buoyed.max(0.0);
-                    BucklingLimits { sinusoidal, helical: hot.helical, lift_off: buckling::lift_off(g, end.kappa) }
+                    BucklingLimits {
+                        sinusoidal: sinusoidal.load,
+                        helical: hot.helical.load,
+                        stable_window: sinusoidal.stable,
+                        helical_stable_window: hot.helical.stable,
+                        lift_off: buckling::lift_off(g, end.kappa),
+                    }
                 } else {
                     BucklingLimits::NONE
                 };
