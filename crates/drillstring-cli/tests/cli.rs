@@ -218,6 +218,9 @@ fn bad_inputs_give_one_clear_line_and_exit_2() {
         "tortuosity = [{ type = \"sinusoidal\", top = \"600 m\", bottom = \"1500 m\", amplitude = \"20 deg\", period = \"30 m\" }]\nstations = { md_unit",
         &["well.tortuosity", "dogleg severity"],
     );
+    // Found by fuzzing the example's values: a bit at the surface made a mesh
+    // with no element and the report indexed it.
+    bad_case("bit-at-surface", r#"block_weight = "40 klbf""#, "block_weight = \"40 klbf\"\nbit_depth = \"1e-9 ft\"", &["bit depth", "no string in the hole"]);
     bad_case("tiny-depth-step", r#"depth_step = "100 m""#, r#"depth_step = "0.001 m""#, &["case.toml", "broomstick.depth_step"]);
 }
 

@@ -22,6 +22,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod beam;
 pub mod component;
 pub mod error;
 pub mod fluid;

@@ -310,6 +310,13 @@ impl Mesh {
                 message: format!("a step of {} m over {:.0} m gives more than {MAX_ELEMENTS} elements", options.step, bit_depth - top),
             });
         }
+        // Nodes closer than 1 µm merge: the bit must lie deeper than that.
+        if bit_depth - top < 1e-3 {
+            return Err(ModelError::Invalid {
+                item: "bit depth".into(),
+                message: format!("{bit_depth} m is within 1 mm of the top of the trajectory ({top} m): there is no string in the hole"),
+            });
+        }
         let inside = |m: f64| m > top && m < bit_depth;
 
         // Boundaries that must be nodes.

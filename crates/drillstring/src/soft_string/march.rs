@@ -195,6 +195,9 @@ impl<'a> SoftStringModel<'a> {
         if !(options.tolerance.is_finite() && options.tolerance > 0.0) || options.max_iterations == 0 {
             return Err(ModelError::Invalid { item: "soft-string options".into(), message: "tolerance must be positive and iterations at least 1".into() });
         }
+        if mesh.elements.is_empty() {
+            return Err(ModelError::Invalid { item: "mesh".into(), message: "has no elements".into() });
+        }
         if !options.block_weight.is_finite() {
             return Err(ModelError::Invalid { item: "block weight".into(), message: "must be a finite number".into() });
         }

@@ -1,0 +1,93 @@
+//! The beam module's lateral statics (issue 7, in progress) against closed
+//! forms: jointed pipe lying in a horizontal hole, and plain pipe on the wall
+//! of a constant-curvature section in tension.
+
+use drillstring::beam::{LateralElement, LateralOptions, LateralProblem};
+use std::f64::consts::PI;
+
+const E: f64 = 206.8e9;
+const INCH: f64 = 0.0254;
+
+fn inertia(od: f64, id: f64) -> f64 {
+    PI / 64.0 * (od.powi(4) - id.powi(4))
+}
+
+#[test]
+fn jointed_pipe_in_a_horizontal_hole_rests_on_its_tool_joints() {
+    // 5-in 19.5 lb/ft pipe, 6.625 × 2.75-in tool joints 0.5 m long, 30-ft
+    // joints, in 8.5-in hole, no axial load, 20 joints; e₁ points up.
+    let (joint, l_tj) = (30.0 * 0.3048, 0.5);
+    let (ei_b, ei_t) = (E * inertia(5.0 * INCH, 4.276 * INCH), E * inertia(6.625 * INCH, 2.75 * INCH));
+    let w = 19.5 * 14.593_903 * (1.0 - 1198.0 / 7850.0);
+    let (c_b, c_t) = ((8.5 - 5.0) * INCH / 2.0, (8.5 - 6.625) * INCH / 2.0);
+    let body_elements = 10;
+    let a = joint - l_tj;
+    let mut elements = Vec::new();
+    let mut clearance = Vec::new();
+    let joints = 20;
+    for _ in 0..joints {
+        clearance.push(c_t);
+        elements.push(LateralElement { length: l_tj, ei: ei_t, tension: 0.0, lateral_weight: [-w, 0.0], curvature: [0.0, 0.0] });
+        clearance.push(c_t);
+        for k in 0..body_elements {
+            elements.push(LateralElement { length: a / body_elements as f64, ei: ei_b, tension: 0.0, lateral_weight: [-w, 0.0], curvature: [0.0, 0.0] });
+            if k + 1 < body_elements {
+                clearance.push(c_b);
+            }
+        }
+    }
+    clearance.push(c_t);
+    let problem = LateralProblem { elements, clearance };
+    let sol = problem.solve(None, &LateralOptions::default());
+    assert!(sol.converged, "residual {} after {} iterations", sol.residual, sol.iterations);
+    assert!(sol.max_penetration < 1e-5, "penetration {}", sol.max_penetration);
+    let per_joint = body_elements + 1;
+    // Periodic stepped beam on supports at both ends of every tool joint
+    // (derivation in docs/stiff-string.md): each support carries half a
+    // joint's weight; the support moment M and the body's mid-span sag δ.
+    let m = w / 12.0 * (a.powi(3) / ei_b + l_tj.powi(3) / ei_t) / (a / ei_b + l_tj / ei_t);
+    let sag = 5.0 * w * a.powi(4) / (384.0 * ei_b) - m * a * a / (8.0 * ei_b);
+    for j in 5..15 {
+        let (start, end) = (j * per_joint, j * per_joint + 1);
+        let carried = sol.wall_force[start][0] + sol.wall_force[end][0];
+        assert!((carried - w * joint).abs() < 0.01 * w * joint, "joint {j}: tool joint carries {carried} N, one joint weighs {}", w * joint);
+        // No contact on the body.
+        for i in end + 1..start + per_joint {
+            assert_eq!(sol.wall_force[i], [0.0, 0.0], "body node {i} touches the wall");
+        }
+        let mid = end + body_elements / 2;
+        let fem = sol.offset[end][0] - sol.offset[mid][0];
+        assert!((fem - sag).abs() < 0.02 * sag, "joint {j}: sag {fem} m vs stepped beam {sag} m");
+        assert!(sol.offset[end][0] < -c_t + 1e-5 && sol.offset[end][0] > -c_t - 1e-5);
+    }
+}
+
+#[test]
+fn plain_pipe_on_the_wall_of_a_curved_hole_carries_the_soft_string_load() {
+    // 5-in pipe (no joints) in tension through a 3°/30 m bend from 40° to 60°:
+    // in a build (curvature to the high side, e₁) it presses on the high side
+    // with T κ − w sin θ per length, in a drop on the low side with
+    // T κ + w sin θ (the pipe lies on the wall with the hole's curvature,
+    // so bending adds nothing away from the ends).
+    let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
+    let w = 250.0;
+    let kappa = 3f64.to_radians() / 30.0;
+    let (h, length, tension) = (1.0, 200.0, 200e3);
+    let c = (8.5 - 5.0) * INCH / 2.0;
+    let n = (length / h) as usize;
+    let inc_at = |s: f64| 40f64.to_radians() + kappa * s;
+    for (what, sign) in [("build", 1.0), ("drop", -1.0)] {
+        let elements = (0..n)
+            .map(|k| LateralElement { length: h, ei, tension, lateral_weight: [-w * inc_at((k as f64 + 0.5) * h).sin(), 0.0], curvature: [sign * kappa, 0.0] })
+            .collect();
+        let problem = LateralProblem { elements, clearance: vec![c; n + 1] };
+        let sol = problem.solve(None, &LateralOptions::default());
+        assert!(sol.converged, "{what}: residual {}", sol.residual);
+        for i in 30..n - 30 {
+            let expect = (tension * kappa - sign * w * inc_at(i as f64 * h).sin()).abs();
+            let got = sol.wall_force[i][0].hypot(sol.wall_force[i][1]) / h;
+            assert!((got - expect).abs() < 0.02 * expect, "{what} at node {i}: {got} N/m vs {expect} N/m");
+            assert!(sol.wall_force[i][0] * sign < 0.0, "{what}: pushed from the {} side", if sign > 0.0 { "high" } else { "low" });
+        }
+    }
+}
