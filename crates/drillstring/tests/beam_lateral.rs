@@ -91,3 +91,44 @@ fn plain_pipe_on_the_wall_of_a_curved_hole_carries_the_soft_string_load() {
         }
     }
 }
+
+#[test]
+fn jointed_pipe_in_tension_through_a_turn_presses_its_joints_by_t_kappa_l_and_the_weight() {
+    // The same pipe, horizontal, 100 kN through a 2°/30 m turn to the right
+    // (curvature along e₂, weight along −e₁): each tool joint carries the
+    // tension's pull T κ L and the weight w L of one joint, |F| =
+    // √((T κ L)² + (w L)²), at the angle atan(T κ / w) from the low side.
+    let (joint, l_tj) = (30.0 * 0.3048, 0.5);
+    let (ei_b, ei_t) = (E * inertia(5.0 * INCH, 4.276 * INCH), E * inertia(6.625 * INCH, 2.75 * INCH));
+    let w = 19.5 * 14.593_903 * (1.0 - 1198.0 / 7850.0);
+    let (c_b, c_t) = ((8.5 - 5.0) * INCH / 2.0, (8.5 - 6.625) * INCH / 2.0);
+    let (tension, kappa) = (100e3, 2f64.to_radians() / 30.0);
+    let body_elements = 10;
+    let a = joint - l_tj;
+    let element = |length: f64, ei: f64| LateralElement { length, ei, tension, lateral_weight: [-w, 0.0], curvature: [0.0, kappa] };
+    let (mut elements, mut clearance) = (Vec::new(), Vec::new());
+    for _ in 0..20 {
+        clearance.extend([c_t, c_t]);
+        elements.push(element(l_tj, ei_t));
+        for k in 0..body_elements {
+            elements.push(element(a / body_elements as f64, ei_b));
+            if k + 1 < body_elements {
+                clearance.push(c_b);
+            }
+        }
+    }
+    clearance.push(c_t);
+    let sol = LateralProblem { elements, clearance }.solve(None, &LateralOptions::default());
+    assert!(sol.converged, "residual {}", sol.residual);
+    let per_joint = body_elements + 1;
+    let expect = [w * joint, -tension * kappa * joint];
+    for j in 5..15 {
+        let (start, end) = (j * per_joint, j * per_joint + 1);
+        let f = [sol.wall_force[start][0] + sol.wall_force[end][0], sol.wall_force[start][1] + sol.wall_force[end][1]];
+        let (got, want) = (f[0].hypot(f[1]), expect[0].hypot(expect[1]));
+        assert!((got - want).abs() < 0.01 * want, "joint {j}: {got} N vs {want} N");
+        let angle = |v: [f64; 2]| v[1].atan2(v[0]).to_degrees();
+        assert!((angle(f) - angle(expect)).abs() < 0.5, "joint {j}: wall force at {}° vs {}°", angle(f), angle(expect));
+        assert!((end + 1..start + per_joint).all(|i| sol.wall_force[i] == [0.0, 0.0]), "the body stays off the wall");
+    }
+}

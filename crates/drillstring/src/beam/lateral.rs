@@ -86,6 +86,9 @@ pub struct LateralSolution {
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
 const DOF: usize = 4;
 
+/// Steps by which the wall is stiffened to its final penalty (×10 each).
+const STIFFENING_STAGES: usize = 4;
+
 impl LateralProblem {
     fn nodes(&self) -> usize {
         self.elements.len() + 1
@@ -188,7 +191,7 @@ impl LateralProblem {
         let round_off = 100.0 * f64::EPSILON * penalty.iter().zip(&self.clearance).fold(0.0f64, |m, (&k, &c)| m.max(k * c.abs()));
         let tol = (options.tolerance * load_scale).max(round_off);
         // Residual r = f + f_wall(x) − K x and the wall's tangent.
-        let residual = |x: &[f64], tangent: Option<&mut Banded>| -> Vec<f64> {
+        let residual = |x: &[f64], penalty: &[f64], tangent: Option<&mut Banded>| -> Vec<f64> {
             let kx = k.mul(x);
             let mut r: Vec<f64> = f.iter().zip(&kx).map(|(a, b)| a - b).collect();
             let mut tangent = tangent;
@@ -219,32 +222,41 @@ impl LateralProblem {
         // leaving the system singular before the wall takes hold.
         let faint = 1e-9 * penalty.iter().fold(0.0f64, |m, &p| m.max(p));
         let mut iterations = 0;
-        let mut r = residual(&x, None);
-        let mut res = norm_inf(&r);
-        while res > tol && iterations < options.max_iterations {
-            iterations += 1;
-            let mut jac = k.clone();
-            for i in 0..nodes {
-                jac.add(i * DOF, i * DOF, faint);
-                jac.add(i * DOF + 2, i * DOF + 2, faint);
-            }
-            let _ = residual(&x, Some(&mut jac));
-            let Some(lu) = jac.factor() else { break };
-            let mut dx = r.clone();
-            lu.solve(&mut dx);
-            // Backtracking: halve the step until the residual falls.
-            let mut step = 1.0;
-            loop {
-                let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
-                let r_trial = residual(&trial, None);
-                let res_trial = norm_inf(&r_trial);
-                if res_trial < res || step < 1e-6 {
-                    x = trial;
-                    r = r_trial;
-                    res = res_trial;
-                    break;
+        let mut res = f64::INFINITY;
+        // The wall is stiffened in steps (10⁻⁴, 10⁻³, … of its final
+        // stiffness), each solved from the last: a soft wall lets the pipe
+        // find which nodes touch before the stiff one pins them.
+        for stage in (0..=STIFFENING_STAGES).rev() {
+            let soft = 10f64.powi(-(stage as i32));
+            let stage_penalty: Vec<f64> = penalty.iter().map(|p| p * soft).collect();
+            let stage_tol = if stage == 0 { tol } else { tol.max(1e-6 * load_scale) };
+            let mut r = residual(&x, &stage_penalty, None);
+            res = norm_inf(&r);
+            while res > stage_tol && iterations < options.max_iterations {
+                iterations += 1;
+                let mut jac = k.clone();
+                for i in 0..nodes {
+                    jac.add(i * DOF, i * DOF, faint);
+                    jac.add(i * DOF + 2, i * DOF + 2, faint);
                 }
-                step *= 0.5;
+                let _ = residual(&x, &stage_penalty, Some(&mut jac));
+                let Some(lu) = jac.factor() else { break };
+                let mut dx = r.clone();
+                lu.solve(&mut dx);
+                // Backtracking: halve the step until the residual falls.
+                let mut step = 1.0;
+                loop {
+                    let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
+                    let r_trial = residual(&trial, &stage_penalty, None);
+                    let res_trial = norm_inf(&r_trial);
+                    if res_trial < res || step < 1e-6 {
+                        x = trial;
+                        r = r_trial;
+                        res = res_trial;
+                        break;
+                    }
+                    step *= 0.5;
+                }
             }
         }
         let mut offset = Vec::with_capacity(nodes);
