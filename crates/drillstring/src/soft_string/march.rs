@@ -115,11 +115,10 @@ pub(super) struct March {
 }
 
 /// One load case climbing from the bit: its tension, torque and friction split.
-struct Climb {
+struct Climb<'l> {
     f: f64,
     torque: f64,
-    omega: f64,
-    v_a: f64,
+    load: &'l LoadCase,
     friction: Option<FrictionOverride>,
     /// Velocity split, cached for the contact radius it was computed for.
     radius: f64,
@@ -127,18 +126,9 @@ struct Climb {
     torque_share: f64,
 }
 
-impl Climb {
-    fn new(load: &LoadCase, wob: f64, friction: Option<FrictionOverride>) -> Self {
-        Climb {
-            f: -wob,
-            torque: load.bit_torque,
-            omega: load.rpm * std::f64::consts::TAU / 60.0,
-            v_a: load.axial_speed,
-            friction,
-            radius: f64::NAN,
-            axial_share: 0.0,
-            torque_share: 0.0,
-        }
+impl<'l> Climb<'l> {
+    fn new(load: &'l LoadCase, wob: f64, friction: Option<FrictionOverride>) -> Self {
+        Climb { f: -wob, torque: load.bit_torque, load, friction, radius: f64::NAN, axial_share: 0.0, torque_share: 0.0 }
     }
 
     /// Steps over element `p`; returns (w_c bottom, w_c top), or None on run-away.
@@ -146,9 +136,7 @@ impl Climb {
     fn advance(&mut self, model: &SoftStringModel<'_>, p: &Prep) -> Option<(f64, f64)> {
         if p.contact_radius != self.radius {
             self.radius = p.contact_radius;
-            let v_t = self.omega * self.radius;
-            let v = (self.v_a * self.v_a + v_t * v_t).sqrt();
-            (self.axial_share, self.torque_share) = if v == 0.0 { (0.0, 0.0) } else { (self.v_a / v, v_t / v * self.radius) };
+            (self.axial_share, self.torque_share) = self.load.friction_split(self.radius);
         }
         let (mu_a, mu_t) = match self.friction {
             Some(fr) => {

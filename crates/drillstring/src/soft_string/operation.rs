@@ -113,6 +113,20 @@ impl LoadCase {
     pub fn static_case() -> Self {
         Self::new(OperationKind::Static, 0.0, 0.0, 0.0, 0.0)
     }
+    /// The Coulomb friction split by the sliding velocity of a contact at
+    /// radius `contact_radius` (m): (v_a / |v|, r v_t / |v|) with v_t = ω r,
+    /// the axial share (signed, positive pulling out) and the torque arm per
+    /// unit friction factor and wall force, m. No motion, no friction.
+    pub fn friction_split(&self, contact_radius: f64) -> (f64, f64) {
+        let v_t = self.rpm * std::f64::consts::TAU / 60.0 * contact_radius;
+        let v = self.axial_speed.hypot(v_t);
+        if v == 0.0 {
+            (0.0, 0.0)
+        } else {
+            (self.axial_speed / v, v_t / v * contact_radius)
+        }
+    }
+
     /// Renamed copy.
     pub fn named(mut self, name: &str) -> Self {
         self.name = name.to_string();

@@ -1,0 +1,348 @@
+//! The string of a mesh as a beam in the hole: tool-joint segments carved
+//! out of jointed pipe, a rotation-minimising frame along the nodes, and the
+//! stiff-string statics — the lateral beam-column solve coupled to the axial
+//! force and torque by the wall's friction, iterated to a fixed point.
+
+use super::lateral::{LateralElement, LateralOptions, LateralProblem};
+use crate::error::ModelError;
+use crate::mesh::Mesh;
+use crate::soft_string::LoadCase;
+use wellpath::trajectory::Side;
+use wellpath::{Trajectory, Vec3};
+
+/// One node of the beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct BeamNode {
+    md: f64,
+    /// Position (north, east, TVD), m.
+    position: Vec3,
+    tvd: f64,
+    tangent: Vec3,
+    /// Rotation-minimising frame normal to the tangent.
+    e1: Vec3,
+    e2: Vec3,
+    /// Radial clearance of the largest diameter at the node, m.
+    clearance: f64,
+    /// Radius at which the node touches the wall (torque arm), m.
+    contact_radius: f64,
+    /// Friction factors of the hole at the node.
+    mu_axial: f64,
+    mu_rotational: f64,
+}
+
+/// One element of the beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct BeamElement {
+    length: f64,
+    ei: f64,
+    /// Buoyed weight per length, N/m.
+    w: f64,
+    /// Hole curvature vector over the element, 1/m.
+    curvature: Vec3,
+    tool_joint: bool,
+}
+
+/// Settings of the stiff-string solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StiffOptions {
+    /// The lateral solver's settings.
+    pub lateral: LateralOptions,
+    /// Convergence of the axial force between outer iterations, relative to
+    /// the string's buoyed weight (default 10⁻⁸).
+    pub tolerance: f64,
+    /// Outer iterations (lateral solve, then axial march) allowed (default 100).
+    pub max_iterations: usize,
+    /// Travelling-block weight added to the hookload, N.
+    pub block_weight: f64,
+}
+
+impl Default for StiffOptions {
+    fn default() -> Self {
+        StiffOptions { lateral: LateralOptions::default(), tolerance: 1e-8, max_iterations: 100, block_weight: 0.0 }
+    }
+}
+
+/// Results at one node of the stiff string.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StiffNode {
+    /// Measured depth, m.
+    pub md: f64,
+    /// Offset of the pipe's centre from the hole's, m.
+    pub lateral_offset: f64,
+    /// Direction of the offset from the high side, clockwise looking
+    /// down-hole, degrees (NaN in a vertical hole or on the axis).
+    pub contact_angle_deg: f64,
+    /// The wall touches the pipe here.
+    pub in_contact: bool,
+    /// Force of the wall on the node, N.
+    pub wall_force: f64,
+    /// Effective tension, N.
+    pub effective_tension: f64,
+    /// Torque, N·m.
+    pub torque: f64,
+}
+
+/// How a stiff-string solve went.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverReport {
+    /// Outer iterations (lateral solve + axial march).
+    pub outer_iterations: usize,
+    /// Newton iterations of all lateral solves.
+    pub lateral_iterations: usize,
+    /// Largest lateral residual of the last solve, N.
+    pub residual: f64,
+    /// Change of the axial force in the last outer iteration, N.
+    pub axial_change: f64,
+    /// Largest penetration of the wall, m.
+    pub max_penetration: f64,
+    /// Both the lateral solve and the axial fixed point converged.
+    pub converged: bool,
+}
+
+/// A stiff-string result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StiffResult {
+    /// Nodes from surface to bit.
+    pub nodes: Vec<StiffNode>,
+    /// Hookload, N.
+    pub hookload: f64,
+    /// Surface torque, N·m.
+    pub surface_torque: f64,
+    /// The solver's report.
+    pub solver: SolverReport,
+}
+
+/// A mesh's string as a beam, ready for stiff-string solves.
+#[derive(Debug, Clone)]
+pub struct StiffStringModel {
+    nodes: Vec<BeamNode>,
+    elements: Vec<BeamElement>,
+}
+
+impl StiffStringModel {
+    /// Builds the beam of `mesh` (laid on `traj`): every mesh node, plus the
+    /// two ends of every tool joint (centred on the joint's connection,
+    /// with the tool joint's OD, bore and stiffness).
+    pub fn new(traj: &dyn Trajectory, mesh: &Mesh) -> Result<Self, ModelError> {
+        if mesh.elements.is_empty() {
+            return Err(ModelError::Invalid { item: "mesh".into(), message: "has no elements".into() });
+        }
+        let mds: Vec<f64> = mesh.nodes.iter().map(|n| n.md).collect();
+        // Connections: nodes where the joint number changes inside a component with tool joints.
+        let mut connections = Vec::new();
+        for k in 1..mesh.elements.len() {
+            let (a, b) = (&mesh.elements[k - 1], &mesh.elements[k]);
+            let tj = mesh.components[a.component].spec.tool_joint;
+            if a.component == b.component && a.joint != b.joint {
+                if let Some(tj) = tj {
+                    connections.push((mds[k], tj.length / 2.0));
+                }
+            }
+        }
+        let mut beam_mds = mds.clone();
+        for &(c, half) in &connections {
+            beam_mds.extend([c - half, c + half]);
+        }
+        beam_mds.retain(|&m| m >= mds[0] && m <= mds[mds.len() - 1]);
+        beam_mds.sort_by(f64::total_cmp);
+        beam_mds.dedup_by(|a, b| (*a - *b).abs() < 1e-6);
+        let in_tool_joint = |md: f64| connections.iter().any(|&(c, half)| (md - c).abs() < half);
+        let mesh_element = |md: f64| mds.partition_point(|&m| m <= md).saturating_sub(1).min(mesh.elements.len() - 1);
+        let mut elements = Vec::with_capacity(beam_mds.len() - 1);
+        for w in beam_mds.windows(2) {
+            let mid = 0.5 * (w[0] + w[1]);
+            let e = &mesh.elements[mesh_element(mid)];
+            let c = &mesh.components[e.component];
+            let tool_joint = in_tool_joint(mid) && c.spec.tool_joint.is_some();
+            let ei = match (tool_joint, c.spec.tool_joint) {
+                (true, Some(tj)) => c.spec.material.youngs_modulus * std::f64::consts::PI / 64.0 * (tj.od.powi(4) - tj.id.powi(4)),
+                _ => c.ei,
+            };
+            let top = traj.point_at(w[0], Side::Below)?.curvature;
+            let bottom = traj.point_at(w[1], Side::Above)?.curvature;
+            elements.push(BeamElement { length: w[1] - w[0], ei, w: e.w_buoyed, curvature: (top + bottom) * 0.5, tool_joint });
+        }
+        // Nodes: geometry, the rotation-minimising frame carried from node
+        // to node by double reflection (Wang et al. 2008), and the clearance
+        // of the largest diameter touching there.
+        let mut nodes: Vec<BeamNode> = Vec::with_capacity(beam_mds.len());
+        for (i, &md) in beam_mds.iter().enumerate() {
+            let p = traj.point_at(md, Side::Below)?;
+            let t = p.tangent;
+            let (e1, e2) = match nodes.last() {
+                None => {
+                    // Any normal to start with: the high side, or north in a vertical hole.
+                    let up = (-Vec3::DOWN).reject(t);
+                    let e1 = if up.norm() > 1e-9 { up.normalized() } else { Vec3::new(1.0, 0.0, 0.0).reject(t).normalized() };
+                    (e1, t.cross(e1))
+                }
+                Some(prev) => {
+                    let v1 = p.position.vec() - prev.position;
+                    let c1 = v1.dot(v1);
+                    let (r_l, t_l) = if c1 > 0.0 {
+                        (prev.e1 - v1 * (2.0 / c1 * v1.dot(prev.e1)), prev.tangent - v1 * (2.0 / c1 * v1.dot(prev.tangent)))
+                    } else {
+                        (prev.e1, prev.tangent)
+                    };
+                    let v2 = t - t_l;
+                    let c2 = v2.dot(v2);
+                    let e1 = if c2 > 0.0 { r_l - v2 * (2.0 / c2 * v2.dot(r_l)) } else { r_l };
+                    let e1 = e1.reject(t).normalized();
+                    (e1, t.cross(e1))
+                }
+            };
+            let mid_of = |k: usize| 0.5 * (beam_mds[k] + beam_mds[k + 1]);
+            let adjacent: Vec<usize> = [i.checked_sub(1), (i + 1 < beam_mds.len()).then_some(i)].into_iter().flatten().collect();
+            let (mut clearance, mut radius, mut mu_a, mut mu_r) = (f64::INFINITY, 0.0f64, 0.0f64, 0.0f64);
+            for &k in &adjacent {
+                let e = &mesh.elements[mesh_element(mid_of(k))];
+                let c = &mesh.components[e.component];
+                let od = if elements[k].tool_joint { c.spec.tool_joint.map_or(c.spec.od, |tj| tj.od) } else { c.spec.od.max(c.spec.blade_od.unwrap_or(0.0)) };
+                let hole = 2.0 * e.clearance + c.contact_od;
+                clearance = clearance.min((hole - od) / 2.0);
+                radius = radius.max(od / 2.0);
+                mu_a = mu_a.max(e.mu_axial);
+                mu_r = mu_r.max(e.mu_rotational);
+            }
+            nodes.push(BeamNode {
+                md,
+                position: p.position.vec(),
+                tvd: p.position.tvd,
+                tangent: t,
+                e1,
+                e2,
+                clearance: clearance.max(0.0),
+                contact_radius: radius,
+                mu_axial: mu_a,
+                mu_rotational: mu_r,
+            });
+        }
+        Ok(StiffStringModel { nodes, elements })
+    }
+
+    /// Number of beam elements.
+    pub fn len(&self) -> usize {
+        self.elements.len()
+    }
+
+    /// True without elements (never, for a model that was built).
+    pub fn is_empty(&self) -> bool {
+        self.elements.is_empty()
+    }
+
+    /// The lateral problem under the node tensions `tension`.
+    fn lateral(&self, tension: &[f64]) -> LateralProblem {
+        let elements = self
+            .elements
+            .iter()
+            .enumerate()
+            .map(|(k, e)| {
+                let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
+                // The element's frame: the mean of its nodes' (they differ by the small turn across it).
+                let (e1, e2) = ((a.e1 + b.e1).normalized(), (a.e2 + b.e2).normalized());
+                let g = Vec3::DOWN * e.w;
+                LateralElement {
+                    length: e.length,
+                    ei: e.ei,
+                    tension: 0.5 * (tension[k] + tension[k + 1]),
+                    lateral_weight: [g.dot(e1), g.dot(e2)],
+                    curvature: [e.curvature.dot(e1), e.curvature.dot(e2)],
+                }
+            })
+            .collect();
+        LateralProblem { elements, clearance: self.nodes.iter().map(|n| n.clearance).collect() }
+    }
+
+    /// Solves one load case: the lateral beam-column under the axial force,
+    /// then the axial force and torque marched from the bit with the wall's
+    /// friction (split by the sliding velocity as in the soft string), until
+    /// the axial force stops changing. Fails with its report rather than
+    /// return an unconverged answer.
+    pub fn solve(&self, load: &LoadCase, options: &StiffOptions) -> Result<StiffResult, ModelError> {
+        load.validate()?;
+        let n = self.nodes.len();
+        // Frictionless start: the weight below each node.
+        let mut tension = vec![0.0; n];
+        let mut torque = vec![0.0; n];
+        let march = |wall: &[f64], tension: &mut [f64], torque: &mut [f64]| {
+            tension[n - 1] = -load.wob;
+            torque[n - 1] = load.bit_torque;
+            for k in (0..n - 1).rev() {
+                let e = &self.elements[k];
+                let node = &self.nodes[k];
+                let (axial, arm) = load.friction_split(node.contact_radius);
+                // The end nodes are held on the axis: their reaction is no wall contact.
+                let f_wall = if k == 0 { 0.0 } else { wall[k] };
+                tension[k] = tension[k + 1] + e.w * (self.nodes[k + 1].tvd - node.tvd) + node.mu_axial * axial * f_wall;
+                torque[k] = torque[k + 1] + node.mu_rotational * arm * f_wall;
+            }
+        };
+        march(&vec![0.0; n], &mut tension, &mut torque);
+        let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
+        let mut start: Option<Vec<[f64; 2]>> = None;
+        let mut report =
+            SolverReport { outer_iterations: 0, lateral_iterations: 0, residual: 0.0, axial_change: f64::INFINITY, max_penetration: 0.0, converged: false };
+        let mut solution = None;
+        while report.outer_iterations < options.max_iterations {
+            report.outer_iterations += 1;
+            let sol = self.lateral(&tension).solve(start.as_deref(), &options.lateral);
+            report.lateral_iterations += sol.iterations;
+            report.residual = sol.residual;
+            report.max_penetration = sol.max_penetration;
+            if !sol.converged {
+                solution = Some(sol);
+                break;
+            }
+            let wall: Vec<f64> = sol.wall_force.iter().map(|f| f[0].hypot(f[1])).collect();
+            let (mut t_new, mut m_new) = (vec![0.0; n], vec![0.0; n]);
+            march(&wall, &mut t_new, &mut m_new);
+            report.axial_change = t_new.iter().zip(&tension).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            tension = t_new;
+            torque = m_new;
+            start = Some(sol.offset.clone());
+            let done = report.axial_change <= options.tolerance * scale;
+            solution = Some(sol);
+            if done {
+                report.converged = true;
+                break;
+            }
+        }
+        let sol = solution.expect("at least one outer iteration runs");
+        if !report.converged {
+            return Err(ModelError::Invalid {
+                item: "stiff-string solve".into(),
+                message: format!(
+                    "did not converge after {} outer and {} lateral iterations: lateral residual {:.3e} N, axial change {:.3e} N, penetration {:.3e} m",
+                    report.outer_iterations, report.lateral_iterations, report.residual, report.axial_change, report.max_penetration
+                ),
+            });
+        }
+        let nodes = self
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(k, node)| {
+                let u = node.e1 * sol.offset[k][0] + node.e2 * sol.offset[k][1];
+                let high = (-Vec3::DOWN).reject(node.tangent);
+                let angle = if high.norm() > 1e-9 && u.norm() > 0.0 {
+                    let high = high.normalized();
+                    let right = node.tangent.cross(high);
+                    u.dot(right).atan2(u.dot(high)).to_degrees().rem_euclid(360.0)
+                } else {
+                    f64::NAN
+                };
+                let f = sol.wall_force[k][0].hypot(sol.wall_force[k][1]);
+                StiffNode {
+                    md: node.md,
+                    lateral_offset: u.norm(),
+                    contact_angle_deg: angle,
+                    in_contact: f > 0.0,
+                    wall_force: f,
+                    effective_tension: tension[k],
+                    torque: torque[k],
+                }
+            })
+            .collect();
+        Ok(StiffResult { nodes, hookload: tension[0] + options.block_weight, surface_torque: torque[0], solver: report })
+    }
+}
