@@ -130,13 +130,10 @@ impl StiffStringModel {
         let mds: Vec<f64> = mesh.nodes.iter().map(|n| n.md).collect();
         // Connections: nodes where the joint number changes inside a component with tool joints.
         let mut connections = Vec::new();
-        for k in 1..mesh.elements.len() {
-            let (a, b) = (&mesh.elements[k - 1], &mesh.elements[k]);
-            let tj = mesh.components[a.component].spec.tool_joint;
-            if a.component == b.component && a.joint != b.joint {
-                if let Some(tj) = tj {
-                    connections.push((mds[k], tj.length / 2.0));
-                }
+        for (pair, &md) in mesh.elements.windows(2).zip(&mds[1..]) {
+            let (a, b) = (&pair[0], &pair[1]);
+            if let (true, Some(tj)) = (a.component == b.component && a.joint != b.joint, mesh.components[a.component].spec.tool_joint) {
+                connections.push((md, tj.length / 2.0));
             }
         }
         let mut beam_mds = mds.clone();
