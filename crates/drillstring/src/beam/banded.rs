@@ -54,6 +54,25 @@ impl Banded {
         }
     }
 
+    /// Makes unknown `i` a prescribed zero: clears its row and column and
+    /// puts `diagonal` on the diagonal (so a right-hand side of zero keeps it zero).
+    pub fn fix(&mut self, i: usize, diagonal: f64) {
+        let lo = i.saturating_sub(self.kl.max(self.ku));
+        let hi = (i + self.kl.max(self.ku)).min(self.n - 1);
+        for j in lo..=hi {
+            if i + self.ku >= j && j + self.kl >= i {
+                let k = self.index(i, j);
+                self.data[k] = 0.0;
+            }
+            if j + self.ku >= i && i + self.kl >= j {
+                let k = self.index(j, i);
+                self.data[k] = 0.0;
+            }
+        }
+        let k = self.index(i, i);
+        self.data[k] = diagonal;
+    }
+
     /// y = A x.
     pub fn mul(&self, x: &[f64]) -> Vec<f64> {
         (0..self.n)

@@ -83,11 +83,35 @@ pub struct LateralSolution {
     pub converged: bool,
 }
 
+/// The wall's push (N) and its derivative (N/m) at penetration `gap` (m):
+/// `k (g − δ/2)` beyond δ, `k g² / (2δ)` over 0 < g < δ, nothing before — a
+/// penalty whose stiffness grows smoothly from zero, so that Newton does not
+/// chatter on nodes at the edge of contact.
+#[inline]
+fn wall_law(gap: f64, k: f64, delta: f64) -> (f64, f64) {
+    if gap <= 0.0 {
+        (0.0, 0.0)
+    } else if gap < delta {
+        (k * gap * gap / (2.0 * delta), k * gap / delta)
+    } else {
+        (k * (gap - 0.5 * delta), k)
+    }
+}
+
+/// Stiffness of the faint spring holding every node to the axis, as a
+/// fraction of the wall's (its force at the wall is about 10⁻¹² × penalty ×
+/// clearance, a fraction of a newton).
+const FAINT: f64 = 1e-12;
+
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
 const DOF: usize = 4;
 
 /// Steps by which the wall is stiffened to its final penalty (×10 each).
 const STIFFENING_STAGES: usize = 4;
+
+/// Half-width of the window over which the starting guess takes the
+/// smallest clearance, m (about a joint of pipe).
+const GUESS_SPAN: f64 = 6.0;
 
 impl LateralProblem {
     fn nodes(&self) -> usize {
@@ -102,6 +126,12 @@ impl LateralProblem {
                 options.penalty_factor * side(i.checked_sub(1).and_then(|k| self.elements.get(k))).max(side(self.elements.get(i)))
             })
             .collect()
+    }
+
+    /// The prescribed offsets: u₁, u₂ of the two end nodes.
+    fn fixed(&self) -> [usize; 4] {
+        let last = (self.nodes() - 1) * DOF;
+        [0, 2, last, last + 2]
     }
 
     /// Stiffness (bending + geometric) and the load vector, without the wall.
@@ -144,12 +174,19 @@ impl LateralProblem {
                 }
             }
         }
-        // Ends on the axis: a stiff spring on u₁, u₂ of the first and last nodes.
-        let scale = (0..n).map(|i| k.get(i, i).abs()).fold(0.0, f64::max).max(1.0);
-        for node in [0, self.nodes() - 1] {
-            for plane in 0..2 {
-                k.add(node * DOF + 2 * plane, node * DOF + 2 * plane, 1e8 * scale);
-            }
+        // A faint spring to the axis at every node (FAINT of the wall's
+        // stiffness there) keeps a node without contact from leaving the system
+        // singular before the wall takes hold.
+        for (i, p) in self.penalties(&LateralOptions::default()).iter().enumerate() {
+            k.add(i * DOF, i * DOF, FAINT * p);
+            k.add(i * DOF + 2, i * DOF + 2, FAINT * p);
+        }
+        // Ends on the axis: u₁ = u₂ = 0 at the first and last nodes,
+        // eliminated from the system (their loads go to the supports).
+        for dof in self.fixed() {
+            let d = k.get(dof, dof).abs().max(1.0);
+            k.fix(dof, d);
+            f[dof] = 0.0;
         }
         (k, f)
     }
@@ -162,6 +199,28 @@ impl LateralProblem {
         let n = nodes * DOF;
         let (k, f) = self.assemble();
         let penalty = self.penalties(options);
+        // The guess lays the pipe straight on its largest diameters: at each
+        // node the smallest clearance within GUESS_SPAN (tool joints hold the
+        // body off the wall).
+        let mut s_at = Vec::with_capacity(nodes);
+        s_at.push(0.0);
+        for e in &self.elements {
+            s_at.push(s_at[s_at.len() - 1] + e.length);
+        }
+        let mut reach = vec![0.0; nodes];
+        let mut lo = 0;
+        for i in 0..nodes {
+            while s_at[i] - s_at[lo] > GUESS_SPAN {
+                lo += 1;
+            }
+            let mut m = f64::INFINITY;
+            let mut j = lo;
+            while j < nodes && s_at[j] - s_at[i] <= GUESS_SPAN {
+                m = m.min(self.clearance[j]);
+                j += 1;
+            }
+            reach[i] = m;
+        }
         let mut x = vec![0.0; n];
         for i in 0..nodes {
             let u = match start {
@@ -176,7 +235,7 @@ impl LateralProblem {
                     }
                     let norm = load[0].hypot(load[1]);
                     if norm > 0.0 && i > 0 && i + 1 < nodes {
-                        [self.clearance[i] * load[0] / norm, self.clearance[i] * load[1] / norm]
+                        [reach[i] * load[0] / norm, reach[i] * load[1] / norm]
                     } else {
                         [0.0, 0.0]
                     }
@@ -186,6 +245,9 @@ impl LateralProblem {
             x[i * DOF + 2] = u[1];
         }
         let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
+        // The wall's smoothing width: where the push is 10⁻³ of the largest
+        // nodal load, per node (a narrow, smooth onset that Newton can follow).
+        let width: Vec<f64> = penalty.iter().map(|&k| 1e-3 * load_scale / k).collect();
         // The wall force k (|u| − c) cannot be resolved finer than the
         // round-off of |u| − c times k: the tolerance never goes below it.
         let round_off = 100.0 * f64::EPSILON * penalty.iter().zip(&self.clearance).fold(0.0f64, |m, (&k, &c)| m.max(k * c.abs()));
@@ -199,28 +261,25 @@ impl LateralProblem {
                 let (u1, u2) = (x[i * DOF], x[i * DOF + 2]);
                 let norm = u1.hypot(u2);
                 let gap = norm - self.clearance[i];
-                if gap > 0.0 && norm > 0.0 {
+                let (push, stiff) = wall_law(gap, penalty[i], width[i]);
+                if push > 0.0 && norm > 0.0 {
                     let (n1, n2) = (u1 / norm, u2 / norm);
-                    let kp = penalty[i];
-                    r[i * DOF] -= kp * gap * n1;
-                    r[i * DOF + 2] -= kp * gap * n2;
+                    r[i * DOF] -= push * n1;
+                    r[i * DOF + 2] -= push * n2;
                     if let Some(t) = tangent.as_deref_mut() {
-                        // d(k g n)/du = k (n nᵀ + g/|u| (I − n nᵀ)).
-                        let s = gap / norm;
-                        let (a, b, c) = (n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (1.0 - s), n2 * n2 + s * (1.0 - n2 * n2));
-                        t.add(i * DOF, i * DOF, kp * a);
-                        t.add(i * DOF, i * DOF + 2, kp * b);
-                        t.add(i * DOF + 2, i * DOF, kp * b);
-                        t.add(i * DOF + 2, i * DOF + 2, kp * c);
+                        // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ).
+                        let s = push / norm;
+                        let (a, b, c) = (stiff * n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (stiff - s), stiff * n2 * n2 + s * (1.0 - n2 * n2));
+                        t.add(i * DOF, i * DOF, a);
+                        t.add(i * DOF, i * DOF + 2, b);
+                        t.add(i * DOF + 2, i * DOF, b);
+                        t.add(i * DOF + 2, i * DOF + 2, c);
                     }
                 }
             }
             r
         };
         let norm_inf = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        // A faint spring to the axis keeps a node without contact from
-        // leaving the system singular before the wall takes hold.
-        let faint = 1e-9 * penalty.iter().fold(0.0f64, |m, &p| m.max(p));
         let mut iterations = 0;
         let mut res = f64::INFINITY;
         // The wall is stiffened in steps (10⁻⁴, 10⁻³, … of its final
@@ -232,14 +291,15 @@ impl LateralProblem {
             let stage_tol = if stage == 0 { tol } else { tol.max(1e-6 * load_scale) };
             let mut r = residual(&x, &stage_penalty, None);
             res = norm_inf(&r);
-            while res > stage_tol && iterations < options.max_iterations {
+            let stage_start = iterations;
+            while res > stage_tol && iterations - stage_start < options.max_iterations {
                 iterations += 1;
                 let mut jac = k.clone();
-                for i in 0..nodes {
-                    jac.add(i * DOF, i * DOF, faint);
-                    jac.add(i * DOF + 2, i * DOF + 2, faint);
-                }
                 let _ = residual(&x, &stage_penalty, Some(&mut jac));
+                for dof in self.fixed() {
+                    let d = jac.get(dof, dof);
+                    jac.fix(dof, d);
+                }
                 let Some(lu) = jac.factor() else { break };
                 let mut dx = r.clone();
                 lu.solve(&mut dx);
@@ -267,7 +327,8 @@ impl LateralProblem {
             let u = [x[i * DOF], x[i * DOF + 2]];
             let norm = u[0].hypot(u[1]);
             let gap = norm - self.clearance[i];
-            let push = if gap > 0.0 && norm > 0.0 { [-penalty[i] * gap * u[0] / norm, -penalty[i] * gap * u[1] / norm] } else { [0.0, 0.0] };
+            let f = wall_law(gap, penalty[i], width[i]).0;
+            let push = if f > 0.0 && norm > 0.0 { [-f * u[0] / norm, -f * u[1] / norm] } else { [0.0, 0.0] };
             max_penetration = max_penetration.max(gap);
             offset.push(u);
             slope.push([x[i * DOF + 1], x[i * DOF + 3]]);

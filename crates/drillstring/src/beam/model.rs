@@ -10,6 +10,10 @@ use crate::soft_string::LoadCase;
 use wellpath::trajectory::Side;
 use wellpath::{Trajectory, Vec3};
 
+/// Shortest beam element, m: mesh nodes closer than this to a tool joint's
+/// end are dropped.
+const MIN_ELEMENT: f64 = 0.05;
+
 /// One node of the beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct BeamNode {
@@ -136,13 +140,24 @@ impl StiffStringModel {
                 connections.push((md, tj.length / 2.0));
             }
         }
-        let mut beam_mds = mds.clone();
-        for &(c, half) in &connections {
-            beam_mds.extend([c - half, c + half]);
+        // Nodes: the tool joints' ends and the string's ends first, then the
+        // mesh's nodes where they are at least MIN_ELEMENT from those (a
+        // centimetre-long element next to a tool joint would make the
+        // system badly conditioned for nothing).
+        let (top, bottom) = (mds[0], mds[mds.len() - 1]);
+        let mut firm: Vec<f64> = connections.iter().flat_map(|&(c, half)| [c - half, c + half]).filter(|&m| m > top && m < bottom).collect();
+        firm.extend([top, bottom]);
+        firm.sort_by(f64::total_cmp);
+        let mut beam_mds = firm.clone();
+        for &m in &mds {
+            let k = firm.partition_point(|&f| f < m);
+            let near = |j: usize| firm.get(j).is_some_and(|&f| (f - m).abs() < MIN_ELEMENT);
+            if !(near(k) || (k > 0 && near(k - 1))) {
+                beam_mds.push(m);
+            }
         }
-        beam_mds.retain(|&m| m >= mds[0] && m <= mds[mds.len() - 1]);
         beam_mds.sort_by(f64::total_cmp);
-        beam_mds.dedup_by(|a, b| (*a - *b).abs() < 1e-6);
+        beam_mds.dedup_by(|a, b| (*a - *b).abs() < MIN_ELEMENT);
         let in_tool_joint = |md: f64| connections.iter().any(|&(c, half)| (md - c).abs() < half);
         let mesh_element = |md: f64| mds.partition_point(|&m| m <= md).saturating_sub(1).min(mesh.elements.len() - 1);
         let mut elements = Vec::with_capacity(beam_mds.len() - 1);
