@@ -49,8 +49,8 @@ pub struct LateralProblem {
 /// Settings of the lateral solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LateralOptions {
-    /// Penalty stiffness of the wall as a multiple of EI / h³ of the
-    /// stiffest element next to the node (default 10⁴).
+    /// Penalty stiffness of the wall as a multiple of EI / (1 m)³ of the
+    /// stiffer section next to the node (default 10⁴).
     pub penalty_factor: f64,
     /// Residual tolerance, relative to the largest nodal load (default 10⁻⁹).
     pub tolerance: f64,
@@ -103,6 +103,10 @@ fn wall_law(gap: f64, k: f64, delta: f64) -> (f64, f64) {
 /// clearance, a fraction of a newton).
 const FAINT: f64 = 1e-12;
 
+/// Length over which the wall's penalty matches the pipe's bending
+/// stiffness, m: k = factor × EI / L³ of the stiffer adjacent section.
+const PENALTY_LENGTH: f64 = 1.0;
+
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
 const DOF: usize = 4;
 
@@ -122,7 +126,7 @@ impl LateralProblem {
     fn penalties(&self, options: &LateralOptions) -> Vec<f64> {
         (0..self.nodes())
             .map(|i| {
-                let side = |e: Option<&LateralElement>| e.map_or(0.0, |e| e.ei / e.length.powi(3));
+                let side = |e: Option<&LateralElement>| e.map_or(0.0, |e| e.ei / PENALTY_LENGTH.powi(3));
                 options.penalty_factor * side(i.checked_sub(1).and_then(|k| self.elements.get(k))).max(side(self.elements.get(i)))
             })
             .collect()
@@ -303,16 +307,19 @@ impl LateralProblem {
                 let Some(lu) = jac.factor() else { break };
                 let mut dx = r.clone();
                 lu.solve(&mut dx);
-                // Backtracking: halve the step until the residual falls.
+                // Backtracking on the sum of squared residuals (the Newton
+                // direction descends it; the largest residual alone may rise
+                // while the rest falls): halve the step until it falls.
+                let merit = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
+                let m0 = merit(&r);
                 let mut step = 1.0;
                 loop {
                     let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
                     let r_trial = residual(&trial, &stage_penalty, None);
-                    let res_trial = norm_inf(&r_trial);
-                    if res_trial < res || step < 1e-6 {
+                    if merit(&r_trial) < m0 || step < 1e-6 {
                         x = trial;
+                        res = norm_inf(&r_trial);
                         r = r_trial;
-                        res = res_trial;
                         break;
                     }
                     step *= 0.5;
