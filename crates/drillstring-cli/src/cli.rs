@@ -86,9 +86,25 @@ pub struct TdArgs {
     /// The case.
     #[command(flatten)]
     pub source: CaseSource,
+    /// Which model: the soft string (default), the stiff string (the string
+    /// as a beam in the hole with wall contact; in progress: no lock-up
+    /// search, no tangential friction), or both side by side.
+    #[arg(long, value_enum, default_value_t = ModelChoice::Soft)]
+    pub model: ModelChoice,
     /// Output options.
     #[command(flatten)]
     pub output: OutputArgs,
+}
+
+/// The torque & drag model of `td`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModelChoice {
+    /// Soft string.
+    Soft,
+    /// Stiff string.
+    Stiff,
+    /// Both.
+    All,
 }
 
 /// `broomstick` arguments.

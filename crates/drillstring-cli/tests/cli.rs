@@ -280,3 +280,24 @@ fn closed_pipe_does_not_panic() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn td_runs_the_stiff_string_beside_the_soft_one() {
+    // `--model all` (issue 7, in progress): the stiff operations carry their
+    // solver report and per-node offsets; on this smooth J-well in tension
+    // the beam's hookload is within 3 % of the soft string's.
+    let dir = tmp("stiff");
+    let v = json(&run(&["td", data("small.toml").to_str().unwrap(), "--model", "all", "--json", "--no-plots", "--out", dir.to_str().unwrap()]));
+    let (soft, stiff) = (v["operations"].as_array().unwrap(), v["stiff_operations"].as_array().unwrap());
+    assert_eq!(soft.len(), stiff.len());
+    for (a, b) in soft.iter().zip(stiff) {
+        assert_eq!(b["model"], "stiff");
+        assert_eq!(b["solver"]["converged"], true, "{}", b["solver"]);
+        let (ha, hb) = (a["hookload_n"].as_f64().unwrap(), b["hookload_n"].as_f64().unwrap());
+        assert!((ha - hb).abs() < 0.03 * ha, "{}: soft {ha} N, stiff {hb} N", a["name"]);
+        let node = &b["profile"][500];
+        for key in ["md_m", "lateral_offset_m", "in_contact", "wall_force_node_n", "effective_tension_n"] {
+            assert!(!node[key].is_null(), "{key}");
+        }
+    }
+}

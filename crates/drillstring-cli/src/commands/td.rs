@@ -2,7 +2,7 @@
 
 use super::{case_model_mesh, load_case, out_dir, without_nulls, write_streamed};
 use crate::case::Case;
-use crate::cli::TdArgs;
+use crate::cli::{ModelChoice, TdArgs};
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use anyhow::Result;
@@ -30,6 +30,7 @@ pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
     let readable = equilibrium && !(r.lockup.is_some() && r.hookload_n < 0.0);
     without_nulls(json!({
         "name": r.load.name,
+        "model": "soft",
         "valid": r.valid,
         "locked": r.lockup.is_some(),
         "kind": r.load.kind.name(),
@@ -172,7 +173,11 @@ struct OperationDoc<'a> {
 struct TdDoc<'a> {
     #[serde(flatten)]
     head: Value,
+    /// The soft string's operations.
     operations: Vec<OperationDoc<'a>>,
+    /// The stiff string's operations (`--model stiff|all`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    stiff_operations: Vec<Value>,
 }
 
 fn intervals(r: &SoftStringResult, d: &Display) -> String {
@@ -198,7 +203,9 @@ pub fn run(a: &TdArgs) -> Result<()> {
     }
     let mesh = case_model_mesh(&case)?;
     let model = SoftStringModel::new(&mesh, &case.soft)?;
-    let results: Vec<SoftStringResult> = case.operations.par_iter().map(|op| model.solve(op)).collect::<Result<_, _>>()?;
+    let with_soft = a.model != ModelChoice::Stiff;
+    let results: Vec<SoftStringResult> = if with_soft { case.operations.par_iter().map(|op| model.solve(op)).collect::<Result<_, _>>()? } else { Vec::new() };
+    let stiff_results = if a.model == ModelChoice::Soft { Vec::new() } else { super::stiff::solve(&case, &mesh)? };
     let d = Display::new(a.output.units);
     let (l, f, t, lf) = (d.length.0, d.force.0, d.torque.0, d.line_force.0);
     let doc = TdDoc {
@@ -209,6 +216,7 @@ pub fn run(a: &TdArgs) -> Result<()> {
             "warnings": case.warnings,
         }),
         operations: results.iter().map(|r| OperationDoc { summary: result_json(&case, r), profile: Profile { case: &case, nodes: &r.nodes } }).collect(),
+        stiff_operations: case.operations.iter().zip(&stiff_results).map(|(op, r)| super::stiff::operation_json(op, r)).collect(),
     };
     out_dir(&a.output.out)?;
     write_streamed(&a.output.out.join("td.json"), |w| serde_json::to_writer(w, &doc).map_err(std::io::Error::other))?;
@@ -246,7 +254,7 @@ pub fn run(a: &TdArgs) -> Result<()> {
             Ok(())
         })?;
     }
-    if !a.output.no_plots {
+    if !a.output.no_plots && with_soft {
         plots(&case, &results, &d, &a.output.out)?;
     }
     if a.output.json {
@@ -266,76 +274,88 @@ pub fn run(a: &TdArgs) -> Result<()> {
         case.trajectory.name(),
         case.soft.clearance.name().replace('_', " ")
     );
-    outln!(
-        "{:<22} {:>10} {:>10} {:>9} {:>14} {:>18} {:>24} {:>16} {:>10}",
-        "operation",
-        format!("HL {f}"),
-        format!("ST {t}"),
-        format!("WOB {f}"),
-        format!("neutral {l}"),
-        format!("max wall {lf} @{l}"),
-        "buckled",
-        "min SF @",
-        "TJ/MUT"
-    );
-    for r in &results {
-        let np = r.neutral_points_md.first().map_or("-".to_string(), |m| format!("{:.0}{}", d.len(*m), if r.neutral_points_md.len() > 1 { "+" } else { "" }));
-        let worst = r.worst.as_ref().map_or("-".into(), |w| format!("{:.2} @{:.0}", w.safety_factor, d.len(w.md)));
-        // A locked operation has no hookload the rig could read: the string
-        // does not move, or only if its top were pushed (stated below).
-        let no_hookload = r.lockup.is_some() && !(r.valid && r.hookload_n >= 0.0);
-        let num = |v: f64, decimals: usize, shown: bool| if shown { format!("{v:.decimals$}") } else { "locked".into() };
-        let max_wall = if r.valid { format!("{:.0} @{:.0}", d.line(r.max_wall_force.0), d.len(r.max_wall_force.1)) } else { "-".into() };
-        let tj = r.connection.as_ref().filter(|c| c.torque > 0.0).map_or("-".into(), |c| format!("{:.0}%", 100.0 / c.make_up_margin()));
+    if with_soft {
         outln!(
-            "{:<22} {:>10} {:>10} {:>9.1} {:>14} {:>18} {:>24} {:>16} {:>10}",
-            r.load.name,
-            num(d.force(r.hookload_n), 1, !no_hookload),
-            num(d.torque(r.surface_torque_n_m), 2, r.valid),
-            d.force(r.load.wob),
-            np,
-            max_wall,
-            intervals(r, &d),
-            worst,
-            tj
+            "{:<22} {:>10} {:>10} {:>9} {:>14} {:>18} {:>24} {:>16} {:>10}",
+            "operation",
+            format!("HL {f}"),
+            format!("ST {t}"),
+            format!("WOB {f}"),
+            format!("neutral {l}"),
+            format!("max wall {lf} @{l}"),
+            "buckled",
+            "min SF @",
+            "TJ/MUT"
         );
-        if let Some(lock) = &r.lockup {
-            outln!("  {}", lock.message);
-        }
-        if let Some(w) = &r.worst {
-            if w.safety_factor < 1.0 {
-                outln!("  warning: {} exceeds yield at {:.0} {l} ({} , {:.0}% of yield)", r.load.name, d.len(w.md), w.component, w.percent_yield);
+        for r in &results {
+            let np =
+                r.neutral_points_md.first().map_or("-".to_string(), |m| format!("{:.0}{}", d.len(*m), if r.neutral_points_md.len() > 1 { "+" } else { "" }));
+            let worst = r.worst.as_ref().map_or("-".into(), |w| format!("{:.2} @{:.0}", w.safety_factor, d.len(w.md)));
+            // A locked operation has no hookload the rig could read: the string
+            // does not move, or only if its top were pushed (stated below).
+            let no_hookload = r.lockup.is_some() && !(r.valid && r.hookload_n >= 0.0);
+            let num = |v: f64, decimals: usize, shown: bool| if shown { format!("{v:.decimals$}") } else { "locked".into() };
+            let max_wall = if r.valid { format!("{:.0} @{:.0}", d.line(r.max_wall_force.0), d.len(r.max_wall_force.1)) } else { "-".into() };
+            let tj = r.connection.as_ref().filter(|c| c.torque > 0.0).map_or("-".into(), |c| format!("{:.0}%", 100.0 / c.make_up_margin()));
+            outln!(
+                "{:<22} {:>10} {:>10} {:>9.1} {:>14} {:>18} {:>24} {:>16} {:>10}",
+                r.load.name,
+                num(d.force(r.hookload_n), 1, !no_hookload),
+                num(d.torque(r.surface_torque_n_m), 2, r.valid),
+                d.force(r.load.wob),
+                np,
+                max_wall,
+                intervals(r, &d),
+                worst,
+                tj
+            );
+            if let Some(lock) = &r.lockup {
+                outln!("  {}", lock.message);
+            }
+            if let Some(w) = &r.worst {
+                if w.safety_factor < 1.0 {
+                    outln!("  warning: {} exceeds yield at {:.0} {l} ({} , {:.0}% of yield)", r.load.name, d.len(w.md), w.component, w.percent_yield);
+                }
+            }
+            if let Some(c) = &r.connection {
+                let at = format!("{} at {:.0} {l} ({})", r.load.name, d.len(c.md), c.component);
+                if c.yield_margin() < 1.0 {
+                    outln!(
+                        "  warning: {at}: torque {:.1} {t} exceeds the connection's torsional yield {:.1} {t}",
+                        d.torque(c.torque),
+                        d.torque(c.torsional_yield)
+                    );
+                } else if c.make_up_margin() < 1.0 {
+                    outln!(
+                        "  warning: {at}: torque {:.1} {t} exceeds the make-up torque {:.1} {t}; the joint makes up downhole",
+                        d.torque(c.torque),
+                        d.torque(c.make_up_torque)
+                    );
+                }
+            }
+            let contact = r.nodes.iter().filter(|n| n.stress.body_contact && n.effective_tension.is_finite()).count();
+            if contact > 0 {
+                outln!("  {}: the pipe body touches the wall between tool joints at {contact} nodes (no bending magnification there)", r.load.name);
+            }
+            if !r.lifted_off.is_empty() {
+                let (top, bottom) = (r.lifted_off[0].0, r.lifted_off[r.lifted_off.len() - 1].1);
+                let total: f64 = r.lifted_off.iter().map(|(a, b)| b - a).sum();
+                let span = if r.lifted_off.len() == 1 {
+                    format!("from {:.0} to {:.0} {l}", d.len(top), d.len(bottom))
+                } else {
+                    format!("over {:.0} {l} in {} intervals between {:.0} and {:.0} {l}", d.len(total), r.lifted_off.len(), d.len(top), d.len(bottom))
+                };
+                outln!("  {}: compression lifts the pipe off the low side of drop sections {span}", r.load.name);
             }
         }
-        if let Some(c) = &r.connection {
-            let at = format!("{} at {:.0} {l} ({})", r.load.name, d.len(c.md), c.component);
-            if c.yield_margin() < 1.0 {
-                outln!("  warning: {at}: torque {:.1} {t} exceeds the connection's torsional yield {:.1} {t}", d.torque(c.torque), d.torque(c.torsional_yield));
-            } else if c.make_up_margin() < 1.0 {
-                outln!(
-                    "  warning: {at}: torque {:.1} {t} exceeds the make-up torque {:.1} {t}; the joint makes up downhole",
-                    d.torque(c.torque),
-                    d.torque(c.make_up_torque)
-                );
-            }
-        }
-        let contact = r.nodes.iter().filter(|n| n.stress.body_contact && n.effective_tension.is_finite()).count();
-        if contact > 0 {
-            outln!("  {}: the pipe body touches the wall between tool joints at {contact} nodes (no bending magnification there)", r.load.name);
-        }
-        if !r.lifted_off.is_empty() {
-            let (top, bottom) = (r.lifted_off[0].0, r.lifted_off[r.lifted_off.len() - 1].1);
-            let total: f64 = r.lifted_off.iter().map(|(a, b)| b - a).sum();
-            let span = if r.lifted_off.len() == 1 {
-                format!("from {:.0} to {:.0} {l}", d.len(top), d.len(bottom))
-            } else {
-                format!("over {:.0} {l} in {} intervals between {:.0} and {:.0} {l}", d.len(total), r.lifted_off.len(), d.len(top), d.len(bottom))
-            };
-            outln!("  {}: compression lifts the pipe off the low side of drop sections {span}", r.load.name);
+        if results.iter().any(|r| r.connection.as_ref().is_some_and(|c| c.defaulted)) {
+            outln!(
+                "note: TJ/MUT is the largest torque over the tool joints' make-up torque; limits not given in the case are 60 % / 80 % defaults (API RP 7G)"
+            );
         }
     }
-    if results.iter().any(|r| r.connection.as_ref().is_some_and(|c| c.defaulted)) {
-        outln!("note: TJ/MUT is the largest torque over the tool joints' make-up torque; limits not given in the case are 60 % / 80 % defaults (API RP 7G)");
+    if !stiff_results.is_empty() {
+        super::stiff::print_table(&case, &stiff_results, &d)?;
     }
     for w in &case.warnings {
         outln!("warning: {w}");
