@@ -88,7 +88,7 @@ pub struct TdArgs {
     pub source: CaseSource,
     /// Which model: the soft string (default), the stiff string (the string
     /// as a beam in the hole with wall contact; in progress: no lock-up
-    /// search, no tangential friction), or both side by side.
+    /// search, compressed strings may not converge), or both side by side.
     #[arg(long, value_enum, default_value_t = ModelChoice::Soft)]
     pub model: ModelChoice,
     /// Output options.

@@ -37,7 +37,7 @@ fn jointed_pipe_in_a_horizontal_hole_rests_on_its_tool_joints() {
         }
     }
     clearance.push(c_t);
-    let problem = LateralProblem { elements, clearance };
+    let problem = LateralProblem { elements, clearance, rotation_friction: Vec::new() };
     let sol = problem.solve(None, &LateralOptions::default());
     assert!(sol.converged, "residual {} after {} iterations", sol.residual, sol.iterations);
     assert!(sol.max_penetration < 1e-5, "penetration {}", sol.max_penetration);
@@ -80,7 +80,7 @@ fn plain_pipe_on_the_wall_of_a_curved_hole_carries_the_soft_string_load() {
         let elements = (0..n)
             .map(|k| LateralElement { length: h, ei, tension, lateral_weight: [-w * inc_at((k as f64 + 0.5) * h).sin(), 0.0], curvature: [sign * kappa, 0.0] })
             .collect();
-        let problem = LateralProblem { elements, clearance: vec![c; n + 1] };
+        let problem = LateralProblem { elements, clearance: vec![c; n + 1], rotation_friction: Vec::new() };
         let sol = problem.solve(None, &LateralOptions::default());
         assert!(sol.converged, "{what}: residual {}", sol.residual);
         for i in 30..n - 30 {
@@ -118,7 +118,7 @@ fn jointed_pipe_in_tension_through_a_turn_presses_its_joints_by_t_kappa_l_and_th
         }
     }
     clearance.push(c_t);
-    let sol = LateralProblem { elements, clearance }.solve(None, &LateralOptions::default());
+    let sol = LateralProblem { elements, clearance, rotation_friction: Vec::new() }.solve(None, &LateralOptions::default());
     assert!(sol.converged, "residual {}", sol.residual);
     let per_joint = body_elements + 1;
     let expect = [w * joint, -tension * kappa * joint];
@@ -130,5 +130,30 @@ fn jointed_pipe_in_tension_through_a_turn_presses_its_joints_by_t_kappa_l_and_th
         let angle = |v: [f64; 2]| v[1].atan2(v[0]).to_degrees();
         assert!((angle(f) - angle(expect)).abs() < 0.5, "joint {j}: wall force at {}° vs {}°", angle(f), angle(expect));
         assert!((end + 1..start + per_joint).all(|i| sol.wall_force[i] == [0.0, 0.0]), "the body stays off the wall");
+    }
+}
+
+#[test]
+fn rotating_pipe_climbs_the_wall_until_friction_balances_its_weight() {
+    // Plain pipe on the low side of a straight horizontal hole, turning
+    // clockwise looking down-hole with tangential friction μ = 0.3: like a
+    // wheel it rolls to the right-hand side (the wall's friction −μN (t × n)
+    // with n = −e₁ points along t × e₁ = e₂) and climbs to the angle atan μ
+    // from the low side, where the wall presses with w h / √(1 + μ²) per node.
+    let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
+    let (w, mu, h, n) = (250.0, 0.3, 1.0, 100);
+    let c = (8.5 - 5.0) * INCH / 2.0;
+    let elements = (0..n).map(|_| LateralElement { length: h, ei, tension: 0.0, lateral_weight: [-w, 0.0], curvature: [0.0, 0.0] }).collect();
+    let sol = LateralProblem { elements, clearance: vec![c; n + 1], rotation_friction: vec![mu; n + 1] }.solve(None, &LateralOptions::default());
+    assert!(sol.converged, "residual {}", sol.residual);
+    for i in 30..70 {
+        let u = sol.offset[i];
+        let from_low_side = u[1].atan2(-u[0]);
+        assert!((from_low_side - mu.atan()).abs() < 1e-3, "node {i}: {}° vs {}°", from_low_side.to_degrees(), mu.atan().to_degrees());
+        let f = sol.wall_force[i];
+        // The wall's whole force (normal + friction) carries the weight;
+        // the normal part is w h / √(1 + μ²).
+        let normal = -(f[0] * u[0] + f[1] * u[1]) / u[0].hypot(u[1]);
+        assert!((normal - w * h / (1.0 + mu * mu).sqrt()).abs() < 1e-3 * w * h, "node {i}: normal {normal} N");
     }
 }

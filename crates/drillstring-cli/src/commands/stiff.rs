@@ -52,7 +52,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
 /// The stiff-string table printed by `td`.
 pub fn print_table(case: &Case, results: &[Result<StiffResult, String>], d: &Display) -> anyhow::Result<()> {
     let (f, t) = (d.force.0, d.torque.0);
-    outln!("stiff string (beam in the hole with wall contact; in progress: no lock-up search, no tangential friction):");
+    outln!("stiff string (beam in the hole with wall contact and climbing friction; in progress: no lock-up search, compression may not converge):");
     outln!("{:<22} {:>10} {:>10} {:>14} {:>16} {:>12}", "operation", format!("HL {f}"), format!("ST {t}"), "contact nodes", "outer/Newton it", "residual N");
     for (op, r) in case.operations.iter().zip(results) {
         match r {

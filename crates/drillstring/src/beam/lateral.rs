@@ -44,6 +44,12 @@ pub struct LateralProblem {
     pub elements: Vec<LateralElement>,
     /// Radial clearance at each node (elements + 1), m.
     pub clearance: Vec<f64>,
+    /// Tangential friction factor at each node for rotating pipe (the
+    /// rotational factor times the rotation's share of the sliding
+    /// velocity), or empty for none. Pipe turning clockwise looking
+    /// down-hole (right-handed about the tangent e₁ × e₂) is pushed by the
+    /// wall's friction along −(t × n), so it climbs the wall.
+    pub rotation_friction: Vec<f64>,
 }
 
 /// Settings of the lateral solve.
@@ -268,16 +274,19 @@ impl LateralProblem {
                 let (push, stiff) = wall_law(gap, penalty[i], width[i]);
                 if push > 0.0 && norm > 0.0 {
                     let (n1, n2) = (u1 / norm, u2 / norm);
-                    r[i * DOF] -= push * n1;
-                    r[i * DOF + 2] -= push * n2;
+                    // Friction of rotating pipe: μ F along −(t × n) = (n₂, −n₁).
+                    let mu = self.rotation_friction.get(i).copied().unwrap_or(0.0);
+                    r[i * DOF] += -push * n1 + mu * push * n2;
+                    r[i * DOF + 2] += -push * n2 - mu * push * n1;
                     if let Some(t) = tangent.as_deref_mut() {
-                        // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ).
+                        // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ) = [a b; b c];
+                        // the friction's is μ R times it, R = [0 1; −1 0].
                         let s = push / norm;
                         let (a, b, c) = (stiff * n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (stiff - s), stiff * n2 * n2 + s * (1.0 - n2 * n2));
-                        t.add(i * DOF, i * DOF, a);
-                        t.add(i * DOF, i * DOF + 2, b);
-                        t.add(i * DOF + 2, i * DOF, b);
-                        t.add(i * DOF + 2, i * DOF + 2, c);
+                        t.add(i * DOF, i * DOF, a - mu * b);
+                        t.add(i * DOF, i * DOF + 2, b - mu * c);
+                        t.add(i * DOF + 2, i * DOF, b + mu * a);
+                        t.add(i * DOF + 2, i * DOF + 2, c + mu * b);
                     }
                 }
             }

@@ -242,8 +242,8 @@ impl StiffStringModel {
         self.elements.is_empty()
     }
 
-    /// The lateral problem under the node tensions `tension`.
-    fn lateral(&self, tension: &[f64]) -> LateralProblem {
+    /// The lateral problem of `load` under the node tensions `tension`.
+    fn lateral(&self, load: &LoadCase, tension: &[f64]) -> LateralProblem {
         let elements = self
             .elements
             .iter()
@@ -262,7 +262,20 @@ impl StiffStringModel {
                 }
             })
             .collect();
-        LateralProblem { elements, clearance: self.nodes.iter().map(|n| n.clearance).collect() }
+        // Rotating pipe: the rotational friction's share of the sliding velocity.
+        let rotation_friction = self
+            .nodes
+            .iter()
+            .map(|n| {
+                let arm = load.friction_split(n.contact_radius).1;
+                if n.contact_radius > 0.0 {
+                    n.mu_rotational * arm / n.contact_radius
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        LateralProblem { elements, clearance: self.nodes.iter().map(|n| n.clearance).collect(), rotation_friction }
     }
 
     /// Solves one load case: the lateral beam-column under the axial force,
@@ -297,7 +310,7 @@ impl StiffStringModel {
         let mut solution = None;
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
-            let sol = self.lateral(&tension).solve(start.as_deref(), &options.lateral);
+            let sol = self.lateral(load, &tension).solve(start.as_deref(), &options.lateral);
             report.lateral_iterations += sol.iterations;
             report.residual = sol.residual;
             report.max_penetration = sol.max_penetration;
