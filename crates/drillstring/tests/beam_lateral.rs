@@ -157,3 +157,64 @@ fn rotating_pipe_climbs_the_wall_until_friction_balances_its_weight() {
         assert!((normal - w * h / (1.0 + mu * mu).sqrt()).abs() < 1e-3 * w * h, "node {i}: normal {normal} N");
     }
 }
+
+/// Tangency length (m) and bit side force (N, towards the high side) of a
+/// slick collar above a centred, moment-free bit in a straight hole, under a
+/// uniform lateral load q (N/m, to the low side) and a constant compression
+/// P (N): the beam-column EI u⁗ + P u″ = −q from u(0) = u″(0) = 0 to the
+/// tangency point, where u = −c, u′ = u″ = 0 (Lubinski & Woods' problem with
+/// the axial force held constant over the tangency length). With k² = P/EI,
+/// u = A sin kx + B cos kx + C x − B − q x²/(2P), B = −q/(P k²),
+/// A = −(q/(P k²)) tan(kL/2) and C from u′(L) = 0; L solves u(L) = −c
+/// (bisection). Moments about the tangency point give the side force
+/// R = q L/2 − P c/L. At P = 0: L⁴ = 24 EI c/q, R = q L/2.
+fn lubinski_woods(ei: f64, q: f64, c: f64, p: f64) -> (f64, f64) {
+    let u_at = |l: f64| -> f64 {
+        if p == 0.0 {
+            return -q * l.powi(4) / (24.0 * ei);
+        }
+        let k = (p / ei).sqrt();
+        let b = -q / (p * k * k);
+        let a = b * (k * l / 2.0).tan();
+        let cc = q * l / p - a * k * (k * l).cos() + b * k * (k * l).sin();
+        a * (k * l).sin() + b * (k * l).cos() + cc * l - b - q * l * l / (2.0 * p)
+    };
+    // u(L) falls from 0 as L grows (until kL = π): bisect for u(L) = −c.
+    let l_max = if p > 0.0 { 0.999 * PI / (p / ei).sqrt() } else { 1e3 };
+    let (mut lo, mut hi) = (1e-6, l_max);
+    assert!(u_at(hi) < -c, "the collar buckles before it reaches the wall");
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if u_at(mid) > -c {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    let l = 0.5 * (lo + hi);
+    (l, q * l / 2.0 - p * c / l)
+}
+
+#[test]
+fn slick_collar_tangency_and_bit_side_force_follow_lubinski_woods() {
+    // 6.5 × 2.8125-in collar, 1,300 N/m buoyed, in 8.5-in hole at 30°; the
+    // bit centred and moment-free at node 0; WOB 0–150 kN held constant along
+    // the collar; 0.05 m elements. Tangency (the first node on the wall) and
+    // the bit's side force within 2 %.
+    let ei = E * inertia(6.5 * INCH, 2.8125 * INCH);
+    let (w, inc) = (1300.0, 30f64.to_radians());
+    let q = w * inc.sin();
+    let c = (8.5 - 6.5) * INCH / 2.0;
+    let (h, n) = (0.05, 1200);
+    for wob in [0.0, 50e3, 100e3, 150e3] {
+        let elements = (0..n).map(|_| LateralElement { length: h, ei, tension: -wob, lateral_weight: [-q, 0.0], curvature: [0.0, 0.0] }).collect();
+        let sol = LateralProblem { elements, clearance: vec![c; n + 1], rotation_friction: Vec::new() }.solve(None, &LateralOptions::default());
+        assert!(sol.converged, "WOB {wob}: residual {}", sol.residual);
+        let (l_ref, r_ref) = lubinski_woods(ei, q, c, wob);
+        let first = (1..n).find(|&i| sol.wall_force[i] != [0.0, 0.0]).expect("the collar reaches the wall");
+        let l_fem = first as f64 * h;
+        assert!((l_fem - l_ref).abs() < 0.02 * l_ref, "WOB {wob}: tangency {l_fem} m vs {l_ref} m");
+        let r_fem = sol.end_reactions[0][0];
+        assert!((r_fem - r_ref).abs() < 0.02 * r_ref.abs(), "WOB {wob}: bit side force {r_fem} N vs {r_ref} N");
+    }
+}

@@ -26,6 +26,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
         Ok(r) => json!({
             "hookload_n": r.hookload,
             "surface_torque_n_m": r.surface_torque,
+            "bit_side_force_n": r.bit_side_force,
             "solver": {
                 "method": "Newton on the banded lateral beam-column, axial force and torque iterated to a fixed point",
                 "iterations": r.solver.outer_iterations,

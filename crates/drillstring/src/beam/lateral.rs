@@ -79,6 +79,9 @@ pub struct LateralSolution {
     pub slope: Vec<[f64; 2]>,
     /// Force of the wall on the pipe at each node, N.
     pub wall_force: Vec<[f64; 2]>,
+    /// Forces the two held ends (first node, last node) exert on the pipe
+    /// to keep it on the hole's axis, N: the bit's side force at a centred bit.
+    pub end_reactions: [[f64; 2]; 2],
     /// Newton iterations used.
     pub iterations: usize,
     /// Largest nodal residual, N.
@@ -146,7 +149,7 @@ impl LateralProblem {
 
     /// Stiffness (bending + geometric) and the load vector, without the wall.
     /// The two end nodes are held on the hole's axis (moment-free).
-    fn assemble(&self) -> (Banded, Vec<f64>) {
+    fn assemble(&self) -> (Banded, Vec<f64>, Vec<(usize, Vec<(usize, f64)>, f64)>) {
         let n = self.nodes() * DOF;
         let mut k = Banded::zeros(n, 2 * DOF - 1, 2 * DOF - 1);
         let mut f = vec![0.0; n];
@@ -192,13 +195,22 @@ impl LateralProblem {
             k.add(i * DOF + 2, i * DOF + 2, FAINT * p);
         }
         // Ends on the axis: u₁ = u₂ = 0 at the first and last nodes,
-        // eliminated from the system (their loads go to the supports).
+        // eliminated from the system (their loads go to the supports). Their
+        // rows are kept to give the support reactions afterwards.
+        let rows = self
+            .fixed()
+            .iter()
+            .map(|&dof| {
+                let cols = (dof.saturating_sub(2 * DOF - 1)..(dof + 2 * DOF).min(n)).map(|j| (j, k.get(dof, j))).collect();
+                (dof, cols, f[dof])
+            })
+            .collect();
         for dof in self.fixed() {
             let d = k.get(dof, dof).abs().max(1.0);
             k.fix(dof, d);
             f[dof] = 0.0;
         }
-        (k, f)
+        (k, f, rows)
     }
 
     /// Solves for the offsets, starting from `start` (m per node) or, when
@@ -207,7 +219,7 @@ impl LateralProblem {
     pub fn solve(&self, start: Option<&[[f64; 2]]>, options: &LateralOptions) -> LateralSolution {
         let nodes = self.nodes();
         let n = nodes * DOF;
-        let (k, f) = self.assemble();
+        let (k, f, support_rows) = self.assemble();
         let penalty = self.penalties(options);
         // The guess lays the pipe straight on its largest diameters: at each
         // node the smallest clearance within GUESS_SPAN (tool joints hold the
@@ -350,6 +362,13 @@ impl LateralProblem {
             slope.push([x[i * DOF + 1], x[i * DOF + 3]]);
             wall_force.push(push);
         }
-        LateralSolution { offset, slope, wall_force, iterations, residual: res, max_penetration, converged: res <= tol }
+        // Support reactions: what the held ends must supply, K x − f on their rows.
+        let mut end_reactions = [[0.0; 2]; 2];
+        for (dof, cols, load) in &support_rows {
+            let reaction: f64 = cols.iter().map(|&(j, v)| v * x[j]).sum::<f64>() - load;
+            let (end, plane) = (usize::from(*dof >= DOF), (dof % DOF) / 2);
+            end_reactions[end][plane] = reaction;
+        }
+        LateralSolution { offset, slope, wall_force, end_reactions, iterations, residual: res, max_penetration, converged: res <= tol }
     }
 }

@@ -112,6 +112,8 @@ pub struct StiffResult {
     pub hookload: f64,
     /// Surface torque, N·m.
     pub surface_torque: f64,
+    /// Side force of the centred bit on the pipe, N (magnitude).
+    pub bit_side_force: f64,
     /// The solver's report.
     pub solver: SolverReport,
 }
@@ -368,6 +370,7 @@ impl StiffStringModel {
                 }
             })
             .collect();
-        Ok(StiffResult { nodes, hookload: tension[0] + options.block_weight, surface_torque: torque[0], solver: report })
+        let bit = sol.end_reactions[1];
+        Ok(StiffResult { nodes, hookload: tension[0] + options.block_weight, surface_torque: torque[0], bit_side_force: bit[0].hypot(bit[1]), solver: report })
     }
 }
