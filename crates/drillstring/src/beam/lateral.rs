@@ -116,6 +116,15 @@ const FAINT: f64 = 1e-12;
 /// stiffness, m: k = factor × EI / L³ of the stiffer adjacent section.
 const PENALTY_LENGTH: f64 = 1.0;
 
+/// A held end's row of the system before it was eliminated: what gives its
+/// support reaction.
+struct SupportRow {
+    dof: usize,
+    /// (column, entry) of the stiffness row.
+    cols: Vec<(usize, f64)>,
+    load: f64,
+}
+
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
 const DOF: usize = 4;
 
@@ -149,7 +158,7 @@ impl LateralProblem {
 
     /// Stiffness (bending + geometric) and the load vector, without the wall.
     /// The two end nodes are held on the hole's axis (moment-free).
-    fn assemble(&self) -> (Banded, Vec<f64>, Vec<(usize, Vec<(usize, f64)>, f64)>) {
+    fn assemble(&self) -> (Banded, Vec<f64>, Vec<SupportRow>) {
         let n = self.nodes() * DOF;
         let mut k = Banded::zeros(n, 2 * DOF - 1, 2 * DOF - 1);
         let mut f = vec![0.0; n];
@@ -202,7 +211,7 @@ impl LateralProblem {
             .iter()
             .map(|&dof| {
                 let cols = (dof.saturating_sub(2 * DOF - 1)..(dof + 2 * DOF).min(n)).map(|j| (j, k.get(dof, j))).collect();
-                (dof, cols, f[dof])
+                SupportRow { dof, cols, load: f[dof] }
             })
             .collect();
         for dof in self.fixed() {
@@ -364,9 +373,9 @@ impl LateralProblem {
         }
         // Support reactions: what the held ends must supply, K x − f on their rows.
         let mut end_reactions = [[0.0; 2]; 2];
-        for (dof, cols, load) in &support_rows {
-            let reaction: f64 = cols.iter().map(|&(j, v)| v * x[j]).sum::<f64>() - load;
-            let (end, plane) = (usize::from(*dof >= DOF), (dof % DOF) / 2);
+        for row in &support_rows {
+            let reaction: f64 = row.cols.iter().map(|&(j, v)| v * x[j]).sum::<f64>() - row.load;
+            let (end, plane) = (usize::from(row.dof >= DOF), (row.dof % DOF) / 2);
             end_reactions[end][plane] = reaction;
         }
         LateralSolution { offset, slope, wall_force, end_reactions, iterations, residual: res, max_penetration, converged: res <= tol }
