@@ -218,3 +218,44 @@ fn slick_collar_tangency_and_bit_side_force_follow_lubinski_woods() {
         assert!((r_fem - r_ref).abs() < 0.02 * r_ref.abs(), "WOB {wob}: bit side force {r_fem} N vs {r_ref} N");
     }
 }
+
+#[test]
+fn compressed_pipe_buckles_laterally_near_dawson_paslay() {
+    // 300 m of plain 5-in pipe in a straight 60° hole, 8.5 in, with a seeded
+    // imperfection (a sideways load of about ±1 % of the weight across the
+    // hole), under a compression raised from zero in steps of 5 % of the
+    // Dawson–Paslay load F = 2 √(EI w sin θ / r) from 0.6 F, each solve
+    // started from the last. Below
+    // the onset the pipe lies on the low side (sideways offset a few per cent
+    // of the clearance); lateral buckling — the sideways offset passing 10 %
+    // of the clearance — begins within 10 % of F.
+    let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
+    let (w, inc) = (250.0, 60f64.to_radians());
+    let q = w * inc.sin();
+    let c = (8.5 - 5.0) * INCH / 2.0;
+    let (h, n) = (0.5, 600);
+    let f_dp = 2.0 * (ei * q / c).sqrt();
+    let mut start: Option<Vec<[f64; 2]>> = None;
+    let mut onset = None;
+    // From no compression, then every 5 % from 0.6 F.
+    let loads = [0.0, 0.3].into_iter().chain((0..15).map(|k| 0.6 + 0.05 * k as f64));
+    for fraction in loads {
+        let p = f_dp * fraction;
+        let elements = (0..n)
+            .map(|k| {
+                let side = 0.01 * q * ((k as f64 * 0.7).sin() + (k as f64 * 0.13).cos());
+                LateralElement { length: h, ei, tension: -p, lateral_weight: [-q, side], curvature: [0.0, 0.0] }
+            })
+            .collect();
+        let sol = LateralProblem { elements, clearance: vec![c; n + 1], rotation_friction: Vec::new() }.solve(start.as_deref(), &LateralOptions::default());
+        assert!(sol.converged, "P = {:.2} F: residual {}", p / f_dp, sol.residual);
+        // Away from the held ends.
+        let side = sol.offset[100..500].iter().map(|u| u[1].abs()).fold(0.0, f64::max);
+        if onset.is_none() && side > 0.1 * c {
+            onset = Some(p);
+        }
+        start = Some(sol.offset.clone());
+    }
+    let onset = onset.expect("the pipe buckles below 1.3 F");
+    assert!((onset / f_dp - 1.0).abs() <= 0.1, "lateral buckling at {:.2} × Dawson–Paslay", onset / f_dp);
+}
