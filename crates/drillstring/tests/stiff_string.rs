@@ -39,3 +39,39 @@ fn limp_pipe_in_a_tight_hole_is_the_soft_string() {
         }
     }
 }
+
+#[test]
+fn per_joint_wall_force_converges_with_the_mesh() {
+    // Jointed 5-in pipe (6.625-in tool joints) picked up through a 3°/30 m
+    // build to 60° and a 1,000 m tangent: the wall force on each tool joint
+    // (its two end nodes) changes by less than 2 % between a 1 m and a 0.5 m
+    // mesh.
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (500.0, 0.0, 0.0), (1100.0, 60.0, 0.0), (2100.0, 60.0, 0.0)]));
+    let l = 2100.0;
+    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
+    spec.joint_length = Some(9.4);
+    spec.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
+    let string = DrillString::new(vec![spec]).unwrap();
+    let (hole, fluid) = (open_hole(l, 0.25), Fluid::uniform(1198.0));
+    let per_joint = |step: f64| -> Vec<(f64, f64)> {
+        let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step, ..MeshOptions::default() }).unwrap();
+        let r = StiffStringModel::new(&traj, &mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
+        assert!(r.solver.converged);
+        // Connections: where the joint number changes.
+        let connections: Vec<f64> = mesh.elements.windows(2).zip(&mesh.nodes[1..]).filter(|(p, _)| p[0].joint != p[1].joint).map(|(_, n)| n.md).collect();
+        connections.iter().map(|&c| (c, r.nodes.iter().filter(|n| (n.md - c).abs() <= 0.26).map(|n| n.wall_force).sum())).collect()
+    };
+    let (coarse, fine) = (per_joint(1.0), per_joint(0.5));
+    assert_eq!(coarse.len(), fine.len());
+    let largest = coarse.iter().map(|j| j.1).fold(0.0, f64::max);
+    let mut compared = 0;
+    for (a, b) in coarse.iter().zip(&fine) {
+        assert!((a.0 - b.0).abs() < 1e-6);
+        // Joints carrying a real load (the vertical part carries next to none).
+        if a.1 > 0.05 * largest {
+            assert!((a.1 - b.1).abs() < 0.02 * a.1, "joint at {:.1} m: {} N (1 m) vs {} N (0.5 m)", a.0, a.1, b.1);
+            compared += 1;
+        }
+    }
+    assert!(compared > 100, "{compared} joints compared");
+}
