@@ -259,3 +259,70 @@ fn compressed_pipe_buckles_laterally_near_dawson_paslay() {
     let onset = onset.expect("the pipe buckles below 1.3 F");
     assert!((onset / f_dp - 1.0).abs() <= 0.1, "lateral buckling at {:.2} × Dawson–Paslay", onset / f_dp);
 }
+
+/// Bit and stabiliser forces (N, towards the high side) of a collar with a
+/// gauge stabiliser `a` m above a centred, moment-free bit, under a uniform
+/// lateral load q (N/m, to the low side), no axial load: the two-span beam
+/// (bit to stabiliser pinned at both ends; stabiliser to the tangency point,
+/// where u = −c, u′ = u″ = 0), EI u⁗ = −q in each span, with slope and moment
+/// continuous at the stabiliser. Span 1: u = −q x⁴/(24EI) + A₁ x³ + C₁ x with
+/// C₁ = q a³/(24EI) − A₁ a²; span 2 (ξ = x − a): u = −q ξ⁴/(24EI) + A₂ ξ³ +
+/// B₂ ξ² + C₂ ξ with C₂, 2B₂ the slope and curvature of span 1 at a, A₂ from
+/// u″(b) = 0, A₁ from u′(b) = 0 (linear), and b from u(b) = −c (bisection).
+/// The shear V = EI u‴ gives R_bit = 6 EI A₁ and R_stab = V(a⁺) − V(a⁻).
+fn stabilised_collar(ei: f64, q: f64, c: f64, a: f64) -> (f64, f64) {
+    // For a span-2 length b: A₁ from u₂′(b) = 0, then u₂(b) + c.
+    let solve = |b: f64| -> (f64, f64, f64) {
+        // u₂′(b) = −q b³/(6EI) + 3A₂b² + 2B₂b + C₂ with every term linear in A₁:
+        // evaluate at A₁ = 0 and 1 and solve.
+        let terms = |a1: f64| {
+            let c1 = q * a.powi(3) / (24.0 * ei) - a1 * a * a;
+            let c2 = -q * a.powi(3) / (6.0 * ei) + 3.0 * a1 * a * a + c1;
+            let b2 = 0.5 * (-q * a * a / (2.0 * ei) + 6.0 * a1 * a);
+            let a2 = (q * b * b / (2.0 * ei) - 2.0 * b2) / (6.0 * b);
+            let slope = -q * b.powi(3) / (6.0 * ei) + 3.0 * a2 * b * b + 2.0 * b2 * b + c2;
+            let u = -q * b.powi(4) / (24.0 * ei) + a2 * b.powi(3) + b2 * b * b + c2 * b;
+            (slope, u, a2)
+        };
+        let (s0, _, _) = terms(0.0);
+        let (s1, _, _) = terms(1.0);
+        let a1 = -s0 / (s1 - s0);
+        let (_, u, a2) = terms(a1);
+        (a1, a2, u + c)
+    };
+    let (mut lo, mut hi) = (1e-3, 200.0);
+    assert!(solve(lo).2 > 0.0 && solve(hi).2 < 0.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if solve(mid).2 > 0.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    let (a1, a2, _) = solve(0.5 * (lo + hi));
+    (6.0 * ei * a1, 6.0 * ei * a2 + q * a - 6.0 * ei * a1)
+}
+
+#[test]
+fn gauge_stabiliser_and_bit_forces_follow_the_two_span_beam() {
+    // 6.5 × 2.8125-in collar in 8.5-in hole at 30°, a gauge stabiliser 3 m
+    // and 9 m above the bit (a node with no clearance), no WOB: bit and
+    // stabiliser side forces within 3 % of the two-span beam.
+    let ei = E * inertia(6.5 * INCH, 2.8125 * INCH);
+    let q = 1300.0 * 30f64.to_radians().sin();
+    let c = (8.5 - 6.5) * INCH / 2.0;
+    let (h, n) = (0.05, 1200);
+    for a in [3.0f64, 9.0] {
+        let stab = (a / h).round() as usize;
+        let mut clearance = vec![c; n + 1];
+        clearance[stab] = 0.0;
+        let elements = (0..n).map(|_| LateralElement { length: h, ei, tension: 0.0, lateral_weight: [-q, 0.0], curvature: [0.0, 0.0] }).collect();
+        let sol = LateralProblem { elements, clearance, rotation_friction: Vec::new() }.solve(None, &LateralOptions::default());
+        assert!(sol.converged, "stabiliser at {a} m: residual {}", sol.residual);
+        let (bit_ref, stab_ref) = stabilised_collar(ei, q, c, a);
+        let (bit, stab_force) = (sol.end_reactions[0][0], sol.wall_force[stab][0]);
+        assert!((bit - bit_ref).abs() < 0.03 * bit_ref.abs(), "stabiliser at {a} m: bit {bit} N vs {bit_ref} N");
+        assert!((stab_force - stab_ref).abs() < 0.03 * stab_ref.abs(), "stabiliser at {a} m: stabiliser {stab_force} N vs {stab_ref} N");
+    }
+}
