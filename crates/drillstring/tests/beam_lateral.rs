@@ -44,7 +44,8 @@ fn jointed_pipe_in_a_horizontal_hole_rests_on_its_tool_joints() {
     let per_joint = body_elements + 1;
     // Periodic stepped beam on supports at both ends of every tool joint
     // (derivation in docs/stiff-string.md): each support carries half a
-    // joint's weight; the support moment M and the body's mid-span sag δ.
+    // joint's weight; the support moment M, the mid-span moment q a²/8 − M
+    // and the body's mid-span sag δ.
     let m = w / 12.0 * (a.powi(3) / ei_b + l_tj.powi(3) / ei_t) / (a / ei_b + l_tj / ei_t);
     let sag = 5.0 * w * a.powi(4) / (384.0 * ei_b) - m * a * a / (8.0 * ei_b);
     for j in 5..15 {
@@ -59,6 +60,10 @@ fn jointed_pipe_in_a_horizontal_hole_rests_on_its_tool_joints() {
         let fem = sol.offset[end][0] - sol.offset[mid][0];
         assert!((fem - sag).abs() < 0.02 * sag, "joint {j}: sag {fem} m vs stepped beam {sag} m");
         assert!(sol.offset[end][0] < -c_t + 1e-5 && sol.offset[end][0] > -c_t - 1e-5);
+        // Bending moment: M at the supports, q a²/8 − M at mid-span (1 %).
+        assert!((sol.bending_moment[end] - m).abs() < 0.01 * m, "joint {j}: support moment {} vs {m}", sol.bending_moment[end]);
+        let mid_moment = w * a * a / 8.0 - m;
+        assert!((sol.bending_moment[mid] - mid_moment).abs() < 0.01 * mid_moment, "joint {j}: mid-span moment {} vs {mid_moment}", sol.bending_moment[mid]);
     }
 }
 

@@ -39,7 +39,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
             "profile": r.nodes.iter().map(|n| json!({
                 "md_m": n.md, "lateral_offset_m": n.lateral_offset, "contact_angle_deg": n.contact_angle_deg,
                 "in_contact": n.in_contact, "wall_force_node_n": n.wall_force,
-                "effective_tension_n": n.effective_tension, "torque_n_m": n.torque,
+                "effective_tension_n": n.effective_tension, "torque_n_m": n.torque, "bending_moment_n_m": n.bending_moment,
             })).collect::<Vec<_>>(),
         }),
     };

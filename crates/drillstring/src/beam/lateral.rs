@@ -79,6 +79,8 @@ pub struct LateralSolution {
     pub slope: Vec<[f64; 2]>,
     /// Force of the wall on the pipe at each node, N.
     pub wall_force: Vec<[f64; 2]>,
+    /// Bending moment of the pipe at each node, N·m (magnitude).
+    pub bending_moment: Vec<f64>,
     /// Forces the two held ends (first node, last node) exert on the pipe
     /// to keep it on the hole's axis, N: the bit's side force at a centred bit.
     pub end_reactions: [[f64; 2]; 2],
@@ -115,6 +117,42 @@ const FAINT: f64 = 1e-12;
 /// Length over which the wall's penalty matches the pipe's bending
 /// stiffness, m: k = factor × EI / L³ of the stiffer adjacent section.
 const PENALTY_LENGTH: f64 = 1.0;
+
+/// The unknowns (u, θ at both nodes) of element `e_idx` in `plane`.
+fn element_dofs(e_idx: usize, plane: usize) -> [usize; 4] {
+    [e_idx * DOF + 2 * plane, e_idx * DOF + 2 * plane + 1, (e_idx + 1) * DOF + 2 * plane, (e_idx + 1) * DOF + 2 * plane + 1]
+}
+
+/// One plane of an element: its stiffness (bending and geometric) and its
+/// loads (the uniform weight and tension's pull, the curvature's end moments).
+fn element_system(e: &LateralElement, plane: usize) -> ([[f64; 4]; 4], [f64; 4]) {
+    let h = e.length;
+    let b = e.ei / h.powi(3);
+    let bending = [
+        [12.0, 6.0 * h, -12.0, 6.0 * h],
+        [6.0 * h, 4.0 * h * h, -6.0 * h, 2.0 * h * h],
+        [-12.0, -6.0 * h, 12.0, -6.0 * h],
+        [6.0 * h, 2.0 * h * h, -6.0 * h, 4.0 * h * h],
+    ];
+    let g = e.tension / (30.0 * h);
+    let geometric = [
+        [36.0, 3.0 * h, -36.0, 3.0 * h],
+        [3.0 * h, 4.0 * h * h, -3.0 * h, -h * h],
+        [-36.0, -3.0 * h, 36.0, -3.0 * h],
+        [3.0 * h, -h * h, -3.0 * h, 4.0 * h * h],
+    ];
+    let mut ke = [[0.0; 4]; 4];
+    for r in 0..4 {
+        for c in 0..4 {
+            ke[r][c] = b * bending[r][c] + g * geometric[r][c];
+        }
+    }
+    // Uniform load (weight and the tension's pull round the bend).
+    let q = e.lateral_weight[plane] + e.tension * e.curvature[plane];
+    // The hole's curvature bends the pipe: end moments ±EI κ.
+    let m = e.ei * e.curvature[plane];
+    (ke, [q * h / 2.0, q * h * h / 12.0 + m, q * h / 2.0, -q * h * h / 12.0 - m])
+}
 
 /// A held end's row of the system before it was eliminated: what gives its
 /// support reaction.
@@ -163,36 +201,14 @@ impl LateralProblem {
         let mut k = Banded::zeros(n, 2 * DOF - 1, 2 * DOF - 1);
         let mut f = vec![0.0; n];
         for (e_idx, e) in self.elements.iter().enumerate() {
-            let h = e.length;
-            let b = e.ei / h.powi(3);
-            let bending = [
-                [12.0, 6.0 * h, -12.0, 6.0 * h],
-                [6.0 * h, 4.0 * h * h, -6.0 * h, 2.0 * h * h],
-                [-12.0, -6.0 * h, 12.0, -6.0 * h],
-                [6.0 * h, 2.0 * h * h, -6.0 * h, 4.0 * h * h],
-            ];
-            let g = e.tension / (30.0 * h);
-            let geometric = [
-                [36.0, 3.0 * h, -36.0, 3.0 * h],
-                [3.0 * h, 4.0 * h * h, -3.0 * h, -h * h],
-                [-36.0, -3.0 * h, 36.0, -3.0 * h],
-                [3.0 * h, -h * h, -3.0 * h, 4.0 * h * h],
-            ];
             for plane in 0..2 {
-                let dofs = [e_idx * DOF + 2 * plane, e_idx * DOF + 2 * plane + 1, (e_idx + 1) * DOF + 2 * plane, (e_idx + 1) * DOF + 2 * plane + 1];
+                let dofs = element_dofs(e_idx, plane);
+                let (ke, fe) = element_system(e, plane);
                 for r in 0..4 {
                     for c in 0..4 {
-                        k.add(dofs[r], dofs[c], b * bending[r][c] + g * geometric[r][c]);
+                        k.add(dofs[r], dofs[c], ke[r][c]);
                     }
-                }
-                // Uniform load (weight and the tension's pull round the bend).
-                let q = e.lateral_weight[plane] + e.tension * e.curvature[plane];
-                let uniform = [q * h / 2.0, q * h * h / 12.0, q * h / 2.0, -q * h * h / 12.0];
-                // The hole's curvature bends the pipe: end moments ±EI κ.
-                let m = e.ei * e.curvature[plane];
-                let moments = [0.0, m, 0.0, -m];
-                for r in 0..4 {
-                    f[dofs[r]] += uniform[r] + moments[r];
+                    f[dofs[r]] += fe[r];
                 }
             }
         }
@@ -371,6 +387,22 @@ impl LateralProblem {
             slope.push([x[i * DOF + 1], x[i * DOF + 3]]);
             wall_force.push(push);
         }
+        // Bending moment EI (κ + u″) at each node from the elements' end
+        // moments (K_e u_e − f_e: exact at the nodes of Hermite elements),
+        // the larger of the two elements meeting there.
+        let mut bending_moment = vec![0.0f64; nodes];
+        for (e_idx, e) in self.elements.iter().enumerate() {
+            let mut ends = [[0.0; 2]; 2];
+            for plane in 0..2 {
+                let dofs = element_dofs(e_idx, plane);
+                let (ke, fe) = element_system(e, plane);
+                let m: Vec<f64> = (0..4).map(|r| (0..4).map(|c| ke[r][c] * x[dofs[c]]).sum::<f64>() - fe[r]).collect();
+                ends[0][plane] = -m[1];
+                ends[1][plane] = m[3];
+            }
+            bending_moment[e_idx] = bending_moment[e_idx].max(ends[0][0].hypot(ends[0][1]));
+            bending_moment[e_idx + 1] = bending_moment[e_idx + 1].max(ends[1][0].hypot(ends[1][1]));
+        }
         // Support reactions: what the held ends must supply, K x − f on their rows.
         let mut end_reactions = [[0.0; 2]; 2];
         for row in &support_rows {
@@ -378,6 +410,6 @@ impl LateralProblem {
             let (end, plane) = (usize::from(row.dof >= DOF), (row.dof % DOF) / 2);
             end_reactions[end][plane] = reaction;
         }
-        LateralSolution { offset, slope, wall_force, end_reactions, iterations, residual: res, max_penetration, converged: res <= tol }
+        LateralSolution { offset, slope, wall_force, bending_moment, end_reactions, iterations, residual: res, max_penetration, converged: res <= tol }
     }
 }

@@ -84,6 +84,8 @@ pub struct StiffNode {
     pub effective_tension: f64,
     /// Torque, N·m.
     pub torque: f64,
+    /// Bending moment, N·m (magnitude).
+    pub bending_moment: f64,
 }
 
 /// How a stiff-string solve went.
@@ -367,6 +369,7 @@ impl StiffStringModel {
                     wall_force: f,
                     effective_tension: tension[k],
                     torque: torque[k],
+                    bending_moment: sol.bending_moment[k],
                 }
             })
             .collect();
