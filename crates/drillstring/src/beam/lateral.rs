@@ -392,16 +392,15 @@ impl LateralProblem {
         // the larger of the two elements meeting there.
         let mut bending_moment = vec![0.0f64; nodes];
         for (e_idx, e) in self.elements.iter().enumerate() {
-            let mut ends = [[0.0; 2]; 2];
-            for plane in 0..2 {
+            // Per plane: the moments at the element's start and end.
+            let ends = [0, 1].map(|plane| {
                 let dofs = element_dofs(e_idx, plane);
                 let (ke, fe) = element_system(e, plane);
                 let m: Vec<f64> = (0..4).map(|r| (0..4).map(|c| ke[r][c] * x[dofs[c]]).sum::<f64>() - fe[r]).collect();
-                ends[0][plane] = -m[1];
-                ends[1][plane] = m[3];
-            }
-            bending_moment[e_idx] = bending_moment[e_idx].max(ends[0][0].hypot(ends[0][1]));
-            bending_moment[e_idx + 1] = bending_moment[e_idx + 1].max(ends[1][0].hypot(ends[1][1]));
+                (-m[1], m[3])
+            });
+            bending_moment[e_idx] = bending_moment[e_idx].max(ends[0].0.hypot(ends[1].0));
+            bending_moment[e_idx + 1] = bending_moment[e_idx + 1].max(ends[0].1.hypot(ends[1].1));
         }
         // Support reactions: what the held ends must supply, K x − f on their rows.
         let mut end_reactions = [[0.0; 2]; 2];
