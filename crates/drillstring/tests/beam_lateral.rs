@@ -230,10 +230,10 @@ fn compressed_pipe_buckles_laterally_near_dawson_paslay() {
     // imperfection (a sideways load of about ±1 % of the weight across the
     // hole), under a compression raised from zero in steps of 5 % of the
     // Dawson–Paslay load F = 2 √(EI w sin θ / r) from 0.6 F, each solve
-    // started from the last. Below
-    // the onset the pipe lies on the low side (sideways offset a few per cent
-    // of the clearance); lateral buckling — the sideways offset passing 10 %
-    // of the clearance — begins within 10 % of F.
+    // started from the last. Below the onset the pipe lies on the low side
+    // (sideways offset a few per cent of the clearance); lateral buckling —
+    // the sideways offset passing 10 % of the clearance — begins within 10 %
+    // of F.
     let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
     let (w, inc) = (250.0, 60f64.to_radians());
     let q = w * inc.sin();
