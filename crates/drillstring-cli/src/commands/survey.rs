@@ -29,18 +29,23 @@ pub fn run(a: &SurveyArgs) -> Result<()> {
     // Files and stdout are streamed row by row: a survey of 10⁶ stations
     // never exists as text in memory.
     let csv_path = a.output.out.join("survey.csv");
-    write_streamed(&csv_path, |w| {
-        writeln!(w, "md_{l},inc_deg,azi_deg,tvd_{l},north_{l},east_{l},vs_{l},dls_{}", if d.field { "deg_per_100ft" } else { "deg_per_30m" })?;
-        for p in mc.points() {
-            let r = display_row(&d, p, vs_azi);
-            let c = r.map(|v| Fixed(v, 4));
-            writeln!(w, "{},{},{},{},{},{},{},{}", c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7])?;
-        }
-        Ok(())
-    })?;
+    let write_csv = || {
+        write_streamed(&csv_path, |w| {
+            writeln!(w, "md_{l},inc_deg,azi_deg,tvd_{l},north_{l},east_{l},vs_{l},dls_{}", if d.field { "deg_per_100ft" } else { "deg_per_30m" })?;
+            for p in mc.points() {
+                let r = display_row(&d, p, vs_azi);
+                let c = r.map(|v| Fixed(v, 4));
+                writeln!(w, "{},{},{},{},{},{},{},{}", c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7])?;
+            }
+            Ok(())
+        })
+    };
     let header = JsonHeader { file: &name, vertical_section_azimuth_deg: a.vs_azimuth_deg, closure_m: closure, closure_azimuth_deg: closure_azi.to_degrees() };
     let json_path = a.output.out.join("survey.json");
-    write_streamed(&json_path, |w| write_json(w, &header, &mc, vs_azi))?;
+    // The two files are independent: written on two cores.
+    let (csv_written, json_written) = rayon::join(write_csv, || write_streamed(&json_path, |w| write_json(w, &header, &mc, vs_azi)));
+    csv_written?;
+    json_written?;
     if !a.output.no_plots {
         let pts = mc.points();
         let series = |label: &str, f: &dyn Fn(&wellpath::StationPoint) -> (f64, f64)| Series {

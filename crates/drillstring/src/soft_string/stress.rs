@@ -166,11 +166,17 @@ pub fn stresses(s: &Section, loads: &NodeLoads) -> Stresses {
     let outer = ((2.0 * pi * a2 - po * (a2 + b2)) * inv, -po, 1.0);
     // A solid section has no inner fibre to check.
     let fibres: &[(f64, f64, f64)] = if a2 > 0.0 { &[outer, ((pi * (a2 + b2) - 2.0 * po * b2) * inv, -pi, s.id / s.od)] } else { &[outer] };
-    let von_mises = fibres
-        .iter()
-        .flat_map(|&(h, r, scale)| [1.0, -1.0].map(|side| von_mises_squared(axial + side * bending * scale, h, r, shear * scale)))
-        .fold(0.0, f64::max)
-        .sqrt();
+    // The worst of the four fibres (outside and bore, both sides of the bend).
+    let mut worst = 0.0f64;
+    for &(h, r, scale) in fibres {
+        for side in [1.0, -1.0] {
+            let v = von_mises_squared(axial + side * bending * scale, h, r, shear * scale);
+            if v > worst {
+                worst = v;
+            }
+        }
+    }
+    let von_mises = worst.sqrt();
     Stresses {
         axial,
         bending,
