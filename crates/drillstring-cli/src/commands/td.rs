@@ -378,10 +378,14 @@ fn plotted<'r>(case: &Case, r: &'r SoftStringResult) -> &'r [NodeResult] {
 
 fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path::Path) -> Result<()> {
     let l = d.length.0;
-    let by_op = |map: &dyn Fn(&NodeResult) -> f64| -> Vec<Series> {
+    // The tension chart draws every run, a locked one up to its lock point;
+    // the other charts only runs in equilibrium (a run-away march's wall
+    // forces and stresses describe no state of the string).
+    let runs = |all: bool, map: &dyn Fn(&NodeResult) -> f64| -> Vec<Series> {
         results
             .iter()
             .enumerate()
+            .filter(|(_, r)| all || r.valid)
             .map(|(i, r)| Series {
                 label: r.load.name.clone(),
                 points: plotted(case, r).iter().map(|n| (map(n), d.len(n.md))).filter(|p| p.0.is_finite()).collect(),
@@ -390,7 +394,8 @@ fn plots(case: &Case, results: &[SoftStringResult], d: &Display, out: &std::path
             })
             .collect()
     };
-    let mut tension = by_op(&|n| d.force(n.effective_tension));
+    let by_op = |map: &dyn Fn(&NodeResult) -> f64| runs(false, map);
+    let mut tension = runs(true, &|n| d.force(n.effective_tension));
     // Lock points, marked on the tension chart: where a run-away march left
     // the chart, or the most compressed point.
     for (i, r) in results.iter().enumerate() {
