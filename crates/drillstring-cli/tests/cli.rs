@@ -287,7 +287,10 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
     // solver report and per-node offsets; on this smooth J-well in tension
     // the beam's hookload is within 3 % of the soft string's.
     let dir = tmp("stiff");
-    let v = json(&run(&["td", data("small.toml").to_str().unwrap(), "--model", "all", "--json", "--no-plots", "--out", dir.to_str().unwrap()]));
+    let v = json(&run(&["td", data("small.toml").to_str().unwrap(), "--model", "all", "--json", "--out", dir.to_str().unwrap()]));
+    for f in ["stiff_offset.png", "stiff_wall_force.svg"] {
+        assert!(dir.join(f).exists(), "{f} written");
+    }
     let (soft, stiff) = (v["operations"].as_array().unwrap(), v["stiff_operations"].as_array().unwrap());
     assert_eq!(soft.len(), stiff.len());
     for (a, b) in soft.iter().zip(stiff) {

@@ -4,9 +4,11 @@
 
 use crate::case::Case;
 use crate::display::Display;
+use crate::plot::{self, Chart, Series, Style};
 use drillstring::beam::{StiffOptions, StiffResult, StiffStringModel};
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::LoadCase;
+use drillstring::soft_string::SoftStringResult;
 use rayon::prelude::*;
 use serde_json::{json, Value};
 
@@ -68,6 +70,60 @@ pub fn print_table(case: &Case, results: &[Result<StiffResult, String>], d: &Dis
             ),
             Err(m) => outln!("{:<22} not solved: {m}", op.name),
         }
+    }
+    Ok(())
+}
+
+/// Plots of the stiff string: the pipe's offset from the hole's axis along
+/// MD (its position in the hole, in units of length), and the wall force
+/// per node of both models (soft where it ran, dashed) side by side.
+pub fn plots(case: &Case, soft: &[SoftStringResult], stiff: &[Result<StiffResult, String>], d: &Display, out: &std::path::Path) -> anyhow::Result<()> {
+    let l = d.length.0;
+    let title = |s: &str| format!("{s} — {}", if case.title.is_empty() { &case.file } else { &case.title });
+    let solved: Vec<(usize, &LoadCase, &StiffResult)> =
+        case.operations.iter().zip(stiff).enumerate().filter_map(|(i, (op, r))| r.as_ref().ok().map(|r| (i, op, r))).collect();
+    let offset = solved
+        .iter()
+        .map(|&(i, op, r)| Series {
+            label: op.name.clone(),
+            points: r.nodes.iter().map(|n| (n.lateral_offset / d.length.1 * if d.field { 12.0 } else { 1000.0 }, d.len(n.md))).collect(),
+            style: Style::Line,
+            color: i,
+        })
+        .collect();
+    let unit = if d.field { "lbf" } else { "N" };
+    let to_unit = |f: f64| f / if d.field { 4.448_221_615_260_5 } else { 1.0 };
+    let mut wall: Vec<Series> = solved
+        .iter()
+        .map(|&(i, op, r)| Series {
+            label: format!("{} (stiff)", op.name),
+            points: r.nodes.iter().filter(|n| n.in_contact).map(|n| (to_unit(n.wall_force), d.len(n.md))).collect(),
+            style: Style::Points,
+            color: i,
+        })
+        .collect();
+    for (i, r) in soft.iter().enumerate().filter(|(_, r)| r.valid) {
+        wall.push(Series {
+            label: format!("{} (soft)", r.load.name),
+            points: r.nodes.iter().map(|n| (to_unit(n.wall_force_node), d.len(n.md))).collect(),
+            style: Style::Dashed,
+            color: i,
+        });
+    }
+    let charts = [
+        (
+            "stiff_offset",
+            Chart::depth(
+                title("Pipe offset from the hole's axis (stiff string)"),
+                format!("Offset ({})", if d.field { "in" } else { "mm" }),
+                format!("MD ({l})"),
+                offset,
+            ),
+        ),
+        ("stiff_wall_force", Chart::depth(title("Wall force per node, stiff vs soft"), format!("Wall force ({unit})"), format!("MD ({l})"), wall)),
+    ];
+    for (name, chart) in charts {
+        plot::write(&out.join(name), &chart).map_err(anyhow::Error::msg)?;
     }
     Ok(())
 }

@@ -257,6 +257,9 @@ pub fn run(a: &TdArgs) -> Result<()> {
     if !a.output.no_plots && with_soft {
         plots(&case, &results, &d, &a.output.out)?;
     }
+    if !a.output.no_plots && !stiff_results.is_empty() {
+        super::stiff::plots(&case, &results, &stiff_results, &d, &a.output.out)?;
+    }
     if a.output.json {
         let mut w = std::io::BufWriter::new(std::io::stdout().lock());
         serde_json::to_writer_pretty(&mut w, &doc)
