@@ -15,8 +15,9 @@
 //! (they cancel where κ is continuous and leave the moment of a curvature
 //! jump). The wall acts at nodes: where |u| exceeds the node's radial
 //! clearance c it pushes back with `k (|u| − c)` along u/|u|, k the penalty
-//! stiffness. Newton's method with a backtracking line search on the
-//! residual solves the system; each solve reports its iterations, residual,
+//! stiffness. Newton's method, globalised by pseudo-transient continuation
+//! and a line search on the energy and the residual, solves the system, the
+//! wall stiffened in steps; each solve reports its iterations, residual,
 //! largest penetration and whether it converged. Derivation:
 //! `docs/stiff-string.md`.
 
@@ -109,6 +110,18 @@ fn wall_law(gap: f64, k: f64, delta: f64) -> (f64, f64) {
     }
 }
 
+/// The energy stored by [`wall_law`] at penetration `gap`, J.
+#[inline]
+fn wall_energy(gap: f64, k: f64, delta: f64) -> f64 {
+    if gap <= 0.0 {
+        0.0
+    } else if gap < delta {
+        k * gap.powi(3) / (6.0 * delta)
+    } else {
+        k * delta * delta / 6.0 + 0.5 * k * ((gap - 0.5 * delta).powi(2) - 0.25 * delta * delta)
+    }
+}
+
 /// Stiffness of the faint spring holding every node to the axis, as a
 /// fraction of the wall's (its force at the wall is about 10⁻¹² × penalty ×
 /// clearance, a fraction of a newton).
@@ -154,20 +167,36 @@ fn element_system(e: &LateralElement, plane: usize) -> ([[f64; 4]; 4], [f64; 4])
     (ke, [q * h / 2.0, q * h * h / 12.0 + m, q * h / 2.0, -q * h * h / 12.0 - m])
 }
 
-/// A held end's row of the system before it was eliminated: what gives its
-/// support reaction.
-struct SupportRow {
-    dof: usize,
-    /// (column, entry) of the stiffness row.
-    cols: Vec<(usize, f64)>,
-    load: f64,
-}
-
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
 const DOF: usize = 4;
 
 /// Steps by which the wall is stiffened to its final penalty (×10 each).
 const STIFFENING_STAGES: usize = 4;
+
+/// First pseudo-time step (dimensionless: the pseudo-inertia is the
+/// stiffness diagonal, so Δt = 1 doubles the diagonal).
+const PSEUDO_TIME_START: f64 = 1.0;
+
+/// The wall's smooth onset spans the penetration at which its push
+/// reaches this share of the largest nodal load (a share of a micrometre:
+/// the penetration it adds is nothing beside a clearance).
+const WALL_ONSET: f64 = 1e-3;
+
+/// Residual, relative to the largest nodal load, to which the stages of a
+/// softer wall are solved (they only find which nodes touch).
+const STAGE_TOLERANCE: f64 = 1e-6;
+
+/// Stiffening steps from a given start (its contacts are nearly right).
+const WARM_STAGES: usize = 4;
+
+/// Growth of the squared residual allowed to a step that lowers the energy.
+const RESIDUAL_GROWTH: f64 = 4.0;
+
+/// Halvings of a step before the pseudo-time step is cut instead.
+const LINE_SEARCH_HALVINGS: usize = 8;
+
+/// Pseudo-time step beyond which the step is plain Newton.
+const PSEUDO_TIME_NEWTON: f64 = 1e12;
 
 /// Half-width of the window over which the starting guess takes the
 /// smallest clearance, m (about a joint of pipe).
@@ -188,15 +217,9 @@ impl LateralProblem {
             .collect()
     }
 
-    /// The prescribed offsets: u₁, u₂ of the two end nodes.
-    fn fixed(&self) -> [usize; 4] {
-        let last = (self.nodes() - 1) * DOF;
-        [0, 2, last, last + 2]
-    }
-
-    /// Stiffness (bending + geometric) and the load vector, without the wall.
-    /// The two end nodes are held on the hole's axis (moment-free).
-    fn assemble(&self) -> (Banded, Vec<f64>, Vec<SupportRow>) {
+    /// Stiffness (bending, geometric, and a faint spring to the axis at
+    /// every node) and the load vector, without the wall or the supports.
+    fn assemble(&self) -> (Banded, Vec<f64>) {
         let n = self.nodes() * DOF;
         let mut k = Banded::zeros(n, 2 * DOF - 1, 2 * DOF - 1);
         let mut f = vec![0.0; n];
@@ -219,158 +242,89 @@ impl LateralProblem {
             k.add(i * DOF, i * DOF, FAINT * p);
             k.add(i * DOF + 2, i * DOF + 2, FAINT * p);
         }
-        // Ends on the axis: u₁ = u₂ = 0 at the first and last nodes,
-        // eliminated from the system (their loads go to the supports). Their
-        // rows are kept to give the support reactions afterwards.
-        let rows = self
-            .fixed()
-            .iter()
-            .map(|&dof| {
-                let cols = (dof.saturating_sub(2 * DOF - 1)..(dof + 2 * DOF).min(n)).map(|j| (j, k.get(dof, j))).collect();
-                SupportRow { dof, cols, load: f[dof] }
-            })
-            .collect();
-        for dof in self.fixed() {
-            let d = k.get(dof, dof).abs().max(1.0);
-            k.fix(dof, d);
-            f[dof] = 0.0;
-        }
-        (k, f, rows)
+        (k, f)
     }
 
-    /// Solves for the offsets, starting from `start` (m per node) or, when
-    /// None, from every node at the wall on the side the soft-string load
-    /// (weight plus the tension's pull) presses it to.
-    pub fn solve(&self, start: Option<&[[f64; 2]]>, options: &LateralOptions) -> LateralSolution {
+    /// The starting offsets: every node at the wall on the side the
+    /// soft-string load (weight plus the tension's pull) presses it to, the
+    /// pipe laid straight on its largest diameters (at each node the
+    /// smallest clearance within GUESS_SPAN: tool joints hold the body off
+    /// the wall); the ends on the axis.
+    fn guess(&self) -> Vec<[f64; 2]> {
         let nodes = self.nodes();
-        let n = nodes * DOF;
-        let (k, f, support_rows) = self.assemble();
-        let penalty = self.penalties(options);
-        // The guess lays the pipe straight on its largest diameters: at each
-        // node the smallest clearance within GUESS_SPAN (tool joints hold the
-        // body off the wall).
         let mut s_at = Vec::with_capacity(nodes);
         s_at.push(0.0);
         for e in &self.elements {
             s_at.push(s_at[s_at.len() - 1] + e.length);
         }
-        let mut reach = vec![0.0; nodes];
         let mut lo = 0;
-        for i in 0..nodes {
-            while s_at[i] - s_at[lo] > GUESS_SPAN {
-                lo += 1;
-            }
-            let mut m = f64::INFINITY;
-            let mut j = lo;
-            while j < nodes && s_at[j] - s_at[i] <= GUESS_SPAN {
-                m = m.min(self.clearance[j]);
-                j += 1;
-            }
-            reach[i] = m;
-        }
-        let mut x = vec![0.0; n];
-        for i in 0..nodes {
-            let u = match start {
-                Some(s) => s[i],
-                None => {
-                    // The soft-string load at the node, from its elements.
-                    let mut load = [0.0; 2];
-                    for e in [i.checked_sub(1).and_then(|j| self.elements.get(j)), self.elements.get(i)].into_iter().flatten() {
-                        for (p, l) in load.iter_mut().enumerate() {
-                            *l += e.lateral_weight[p] + e.tension * e.curvature[p];
-                        }
-                    }
-                    let norm = load[0].hypot(load[1]);
-                    if norm > 0.0 && i > 0 && i + 1 < nodes {
-                        [reach[i] * load[0] / norm, reach[i] * load[1] / norm]
-                    } else {
-                        [0.0, 0.0]
+        (0..nodes)
+            .map(|i| {
+                while s_at[i] - s_at[lo] > GUESS_SPAN {
+                    lo += 1;
+                }
+                let mut reach = f64::INFINITY;
+                let mut j = lo;
+                while j < nodes && s_at[j] - s_at[i] <= GUESS_SPAN {
+                    reach = reach.min(self.clearance[j]);
+                    j += 1;
+                }
+                let mut load = [0.0; 2];
+                for e in [i.checked_sub(1).and_then(|j| self.elements.get(j)), self.elements.get(i)].into_iter().flatten() {
+                    for (p, l) in load.iter_mut().enumerate() {
+                        *l += e.lateral_weight[p] + e.tension * e.curvature[p];
                     }
                 }
-            };
+                let norm = load[0].hypot(load[1]);
+                if norm > 0.0 && i > 0 && i + 1 < nodes {
+                    [reach * load[0] / norm, reach * load[1] / norm]
+                } else {
+                    [0.0, 0.0]
+                }
+            })
+            .collect()
+    }
+
+    /// Solves for the offsets, starting from `start` (m per node) or, when
+    /// None, from [`LateralProblem::guess`]. The two end nodes are held on the
+    /// hole's axis, moment-free. See [`LateralProblem::relax`] for the
+    /// method; a given start is taken to be near (its wall is stiffened in
+    /// fewer steps).
+    pub fn solve(&self, start: Option<&[[f64; 2]]>, options: &LateralOptions) -> LateralSolution {
+        let nodes = self.nodes();
+        let n = nodes * DOF;
+        let (k, f) = self.assemble();
+        let penalty = self.penalties(options);
+        let guess;
+        let start_given = start.is_some();
+        let start = match start {
+            Some(s) => s,
+            None => {
+                guess = self.guess();
+                &guess
+            }
+        };
+        let mut x = vec![0.0; n];
+        for (i, u) in start.iter().enumerate().take(nodes) {
             x[i * DOF] = u[0];
             x[i * DOF + 2] = u[1];
         }
         let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
-        // The wall's smoothing width: where the push is 10⁻³ of the largest
-        // nodal load, per node (a narrow, smooth onset that Newton can follow).
-        let width: Vec<f64> = penalty.iter().map(|&k| 1e-3 * load_scale / k).collect();
+        // The wall's smoothing width, per node (see WALL_ONSET).
+        let width: Vec<f64> = penalty.iter().map(|&k| WALL_ONSET * load_scale / k).collect();
         // The wall force k (|u| − c) cannot be resolved finer than the
         // round-off of |u| − c times k: the tolerance never goes below it.
         let round_off = 100.0 * f64::EPSILON * penalty.iter().zip(&self.clearance).fold(0.0f64, |m, (&k, &c)| m.max(k * c.abs()));
         let tol = (options.tolerance * load_scale).max(round_off);
-        // Residual r = f + f_wall(x) − K x and the wall's tangent.
-        let residual = |x: &[f64], penalty: &[f64], tangent: Option<&mut Banded>| -> Vec<f64> {
-            let kx = k.mul(x);
-            let mut r: Vec<f64> = f.iter().zip(&kx).map(|(a, b)| a - b).collect();
-            let mut tangent = tangent;
-            for i in 0..nodes {
-                let (u1, u2) = (x[i * DOF], x[i * DOF + 2]);
-                let norm = u1.hypot(u2);
-                let gap = norm - self.clearance[i];
-                let (push, stiff) = wall_law(gap, penalty[i], width[i]);
-                if push > 0.0 && norm > 0.0 {
-                    let (n1, n2) = (u1 / norm, u2 / norm);
-                    // Friction of rotating pipe: μ F along −(t × n) = (n₂, −n₁).
-                    let mu = self.rotation_friction.get(i).copied().unwrap_or(0.0);
-                    r[i * DOF] += -push * n1 + mu * push * n2;
-                    r[i * DOF + 2] += -push * n2 - mu * push * n1;
-                    if let Some(t) = tangent.as_deref_mut() {
-                        // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ) = [a b; b c];
-                        // the friction's is μ R times it, R = [0 1; −1 0].
-                        let s = push / norm;
-                        let (a, b, c) = (stiff * n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (stiff - s), stiff * n2 * n2 + s * (1.0 - n2 * n2));
-                        t.add(i * DOF, i * DOF, a - mu * b);
-                        t.add(i * DOF, i * DOF + 2, b - mu * c);
-                        t.add(i * DOF + 2, i * DOF, b + mu * a);
-                        t.add(i * DOF + 2, i * DOF + 2, c + mu * b);
-                    }
-                }
-            }
-            r
-        };
-        let norm_inf = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let mut iterations = 0;
-        let mut res = f64::INFINITY;
-        // The wall is stiffened in steps (10⁻⁴, 10⁻³, … of its final
-        // stiffness), each solved from the last: a soft wall lets the pipe
-        // find which nodes touch before the stiff one pins them.
-        for stage in (0..=STIFFENING_STAGES).rev() {
-            let soft = 10f64.powi(-(stage as i32));
-            let stage_penalty: Vec<f64> = penalty.iter().map(|p| p * soft).collect();
-            let stage_tol = if stage == 0 { tol } else { tol.max(1e-6 * load_scale) };
-            let mut r = residual(&x, &stage_penalty, None);
-            res = norm_inf(&r);
-            let stage_start = iterations;
-            while res > stage_tol && iterations - stage_start < options.max_iterations {
-                iterations += 1;
-                let mut jac = k.clone();
-                let _ = residual(&x, &stage_penalty, Some(&mut jac));
-                for dof in self.fixed() {
-                    let d = jac.get(dof, dof);
-                    jac.fix(dof, d);
-                }
-                let Some(lu) = jac.factor() else { break };
-                let mut dx = r.clone();
-                lu.solve(&mut dx);
-                // Backtracking on the sum of squared residuals (the Newton
-                // direction descends it; the largest residual alone may rise
-                // while the rest falls): halve the step until it falls.
-                let merit = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
-                let m0 = merit(&r);
-                let mut step = 1.0;
-                loop {
-                    let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
-                    let r_trial = residual(&trial, &stage_penalty, None);
-                    if merit(&r_trial) < m0 || step < 1e-6 {
-                        x = trial;
-                        res = norm_inf(&r_trial);
-                        r = r_trial;
-                        break;
-                    }
-                    step *= 0.5;
-                }
-            }
+        let wall = Wall { penalty: &penalty, width: &width };
+        let centred_ends = [0, 2, (nodes - 1) * DOF, (nodes - 1) * DOF + 2];
+        let stages = if start_given { WARM_STAGES } else { STIFFENING_STAGES };
+        let (iterations, res) = self.relax(&k, &f, &wall, &centred_ends, &mut x, stages, tol, options.max_iterations);
+        // Support reactions: what the held ends supply, −r on their rows.
+        let r_full = self.residual(&k, &f, &wall, &x, &[], None);
+        let mut end_reactions = [[0.0; 2]; 2];
+        for (end, node) in [0, nodes - 1].into_iter().enumerate() {
+            end_reactions[end] = [-r_full[node * DOF], -r_full[node * DOF + 2]];
         }
         let mut offset = Vec::with_capacity(nodes);
         let mut slope = Vec::with_capacity(nodes);
@@ -402,13 +356,143 @@ impl LateralProblem {
             bending_moment[e_idx] = bending_moment[e_idx].max(ends[0].0.hypot(ends[1].0));
             bending_moment[e_idx + 1] = bending_moment[e_idx + 1].max(ends[0].1.hypot(ends[1].1));
         }
-        // Support reactions: what the held ends must supply, K x − f on their rows.
-        let mut end_reactions = [[0.0; 2]; 2];
-        for row in &support_rows {
-            let reaction: f64 = row.cols.iter().map(|&(j, v)| v * x[j]).sum::<f64>() - row.load;
-            let (end, plane) = (usize::from(row.dof >= DOF), (row.dof % DOF) / 2);
-            end_reactions[end][plane] = reaction;
-        }
         LateralSolution { offset, slope, wall_force, bending_moment, end_reactions, iterations, residual: res, max_penetration, converged: res <= tol }
     }
+
+    /// r = f + f_wall(x) − K x, zero on the `held` rows; with `tangent`,
+    /// the wall's tangent (−∂f_wall/∂x) is added to it.
+    fn residual(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64], held: &[usize], mut tangent: Option<&mut Banded>) -> Vec<f64> {
+        let kx = k.mul(x);
+        let mut r: Vec<f64> = f.iter().zip(&kx).map(|(a, b)| a - b).collect();
+        for i in 0..self.nodes() {
+            let (u1, u2) = (x[i * DOF], x[i * DOF + 2]);
+            let norm = u1.hypot(u2);
+            let gap = norm - self.clearance[i];
+            let (push, stiff) = wall_law(gap, wall.penalty[i], wall.width[i]);
+            if push > 0.0 && norm > 0.0 {
+                let (n1, n2) = (u1 / norm, u2 / norm);
+                // Friction of rotating pipe: μ F along −(t × n) = (n₂, −n₁).
+                let mu = self.rotation_friction.get(i).copied().unwrap_or(0.0);
+                r[i * DOF] += -push * n1 + mu * push * n2;
+                r[i * DOF + 2] += -push * n2 - mu * push * n1;
+                if let Some(t) = tangent.as_deref_mut() {
+                    // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ) = [a b; b c];
+                    // the friction's is μ R times it, R = [0 1; −1 0].
+                    let s = push / norm;
+                    let (a, b, c) = (stiff * n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (stiff - s), stiff * n2 * n2 + s * (1.0 - n2 * n2));
+                    t.add(i * DOF, i * DOF, a - mu * b);
+                    t.add(i * DOF, i * DOF + 2, b - mu * c);
+                    t.add(i * DOF + 2, i * DOF, b + mu * a);
+                    t.add(i * DOF + 2, i * DOF + 2, c + mu * b);
+                }
+            }
+        }
+        for &d in held {
+            r[d] = 0.0;
+        }
+        r
+    }
+
+    /// Potential energy of the conservative part, J: ½ xᵀK x − fᵀx plus the
+    /// wall's stored energy (the rotating pipe's friction is left out).
+    fn energy(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64]) -> f64 {
+        let kx = k.mul(x);
+        let mut e: f64 = x.iter().zip(&kx).zip(f).map(|((xi, kxi), fi)| 0.5 * xi * kxi - fi * xi).sum();
+        for i in 0..self.nodes() {
+            let gap = x[i * DOF].hypot(x[i * DOF + 2]) - self.clearance[i];
+            e += wall_energy(gap, wall.penalty[i], wall.width[i]);
+        }
+        e
+    }
+
+    /// Newton's method from `x` with the `held` unknowns kept as they are,
+    /// the wall stiffened over `stages` steps (10⁻ˢᵗᵃᵍᵉˢ, …, 1 of its
+    /// stiffness, each solved from the last: a soft wall lets the pipe find
+    /// which nodes touch before the stiff one pins them). Globalised by
+    /// pseudo-transient continuation: each step solves (J + D/Δt) Δx = r,
+    /// an implicit step of the flow D ẋ = r with D the stiffness diagonal;
+    /// Δt grows tenfold after a full step and shrinks after a cut one, until
+    /// the step is Newton's. Where compression makes the tangent indefinite,
+    /// a small Δt keeps the step a descent of the energy. Returns the
+    /// iterations and the final residual (N).
+    #[allow(clippy::too_many_arguments)]
+    fn relax(&self, k: &Banded, f: &[f64], wall: &Wall, held: &[usize], x: &mut Vec<f64>, stages: usize, tol: f64, max_iterations: usize) -> (usize, f64) {
+        let n = x.len();
+        let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
+        let inertia: Vec<f64> = (0..n).map(|d| k.get(d, d).abs()).collect();
+        let norm_inf = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let merit = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
+        let mut iterations = 0;
+        let mut res = f64::INFINITY;
+        for stage in (0..=stages).rev() {
+            let soft = 10f64.powi(-(stage as i32));
+            let stage_penalty: Vec<f64> = wall.penalty.iter().map(|p| p * soft).collect();
+            let stage_wall = Wall { penalty: &stage_penalty, width: wall.width };
+            let stage_tol = if stage == 0 { tol } else { tol.max(STAGE_TOLERANCE * load_scale) };
+            let mut r = self.residual(k, f, &stage_wall, x, held, None);
+            res = norm_inf(&r);
+            let stage_start = iterations;
+            let mut dt = PSEUDO_TIME_START;
+            while res > stage_tol && iterations - stage_start < max_iterations {
+                iterations += 1;
+                let mut jac = k.clone();
+                let _ = self.residual(k, f, &stage_wall, x, held, Some(&mut jac));
+                if dt < PSEUDO_TIME_NEWTON {
+                    for (d, m) in inertia.iter().enumerate() {
+                        jac.add(d, d, m / dt);
+                    }
+                }
+                for &d in held {
+                    let diagonal = jac.get(d, d).abs().max(1.0);
+                    jac.fix(d, diagonal);
+                }
+                let Some(lu) = jac.factor() else {
+                    dt *= 0.1;
+                    continue;
+                };
+                let mut dx = r.clone();
+                lu.solve(&mut dx);
+                // The step must descend the energy (r = −∇Π): a tangent
+                // made indefinite by compression is regularised further.
+                let descent: f64 = r.iter().zip(&dx).map(|(a, b)| a * b).sum();
+                if descent.is_nan() || descent <= 0.0 {
+                    dt *= 0.1;
+                    continue;
+                }
+                // Backtracking: the residual falls, or the energy falls by
+                // a share of its slope (Armijo) while the residual grows
+                // within bounds (the energy leaves out the rotating pipe's
+                // friction, so it alone is no guide).
+                let (e0, m0) = (self.energy(k, f, &stage_wall, x), merit(&r));
+                let mut step = 1.0;
+                let mut accepted = None;
+                for _ in 0..LINE_SEARCH_HALVINGS {
+                    let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
+                    let r_trial = self.residual(k, f, &stage_wall, &trial, held, None);
+                    let m1 = merit(&r_trial);
+                    let falls = || self.energy(k, f, &stage_wall, &trial) <= e0 - 1e-4 * step * descent;
+                    if m1.is_finite() && (m1 < m0 || (m1 < RESIDUAL_GROWTH * m0 && falls())) {
+                        accepted = Some((trial, r_trial));
+                        break;
+                    }
+                    step *= 0.5;
+                }
+                let Some((trial, r_trial)) = accepted else {
+                    dt *= 0.1;
+                    continue;
+                };
+                dt = if step == 1.0 { (dt * 10.0).min(PSEUDO_TIME_NEWTON) } else { dt * step.max(0.1) };
+                *x = trial;
+                res = norm_inf(&r_trial);
+                r = r_trial;
+            }
+        }
+        (iterations, res)
+    }
+}
+
+/// The wall's penalty stiffness (N/m) and smoothing width (m) per node.
+struct Wall<'a> {
+    penalty: &'a [f64],
+    width: &'a [f64],
 }

@@ -46,6 +46,10 @@ struct BeamElement {
     tool_joint: bool,
 }
 
+/// Smallest share of an outer iteration's change of the axial force tried
+/// when the lateral solve fails under it.
+const MIN_LOAD_SHARE: f64 = 1.0 / 64.0;
+
 /// Settings of the stiff-string solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StiffOptions {
@@ -312,6 +316,12 @@ impl StiffStringModel {
         let mut report =
             SolverReport { outer_iterations: 0, lateral_iterations: 0, residual: 0.0, axial_change: f64::INFINITY, max_penetration: 0.0, converged: false };
         let mut solution = None;
+        // The tension of the last converged lateral solve, and the share of
+        // the march's change taken towards the next: halved when the lateral
+        // solve fails under the new compression, doubled back after a success
+        // (a continuation in the axial load).
+        let mut base = tension.clone();
+        let mut share = 1.0;
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
             let sol = self.lateral(load, &tension).solve(start.as_deref(), &options.lateral);
@@ -319,21 +329,46 @@ impl StiffStringModel {
             report.residual = sol.residual;
             report.max_penetration = sol.max_penetration;
             if !sol.converged {
-                solution = Some(sol);
-                break;
+                if report.outer_iterations == 1 || share < MIN_LOAD_SHARE {
+                    solution = Some(sol);
+                    break;
+                }
+                share *= 0.5;
+                for (t, b) in tension.iter_mut().zip(&base) {
+                    *t = b + 0.5 * (*t - b);
+                }
+                continue;
             }
             let wall: Vec<f64> = sol.wall_force.iter().map(|f| f[0].hypot(f[1])).collect();
             let (mut t_new, mut m_new) = (vec![0.0; n], vec![0.0; n]);
             march(&wall, &mut t_new, &mut m_new);
+            // Moving down, compression raises the wall force and the wall's
+            // friction raises compression: the iterates only grow. Once the
+            // string would have to be pushed from surface, it is locked.
+            if load.axial_speed < 0.0 && t_new[0] + options.block_weight < 0.0 {
+                return Err(ModelError::Invalid {
+                    item: "stiff-string solve".into(),
+                    message: format!(
+                        "locked: the wall's friction holds the string (the hookload would fall to {:.1} kN after {} outer iterations: the surface would have to push)",
+                        (t_new[0] + options.block_weight) / 1e3,
+                        report.outer_iterations
+                    ),
+                });
+            }
             report.axial_change = t_new.iter().zip(&tension).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-            tension = t_new;
             torque = m_new;
             start = Some(sol.offset.clone());
             let done = report.axial_change <= options.tolerance * scale;
             solution = Some(sol);
             if done {
+                tension = t_new;
                 report.converged = true;
                 break;
+            }
+            base.clone_from(&tension);
+            share = (2.0 * share).min(1.0);
+            for ((t, b), target) in tension.iter_mut().zip(&base).zip(&t_new) {
+                *t = b + share * (target - b);
             }
         }
         let sol = solution.expect("at least one outer iteration runs");
