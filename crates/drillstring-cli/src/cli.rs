@@ -87,10 +87,14 @@ pub struct TdArgs {
     #[command(flatten)]
     pub source: CaseSource,
     /// Which model: the soft string (default), the stiff string (the string
-    /// as a beam in the hole with wall contact; in progress: no lock-up
-    /// search, compressed strings may not converge), or both side by side.
+    /// as a beam in the hole with wall contact), or both side by side.
     #[arg(long, value_enum, default_value_t = ModelChoice::Soft)]
     pub model: ModelChoice,
+    /// How the stiff string's lateral statics are solved: Newton on the
+    /// banded system (default), or damped dynamics integrated in time until
+    /// at rest (seed 000's route, the slower reference).
+    #[arg(long, value_enum, default_value_t = StiffRoute::Direct)]
+    pub stiff_route: StiffRoute,
     /// Output options.
     #[command(flatten)]
     pub output: OutputArgs,
@@ -105,6 +109,15 @@ pub enum ModelChoice {
     Stiff,
     /// Both.
     All,
+}
+
+/// The stiff string's solution route.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum StiffRoute {
+    /// Newton on the banded system.
+    Direct,
+    /// Damped dynamics, generalised-α, until the kinetic energy is below 10⁻⁴ J.
+    TimeIntegration,
 }
 
 /// `broomstick` arguments.

@@ -3,7 +3,7 @@
 
 mod common;
 use common::*;
-use drillstring::beam::{StiffOptions, StiffStringModel};
+use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffResult, StiffStringModel};
 use drillstring::prelude::*;
 use wellpath::MinCurve;
 
@@ -74,4 +74,51 @@ fn per_joint_wall_force_converges_with_the_mesh() {
         }
     }
     assert!(compared > 100, "{compared} joints compared");
+}
+
+#[test]
+fn time_integration_and_direct_newton_agree() {
+    // Seed 000's route (damped dynamics from rest until the kinetic energy is
+    // below 10⁻⁴ J; seed 000's own 0.01 J stops the rotating pipe's climb
+    // early, 8 % off on torque here) and the direct Newton route on one discretisation:
+    // jointed 5-in pipe (6.625-in tool joints) through a 3°/30 m build to
+    // 60°, a 600 m tangent and a 2°/30 m drop-turn, picked up, rotated off
+    // bottom and drilled with 100 kN WOB. Hookload and torque within 1 %,
+    // per-joint wall force (sum over the tool joint's nodes) within 5 % on
+    // every joint carrying more than 5 % of the largest.
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (400.0, 0.0, 0.0), (1000.0, 60.0, 0.0), (1600.0, 60.0, 0.0), (1900.0, 45.0, 15.0)]));
+    let l = 1900.0;
+    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
+    spec.joint_length = Some(9.4);
+    spec.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
+    let string = DrillString::new(vec![spec]).unwrap();
+    let (hole, fluid) = (open_hole(l, 0.25), Fluid::uniform(1198.0));
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions::default()).unwrap();
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let connections: Vec<f64> = mesh.elements.windows(2).zip(&mesh.nodes[1..]).filter(|(p, _)| p[0].joint != p[1].joint).map(|(_, n)| n.md).collect();
+    let per_joint = |r: &StiffResult| -> Vec<f64> {
+        connections.iter().map(|&c| r.nodes.iter().filter(|n| (n.md - c).abs() <= 0.26).map(|n| n.wall_force).sum()).collect()
+    };
+    for load in [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(120.0), LoadCase::rotary_drilling(100e3, 5e3, 120.0, 0.005)] {
+        let direct = model.solve(&load, &StiffOptions::default()).unwrap();
+        // The outer fixed point to 10⁻⁴ of the string's weight: the dynamic
+        // route stops at rest (0.01 J), not at a residual.
+        let timed =
+            model.solve_by(&load, &StiffOptions { tolerance: 1e-4, ..StiffOptions::default() }, Route::TimeIntegration(DynamicOptions::default())).unwrap();
+        assert!(timed.solver.time_steps > 0);
+        assert!(rel(timed.hookload, direct.hookload) < 0.01, "{}: hookload {} (time) vs {} (Newton)", load.name, timed.hookload, direct.hookload);
+        if direct.surface_torque > 1.0 {
+            assert!(rel(timed.surface_torque, direct.surface_torque) < 0.01, "{}: torque {} vs {}", load.name, timed.surface_torque, direct.surface_torque);
+        }
+        let (a, b) = (per_joint(&direct), per_joint(&timed));
+        let largest = a.iter().copied().fold(0.0, f64::max);
+        let mut compared = 0;
+        for ((c, fa), fb) in connections.iter().zip(&a).zip(&b) {
+            if *fa > 0.05 * largest {
+                assert!((fa - fb).abs() < 0.05 * fa, "{}: joint at {c:.1} m: {fa} N (Newton) vs {fb} N (time)", load.name);
+                compared += 1;
+            }
+        }
+        assert!(compared > 50, "{}: {compared} joints compared", load.name);
+    }
 }

@@ -3,9 +3,10 @@
 //! pipe's offset and contact angle in the hole.
 
 use crate::case::Case;
+use crate::cli::StiffRoute;
 use crate::display::Display;
 use crate::plot::{self, Chart, Series, Style};
-use drillstring::beam::{StiffOptions, StiffResult, StiffStringModel};
+use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffResult, StiffStringModel};
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::LoadCase;
 use drillstring::soft_string::SoftStringResult;
@@ -14,10 +15,15 @@ use serde_json::{json, Value};
 
 /// Every operation of the case on the stiff string: the result, or why the
 /// solve failed (it says so, with its residual, rather than answer).
-pub fn solve(case: &Case, mesh: &Mesh) -> anyhow::Result<Vec<Result<StiffResult, String>>> {
+pub fn solve(case: &Case, mesh: &Mesh, route: StiffRoute) -> anyhow::Result<Vec<Result<StiffResult, String>>> {
     let model = StiffStringModel::new(case.trajectory.as_dyn(), mesh).map_err(|e| anyhow::anyhow!("{}: stiff string: {e}", case.file))?;
-    let options = StiffOptions { block_weight: case.soft.block_weight, ..StiffOptions::default() };
-    Ok(case.operations.par_iter().map(|op| model.solve(op, &options).map_err(|e| e.to_string())).collect())
+    let (route, tolerance) = match route {
+        StiffRoute::Direct => (Route::Direct, StiffOptions::default().tolerance),
+        // At rest is not at a residual: the axial fixed point to 10⁻⁴ of the weight.
+        StiffRoute::TimeIntegration => (Route::TimeIntegration(DynamicOptions::default()), 1e-4),
+    };
+    let options = StiffOptions { block_weight: case.soft.block_weight, tolerance, ..StiffOptions::default() };
+    Ok(case.operations.par_iter().map(|op| model.solve_by(op, &options, route).map_err(|e| e.to_string())).collect())
 }
 
 /// JSON of one stiff-string operation (SI, unit in every key; a contact
@@ -30,7 +36,12 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
             "surface_torque_n_m": r.surface_torque,
             "bit_side_force_n": r.bit_side_force,
             "solver": {
-                "method": "Newton on the banded lateral beam-column, axial force and torque iterated to a fixed point",
+                "method": if r.solver.time_steps > 0 {
+                    "damped dynamics of the lateral beam-column (generalised-α) until at rest, axial force and torque iterated to a fixed point"
+                } else {
+                    "Newton on the banded lateral beam-column, axial force and torque iterated to a fixed point"
+                },
+                "time_steps": r.solver.time_steps,
                 "iterations": r.solver.outer_iterations,
                 "lateral_iterations": r.solver.lateral_iterations,
                 "residual_n": r.solver.residual,
@@ -55,7 +66,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
 /// The stiff-string table printed by `td`.
 pub fn print_table(case: &Case, results: &[Result<StiffResult, String>], d: &Display) -> anyhow::Result<()> {
     let (f, t) = (d.force.0, d.torque.0);
-    outln!("stiff string (beam in the hole with wall contact and climbing friction; in progress: no lock-up search, compression may not converge):");
+    outln!("stiff string (beam in the hole with wall contact and climbing friction):");
     outln!("{:<22} {:>10} {:>10} {:>14} {:>16} {:>12}", "operation", format!("HL {f}"), format!("ST {t}"), "contact nodes", "outer/Newton it", "residual N");
     for (op, r) in case.operations.iter().zip(results) {
         match r {

@@ -205,7 +205,7 @@ pub fn run(a: &TdArgs) -> Result<()> {
     let model = SoftStringModel::new(&mesh, &case.soft)?;
     let with_soft = a.model != ModelChoice::Stiff;
     let results: Vec<SoftStringResult> = if with_soft { case.operations.par_iter().map(|op| model.solve(op)).collect::<Result<_, _>>()? } else { Vec::new() };
-    let stiff_results = if a.model == ModelChoice::Soft { Vec::new() } else { super::stiff::solve(&case, &mesh)? };
+    let stiff_results = if a.model == ModelChoice::Soft { Vec::new() } else { super::stiff::solve(&case, &mesh, a.stiff_route)? };
     let d = Display::new(a.output.units);
     let (l, f, t, lf) = (d.length.0, d.force.0, d.torque.0, d.line_force.0);
     let doc = TdDoc {

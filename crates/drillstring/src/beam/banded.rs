@@ -73,6 +73,11 @@ impl Banded {
         self.data[k] = diagonal;
     }
 
+    /// Multiplies every entry by `factor`.
+    pub fn scale(&mut self, factor: f64) {
+        self.data.iter_mut().for_each(|x| *x *= factor);
+    }
+
     /// y = A x.
     pub fn mul(&self, x: &[f64]) -> Vec<f64> {
         (0..self.n)

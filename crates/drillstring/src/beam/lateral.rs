@@ -168,7 +168,7 @@ fn element_system(e: &LateralElement, plane: usize) -> ([[f64; 4]; 4], [f64; 4])
 }
 
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
-const DOF: usize = 4;
+pub(super) const DOF: usize = 4;
 
 /// Steps by which the wall is stiffened to its final penalty (×10 each).
 const STIFFENING_STAGES: usize = 4;
@@ -203,7 +203,7 @@ const PSEUDO_TIME_NEWTON: f64 = 1e12;
 const GUESS_SPAN: f64 = 6.0;
 
 impl LateralProblem {
-    fn nodes(&self) -> usize {
+    pub(super) fn nodes(&self) -> usize {
         self.elements.len() + 1
     }
 
@@ -291,12 +291,26 @@ impl LateralProblem {
     /// method; a given start is taken to be near (its wall is stiffened in
     /// fewer steps).
     pub fn solve(&self, start: Option<&[[f64; 2]]>, options: &LateralOptions) -> LateralSolution {
+        let mut sys = self.prepare(start, options);
+        let stages = if start.is_some() { WARM_STAGES } else { STIFFENING_STAGES };
+        let held = self.centred_ends();
+        let wall = Wall { penalty: &sys.penalty, width: &sys.width };
+        let (iterations, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, sys.tol, options.max_iterations);
+        self.finish(&sys, iterations, res)
+    }
+
+    /// The unknowns held at the ends: the offsets of the first and last nodes.
+    pub(super) fn centred_ends(&self) -> [usize; 4] {
+        let last = (self.nodes() - 1) * DOF;
+        [0, 2, last, last + 2]
+    }
+
+    /// The system (stiffness, loads, wall) and the starting state.
+    pub(super) fn prepare(&self, start: Option<&[[f64; 2]]>, options: &LateralOptions) -> LateralSystem {
         let nodes = self.nodes();
-        let n = nodes * DOF;
         let (k, f) = self.assemble();
         let penalty = self.penalties(options);
         let guess;
-        let start_given = start.is_some();
         let start = match start {
             Some(s) => s,
             None => {
@@ -304,7 +318,7 @@ impl LateralProblem {
                 &guess
             }
         };
-        let mut x = vec![0.0; n];
+        let mut x = vec![0.0; nodes * DOF];
         for (i, u) in start.iter().enumerate().take(nodes) {
             x[i * DOF] = u[0];
             x[i * DOF + 2] = u[1];
@@ -316,12 +330,17 @@ impl LateralProblem {
         // round-off of |u| − c times k: the tolerance never goes below it.
         let round_off = 100.0 * f64::EPSILON * penalty.iter().zip(&self.clearance).fold(0.0f64, |m, (&k, &c)| m.max(k * c.abs()));
         let tol = (options.tolerance * load_scale).max(round_off);
-        let wall = Wall { penalty: &penalty, width: &width };
-        let centred_ends = [0, 2, (nodes - 1) * DOF, (nodes - 1) * DOF + 2];
-        let stages = if start_given { WARM_STAGES } else { STIFFENING_STAGES };
-        let (iterations, res) = self.relax(&k, &f, &wall, &centred_ends, &mut x, stages, tol, options.max_iterations);
+        LateralSystem { k, f, penalty, width, tol, x }
+    }
+
+    /// The solution at the state `sys.x`: offsets, wall forces, moments and
+    /// the end reactions.
+    pub(super) fn finish(&self, sys: &LateralSystem, iterations: usize, res: f64) -> LateralSolution {
+        let nodes = self.nodes();
+        let (x, penalty, width) = (&sys.x, &sys.penalty, &sys.width);
+        let wall = Wall { penalty, width };
         // Support reactions: what the held ends supply, −r on their rows.
-        let r_full = self.residual(&k, &f, &wall, &x, &[], None);
+        let r_full = self.residual(&sys.k, &sys.f, &wall, x, &[], None);
         let mut end_reactions = [[0.0; 2]; 2];
         for (end, node) in [0, nodes - 1].into_iter().enumerate() {
             end_reactions[end] = [-r_full[node * DOF], -r_full[node * DOF + 2]];
@@ -356,12 +375,12 @@ impl LateralProblem {
             bending_moment[e_idx] = bending_moment[e_idx].max(ends[0].0.hypot(ends[1].0));
             bending_moment[e_idx + 1] = bending_moment[e_idx + 1].max(ends[0].1.hypot(ends[1].1));
         }
-        LateralSolution { offset, slope, wall_force, bending_moment, end_reactions, iterations, residual: res, max_penetration, converged: res <= tol }
+        LateralSolution { offset, slope, wall_force, bending_moment, end_reactions, iterations, residual: res, max_penetration, converged: res <= sys.tol }
     }
 
     /// r = f + f_wall(x) − K x, zero on the `held` rows; with `tangent`,
     /// the wall's tangent (−∂f_wall/∂x) is added to it.
-    fn residual(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64], held: &[usize], mut tangent: Option<&mut Banded>) -> Vec<f64> {
+    pub(super) fn residual(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64], held: &[usize], mut tangent: Option<&mut Banded>) -> Vec<f64> {
         let kx = k.mul(x);
         let mut r: Vec<f64> = f.iter().zip(&kx).map(|(a, b)| a - b).collect();
         for i in 0..self.nodes() {
@@ -492,7 +511,19 @@ impl LateralProblem {
 }
 
 /// The wall's penalty stiffness (N/m) and smoothing width (m) per node.
-struct Wall<'a> {
-    penalty: &'a [f64],
-    width: &'a [f64],
+pub(super) struct Wall<'a> {
+    pub(super) penalty: &'a [f64],
+    pub(super) width: &'a [f64],
+}
+
+/// A lateral problem set up for solving: stiffness and loads without the
+/// wall, the wall's penalty and smoothing per node, the residual tolerance
+/// (N) and the state (u₁, θ₁, u₂, θ₂ per node).
+pub(super) struct LateralSystem {
+    pub(super) k: Banded,
+    pub(super) f: Vec<f64>,
+    pub(super) penalty: Vec<f64>,
+    pub(super) width: Vec<f64>,
+    pub(super) tol: f64,
+    pub(super) x: Vec<f64>,
 }

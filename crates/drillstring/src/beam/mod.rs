@@ -6,8 +6,10 @@
 //! friction and the CLI (`docs/stiff-string.md`).
 
 pub mod banded;
+pub mod dynamic;
 pub mod lateral;
 pub mod model;
 
+pub use dynamic::{DynamicOptions, DynamicReport};
 pub use lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution};
-pub use model::{SolverReport, StiffNode, StiffOptions, StiffResult, StiffStringModel};
+pub use model::{Route, SolverReport, StiffNode, StiffOptions, StiffResult, StiffStringModel};

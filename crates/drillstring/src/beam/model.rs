@@ -3,6 +3,7 @@
 //! stiff-string statics — the lateral beam-column solve coupled to the axial
 //! force and torque by the wall's friction, iterated to a fixed point.
 
+use super::dynamic::DynamicOptions;
 use super::lateral::{LateralElement, LateralOptions, LateralProblem};
 use crate::error::ModelError;
 use crate::mesh::Mesh;
@@ -41,6 +42,8 @@ struct BeamElement {
     ei: f64,
     /// Buoyed weight per length, N/m.
     w: f64,
+    /// Mass per length of the steel, kg/m.
+    mass: f64,
     /// Hole curvature vector over the element, 1/m.
     curvature: Vec3,
     tool_joint: bool,
@@ -107,6 +110,17 @@ pub struct SolverReport {
     pub max_penetration: f64,
     /// Both the lateral solve and the axial fixed point converged.
     pub converged: bool,
+    /// Time steps of all lateral solves (time-integration route; 0 for the direct one).
+    pub time_steps: usize,
+}
+
+/// How the lateral statics are solved.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Route {
+    /// Newton on the banded system (pseudo-transient continuation, wall stiffened in steps).
+    Direct,
+    /// Damped dynamics integrated in time until at rest (seed 000's route).
+    TimeIntegration(DynamicOptions),
 }
 
 /// A stiff-string result.
@@ -180,7 +194,7 @@ impl StiffStringModel {
             };
             let top = traj.point_at(w[0], Side::Below)?.curvature;
             let bottom = traj.point_at(w[1], Side::Above)?.curvature;
-            elements.push(BeamElement { length: w[1] - w[0], ei, w: e.w_buoyed, curvature: (top + bottom) * 0.5, tool_joint });
+            elements.push(BeamElement { length: w[1] - w[0], ei, w: e.w_buoyed, mass: e.w_air / crate::GRAVITY, curvature: (top + bottom) * 0.5, tool_joint });
         }
         // Nodes: geometry, the rotation-minimising frame carried from node
         // to node by double reflection (Wang et al. 2008), and the clearance
@@ -292,7 +306,14 @@ impl StiffStringModel {
     /// the axial force stops changing. Fails with its report rather than
     /// return an unconverged answer.
     pub fn solve(&self, load: &LoadCase, options: &StiffOptions) -> Result<StiffResult, ModelError> {
+        self.solve_by(load, options, Route::Direct)
+    }
+
+    /// Solves one load case as [`StiffStringModel::solve`] does, with every
+    /// lateral solve by `route`.
+    pub fn solve_by(&self, load: &LoadCase, options: &StiffOptions, route: Route) -> Result<StiffResult, ModelError> {
         load.validate()?;
+        let mass: Vec<f64> = self.elements.iter().map(|e| e.mass).collect();
         let n = self.nodes.len();
         // Frictionless start: the weight below each node.
         let mut tension = vec![0.0; n];
@@ -313,8 +334,15 @@ impl StiffStringModel {
         march(&vec![0.0; n], &mut tension, &mut torque);
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
         let mut start: Option<Vec<[f64; 2]>> = None;
-        let mut report =
-            SolverReport { outer_iterations: 0, lateral_iterations: 0, residual: 0.0, axial_change: f64::INFINITY, max_penetration: 0.0, converged: false };
+        let mut report = SolverReport {
+            outer_iterations: 0,
+            lateral_iterations: 0,
+            residual: 0.0,
+            axial_change: f64::INFINITY,
+            max_penetration: 0.0,
+            converged: false,
+            time_steps: 0,
+        };
         let mut solution = None;
         // The tension of the last converged lateral solve, and the share of
         // the march's change taken towards the next: halved when the lateral
@@ -324,7 +352,15 @@ impl StiffStringModel {
         let mut share = 1.0;
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
-            let sol = self.lateral(load, &tension).solve(start.as_deref(), &options.lateral);
+            let problem = self.lateral(load, &tension);
+            let sol = match route {
+                Route::Direct => problem.solve(start.as_deref(), &options.lateral),
+                Route::TimeIntegration(dynamic) => {
+                    let (sol, step) = problem.settle(start.as_deref(), &mass, &dynamic);
+                    report.time_steps += step.steps;
+                    sol
+                }
+            };
             report.lateral_iterations += sol.iterations;
             report.residual = sol.residual;
             report.max_penetration = sol.max_penetration;
