@@ -31,6 +31,7 @@ pub mod material;
 pub mod mesh;
 pub mod schedule;
 pub mod soft_string;
+pub mod spline_stiff;
 pub mod string;
 
 /// Standard gravity, m/s².
