@@ -87,7 +87,8 @@ pub struct TdArgs {
     #[command(flatten)]
     pub source: CaseSource,
     /// Which model: the soft string (default), the stiff string (the string
-    /// as a beam in the hole with wall contact), or both side by side.
+    /// as a beam in the hole with wall contact), the spline stiff string
+    /// (continuous contact with bending shear), or all side by side.
     #[arg(long, value_enum, default_value_t = ModelChoice::Soft)]
     pub model: ModelChoice,
     /// How the stiff string's lateral statics are solved: Newton on the
@@ -107,7 +108,9 @@ pub enum ModelChoice {
     Soft,
     /// Stiff string.
     Stiff,
-    /// Both.
+    /// Spline stiff string: continuous contact with bending shear (seed 001).
+    SplineStiff,
+    /// All three.
     All,
 }
 

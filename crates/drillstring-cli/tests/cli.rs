@@ -283,9 +283,9 @@ fn closed_pipe_does_not_panic() {
 
 #[test]
 fn td_runs_the_stiff_string_beside_the_soft_one() {
-    // `--model all` (issue 7, in progress): the stiff operations carry their
-    // solver report and per-node offsets; on this smooth J-well in tension
-    // the beam's hookload is within 3 % of the soft string's.
+    // `--model all`: the stiff operations carry their solver report and
+    // per-node offsets; on this smooth J-well in tension the beam's and the
+    // spline stiff string's hookloads are within 3 % of the soft string's.
     let dir = tmp("stiff");
     let v = json(&run(&["td", data("small.toml").to_str().unwrap(), "--model", "all", "--json", "--out", dir.to_str().unwrap()]));
     for f in ["stiff_offset.png", "stiff_wall_force.svg"] {
@@ -302,5 +302,12 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
         for key in ["md_m", "lateral_offset_m", "in_contact", "wall_force_node_n", "effective_tension_n"] {
             assert!(!node[key].is_null(), "{key}");
         }
+    }
+    let spline = v["spline_stiff_operations"].as_array().unwrap();
+    assert_eq!(soft.len(), spline.len());
+    for (a, c) in soft.iter().zip(spline) {
+        assert_eq!(c["model"], "spline-stiff");
+        let (ha, hc) = (a["hookload_n"].as_f64().unwrap(), c["hookload_n"].as_f64().unwrap());
+        assert!((ha - hc).abs() < 0.03 * ha, "{}: soft {ha} N, spline stiff {hc} N", a["name"]);
     }
 }

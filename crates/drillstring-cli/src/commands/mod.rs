@@ -11,6 +11,7 @@ macro_rules! outln {
 
 mod broomstick;
 mod check;
+mod spline_stiff;
 mod stiff;
 mod survey;
 mod td;

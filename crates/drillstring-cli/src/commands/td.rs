@@ -178,6 +178,9 @@ struct TdDoc<'a> {
     /// The stiff string's operations (`--model stiff|all`).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     stiff_operations: Vec<Value>,
+    /// The spline stiff string's operations (`--model spline-stiff|all`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    spline_stiff_operations: Vec<Value>,
 }
 
 fn intervals(r: &SoftStringResult, d: &Display) -> String {
@@ -203,9 +206,10 @@ pub fn run(a: &TdArgs) -> Result<()> {
     }
     let mesh = case_model_mesh(&case)?;
     let model = SoftStringModel::new(&mesh, &case.soft)?;
-    let with_soft = a.model != ModelChoice::Stiff;
+    let with_soft = matches!(a.model, ModelChoice::Soft | ModelChoice::All);
     let results: Vec<SoftStringResult> = if with_soft { case.operations.par_iter().map(|op| model.solve(op)).collect::<Result<_, _>>()? } else { Vec::new() };
-    let stiff_results = if a.model == ModelChoice::Soft { Vec::new() } else { super::stiff::solve(&case, &mesh, a.stiff_route)? };
+    let stiff_results = if matches!(a.model, ModelChoice::Stiff | ModelChoice::All) { super::stiff::solve(&case, &mesh, a.stiff_route)? } else { Vec::new() };
+    let spline_results = if matches!(a.model, ModelChoice::SplineStiff | ModelChoice::All) { super::spline_stiff::solve(&case, &mesh) } else { Vec::new() };
     let d = Display::new(a.output.units);
     let (l, f, t, lf) = (d.length.0, d.force.0, d.torque.0, d.line_force.0);
     let doc = TdDoc {
@@ -217,6 +221,7 @@ pub fn run(a: &TdArgs) -> Result<()> {
         }),
         operations: results.iter().map(|r| OperationDoc { summary: result_json(&case, r), profile: Profile { case: &case, nodes: &r.nodes } }).collect(),
         stiff_operations: case.operations.iter().zip(&stiff_results).map(|(op, r)| super::stiff::operation_json(op, r)).collect(),
+        spline_stiff_operations: case.operations.iter().zip(&spline_results).map(|(op, r)| super::spline_stiff::operation_json(op, r)).collect(),
     };
     out_dir(&a.output.out)?;
     write_streamed(&a.output.out.join("td.json"), |w| serde_json::to_writer(w, &doc).map_err(std::io::Error::other))?;
@@ -356,6 +361,9 @@ pub fn run(a: &TdArgs) -> Result<()> {
                 "note: TJ/MUT is the largest torque over the tool joints' make-up torque; limits not given in the case are 60 % / 80 % defaults (API RP 7G)"
             );
         }
+    }
+    if !spline_results.is_empty() {
+        super::spline_stiff::print_table(&case, &spline_results, &d)?;
     }
     if !stiff_results.is_empty() {
         super::stiff::print_table(&case, &stiff_results, &d)?;

@@ -1,0 +1,62 @@
+//! The spline stiff-string model in `td --model spline-stiff|all`: pipe in
+//! continuous contact with the shear of its bending stiffness (seed 001).
+
+use crate::case::Case;
+use crate::display::Display;
+use drillstring::mesh::Mesh;
+use drillstring::soft_string::LoadCase;
+use drillstring::spline_stiff::{self, SplineStiffResult};
+use rayon::prelude::*;
+use serde_json::{json, Value};
+
+/// Every operation of the case on the spline stiff string, or why it failed.
+pub fn solve(case: &Case, mesh: &Mesh) -> Vec<Result<SplineStiffResult, String>> {
+    case.operations.par_iter().map(|op| spline_stiff::solve(case.trajectory.as_dyn(), mesh, op, case.soft.block_weight).map_err(|e| e.to_string())).collect()
+}
+
+/// JSON of one operation (SI, unit in every key).
+pub fn operation_json(load: &LoadCase, r: &Result<SplineStiffResult, String>) -> Value {
+    let body = match r {
+        Err(message) => json!({"solver": {"converged": false, "message": message}}),
+        Ok(r) => json!({
+            "hookload_n": r.hookload,
+            "surface_torque_n_m": r.surface_torque,
+            "solver": {"method": "continuous contact marched from the bit, tension, torque and wall force solved together at each node", "residual_n": r.residual, "converged": true},
+            "profile": r.nodes.iter().map(|n| json!({
+                "md_m": n.md, "wall_force_node_n": n.wall_force.norm(), "effective_tension_n": n.effective_tension,
+                "torque_n_m": n.torque, "bending_moment_n_m": n.bending_moment,
+            })).collect::<Vec<_>>(),
+        }),
+    };
+    let mut v = json!({"name": load.name, "kind": load.kind.name(), "model": "spline-stiff"});
+    if let (Value::Object(head), Value::Object(rest)) = (&mut v, body) {
+        head.extend(rest);
+    }
+    super::without_nulls(v)
+}
+
+/// The table printed by `td`.
+pub fn print_table(case: &Case, results: &[Result<SplineStiffResult, String>], d: &Display) -> anyhow::Result<()> {
+    let (f, t) = (d.force.0, d.torque.0);
+    outln!("spline stiff string (continuous contact with bending shear, seed 001):");
+    if case.trajectory.name() != "spline" {
+        outln!(
+            "  note: the trajectory is {}: its curvature jumps at stations act as concentrated forces EI Δκ/ds; use trajectory model \"spline\"",
+            case.trajectory.name()
+        );
+    }
+    outln!("{:<22} {:>10} {:>10} {:>16}", "operation", format!("HL {f}"), format!("ST {t}"), format!("max wall {f}"));
+    for (op, r) in case.operations.iter().zip(results) {
+        match r {
+            Ok(r) => outln!(
+                "{:<22} {:>10.1} {:>10.2} {:>16.2}",
+                op.name,
+                d.force(r.hookload),
+                d.torque(r.surface_torque),
+                d.force(r.nodes.iter().map(|n| n.wall_force.norm()).fold(0.0, f64::max))
+            ),
+            Err(m) => outln!("{:<22} not solved: {m}", op.name),
+        }
+    }
+    Ok(())
+}
