@@ -85,3 +85,13 @@ fn write_streamed(path: &std::path::Path, body: impl FnOnce(&mut std::io::BufWri
 pub fn write_file(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))
 }
+
+/// One operation of a model beside the soft string: its name, kind and
+/// model, then `body`'s entries, nulls left out.
+fn model_operation_json(load: &drillstring::soft_string::LoadCase, model: &str, body: serde_json::Value) -> serde_json::Value {
+    let mut v = serde_json::json!({"name": load.name, "kind": load.kind.name(), "model": model});
+    if let (serde_json::Value::Object(head), serde_json::Value::Object(rest)) = (&mut v, body) {
+        head.extend(rest);
+    }
+    without_nulls(v)
+}

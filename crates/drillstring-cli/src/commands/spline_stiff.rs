@@ -28,11 +28,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<SplineStiffResult, String>) ->
             })).collect::<Vec<_>>(),
         }),
     };
-    let mut v = json!({"name": load.name, "kind": load.kind.name(), "model": "spline-stiff"});
-    if let (Value::Object(head), Value::Object(rest)) = (&mut v, body) {
-        head.extend(rest);
-    }
-    super::without_nulls(v)
+    super::model_operation_json(load, "spline-stiff", body)
 }
 
 /// The table printed by `td`.

@@ -56,11 +56,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
             })).collect::<Vec<_>>(),
         }),
     };
-    let mut v = json!({"name": load.name, "kind": load.kind.name(), "model": "stiff"});
-    if let (Value::Object(head), Value::Object(rest)) = (&mut v, body) {
-        head.extend(rest);
-    }
-    super::without_nulls(v)
+    super::model_operation_json(load, "stiff", body)
 }
 
 /// The stiff-string table printed by `td`.
