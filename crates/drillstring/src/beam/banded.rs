@@ -80,13 +80,22 @@ impl Banded {
 
     /// y = A x.
     pub fn mul(&self, x: &[f64]) -> Vec<f64> {
-        (0..self.n)
-            .map(|i| {
-                let lo = i.saturating_sub(self.kl);
-                let hi = (i + self.ku).min(self.n - 1);
-                (lo..=hi).map(|j| self.data[self.index(i, j)] * x[j]).sum()
-            })
-            .collect()
+        // Column by column: each column's band is contiguous in the storage.
+        let (n, kl, ku, kv) = (self.n, self.kl, self.ku, self.kl + self.ku);
+        let mut y = vec![0.0; n];
+        for (j, &xj) in x.iter().enumerate().take(n) {
+            if xj == 0.0 {
+                continue;
+            }
+            let first = j.saturating_sub(ku);
+            let last = (j + kl).min(n - 1);
+            let start = j * self.ld + kv + first - j;
+            let column = &self.data[start..start + (last - first + 1)];
+            for (yi, a) in y[first..=last].iter_mut().zip(column) {
+                *yi += a * xj;
+            }
+        }
+        y
     }
 
     /// Factorises in place (partial pivoting); None when a pivot vanishes
@@ -126,13 +135,20 @@ impl Banded {
                 let k = self.index(i, j);
                 self.data[k] /= d;
             }
-            for c in j + 1..=right {
-                let u = self.data[self.index(j, c)];
-                if u != 0.0 {
-                    for i in j + 1..=last {
-                        let l = self.data[self.index(i, j)];
-                        let k = self.index(i, c);
-                        self.data[k] -= l * u;
+            // Column j's multipliers (rows j + 1 … last) update each column
+            // c to its right: contiguous runs in the storage.
+            let rows = last - j;
+            if rows > 0 {
+                let (left, right_part) = self.data.split_at_mut((j + 1) * self.ld);
+                let multipliers = &left[j * self.ld + kv + 1..j * self.ld + kv + 1 + rows];
+                for c in j + 1..=right {
+                    let base = (c - j - 1) * self.ld;
+                    let u = right_part[base + kv + j - c];
+                    if u != 0.0 {
+                        let start = base + kv + j + 1 - c;
+                        for (a, l) in right_part[start..start + rows].iter_mut().zip(multipliers) {
+                            *a -= l * u;
+                        }
                     }
                 }
             }
@@ -152,22 +168,32 @@ impl BandedLu {
     /// Solves A x = b in place.
     pub fn solve(&self, b: &mut [f64]) {
         let a = &self.a;
-        let (n, kl, kv) = (a.n, a.kl, a.kl + a.ku);
+        let (n, kl, kv, ld) = (a.n, a.kl, a.kl + a.ku, a.ld);
+        // L: the multipliers of column j sit contiguously below its diagonal.
         for j in 0..n {
             let p = self.pivots[j];
             if p != j {
                 b.swap(j, p);
             }
-            let last = (j + kl).min(n - 1);
-            for i in j + 1..=last {
-                b[i] -= a.data[a.index(i, j)] * b[j];
+            let rows = (j + kl).min(n - 1) - j;
+            let bj = b[j];
+            if rows > 0 && bj != 0.0 {
+                let start = j * ld + kv + 1;
+                for (bi, l) in b[j + 1..=j + rows].iter_mut().zip(&a.data[start..start + rows]) {
+                    *bi -= l * bj;
+                }
             }
         }
+        // U: column j's entries above the diagonal, also contiguous.
         for j in (0..n).rev() {
-            b[j] /= a.data[a.index(j, j)];
+            b[j] /= a.data[j * ld + kv];
             let first = j.saturating_sub(kv);
-            for i in first..j {
-                b[i] -= a.data[a.index(i, j)] * b[j];
+            let bj = b[j];
+            if bj != 0.0 && first < j {
+                let start = j * ld + kv + first - j;
+                for (bi, u) in b[first..j].iter_mut().zip(&a.data[start..start + (j - first)]) {
+                    *bi -= u * bj;
+                }
             }
         }
     }

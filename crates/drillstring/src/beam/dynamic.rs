@@ -98,7 +98,7 @@ impl LateralProblem {
         let mut x = sys.x.clone();
         let mut v = vec![0.0; n];
         // Consistent start: M a = r at rest.
-        let r0 = self.residual(&sys.k, &sys.f, &wall, &x, &held, None);
+        let (r0, _) = self.residual(&sys.k, &sys.f, &wall, &x, &held);
         let mut a: Vec<f64> = r0.iter().zip(&mass).map(|(r, m)| if *m > 0.0 { r / m } else { 0.0 }).collect();
         let mut iterations = 0;
         let mut report = DynamicReport { steps: 0, time_step: dt, time: 0.0, kinetic_energy: f64::INFINITY, damping };
@@ -112,8 +112,7 @@ impl LateralProblem {
                     v1[d] = v[d] + dt * ((1.0 - gamma) * a[d] + gamma * a1[d]);
                 }
                 let xm: Vec<f64> = x1.iter().zip(&x).map(|(p, q)| (1.0 - af) * p + af * q).collect();
-                let mut jac = sys.k.clone();
-                let mut r = self.residual(&sys.k, &sys.f, &wall, &xm, &held, Some(&mut jac));
+                let (mut r, _) = self.residual(&sys.k, &sys.f, &wall, &xm, &held);
                 for d in 0..n {
                     let am_d = (1.0 - am) * a1[d] + am * a[d];
                     let vm_d = (1.0 - af) * v1[d] + af * v[d];
@@ -126,6 +125,8 @@ impl LateralProblem {
                     break;
                 }
                 iterations += 1;
+                let mut jac = sys.k.clone();
+                self.add_wall_tangent(&wall, &xm, &mut jac);
                 jac.scale(1.0 - af);
                 let inertia = (1.0 - am) / (beta * dt * dt) + damping * (1.0 - af) * gamma / (beta * dt);
                 for (d, m) in mass.iter().enumerate() {
@@ -153,7 +154,7 @@ impl LateralProblem {
             }
         }
         sys.x = x;
-        let r = self.residual(&sys.k, &sys.f, &wall, &sys.x, &held, None);
+        let (r, _) = self.residual(&sys.k, &sys.f, &wall, &sys.x, &held);
         let mut solution = self.finish(&sys, iterations, norm_inf(&r));
         solution.converged = report.kinetic_energy < options.kinetic_energy_threshold;
         (solution, report)

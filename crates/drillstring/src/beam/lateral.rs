@@ -340,7 +340,7 @@ impl LateralProblem {
         let (x, penalty, width) = (&sys.x, &sys.penalty, &sys.width);
         let wall = Wall { penalty, width };
         // Support reactions: what the held ends supply, −r on their rows.
-        let r_full = self.residual(&sys.k, &sys.f, &wall, x, &[], None);
+        let (r_full, _) = self.residual(&sys.k, &sys.f, &wall, x, &[]);
         let mut end_reactions = [[0.0; 2]; 2];
         for (end, node) in [0, nodes - 1].into_iter().enumerate() {
             end_reactions[end] = [-r_full[node * DOF], -r_full[node * DOF + 2]];
@@ -378,50 +378,65 @@ impl LateralProblem {
         LateralSolution { offset, slope, wall_force, bending_moment, end_reactions, iterations, residual: res, max_penetration, converged: res <= sys.tol }
     }
 
-    /// r = f + f_wall(x) − K x, zero on the `held` rows; with `tangent`,
-    /// the wall's tangent (−∂f_wall/∂x) is added to it.
-    pub(super) fn residual(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64], held: &[usize], mut tangent: Option<&mut Banded>) -> Vec<f64> {
+    /// The wall's contact at node `i` of state `x`, if it touches.
+    fn contact(&self, wall: &Wall, x: &[f64], i: usize) -> Option<Contact> {
+        let (u1, u2) = (x[i * DOF], x[i * DOF + 2]);
+        let norm = u1.hypot(u2);
+        let (push, stiffness) = wall_law(norm - self.clearance[i], wall.penalty[i], wall.width[i]);
+        (push > 0.0 && norm > 0.0).then(|| Contact {
+            push,
+            stiffness,
+            normal: [u1 / norm, u2 / norm],
+            offset: norm,
+            friction: self.rotation_friction.get(i).copied().unwrap_or(0.0),
+        })
+    }
+
+    /// r = f + f_wall(x) − K x, zero on the `held` rows, and the potential
+    /// energy of the conservative part, J: ½ xᵀK x − fᵀx plus the wall's
+    /// stored energy (the rotating pipe's friction is left out).
+    pub(super) fn residual(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64], held: &[usize]) -> (Vec<f64>, f64) {
         let kx = k.mul(x);
-        let mut r: Vec<f64> = f.iter().zip(&kx).map(|(a, b)| a - b).collect();
+        let mut energy = 0.0;
+        let mut r: Vec<f64> = f
+            .iter()
+            .zip(&kx)
+            .zip(x)
+            .map(|((fi, kxi), xi)| {
+                energy += 0.5 * xi * kxi - fi * xi;
+                fi - kxi
+            })
+            .collect();
         for i in 0..self.nodes() {
-            let (u1, u2) = (x[i * DOF], x[i * DOF + 2]);
-            let norm = u1.hypot(u2);
-            let gap = norm - self.clearance[i];
-            let (push, stiff) = wall_law(gap, wall.penalty[i], wall.width[i]);
-            if push > 0.0 && norm > 0.0 {
-                let (n1, n2) = (u1 / norm, u2 / norm);
+            energy += wall_energy(x[i * DOF].hypot(x[i * DOF + 2]) - self.clearance[i], wall.penalty[i], wall.width[i]);
+            if let Some(c) = self.contact(wall, x, i) {
                 // Friction of rotating pipe: μ F along −(t × n) = (n₂, −n₁).
-                let mu = self.rotation_friction.get(i).copied().unwrap_or(0.0);
+                let ([n1, n2], mu, push) = (c.normal, c.friction, c.push);
                 r[i * DOF] += -push * n1 + mu * push * n2;
                 r[i * DOF + 2] += -push * n2 - mu * push * n1;
-                if let Some(t) = tangent.as_deref_mut() {
-                    // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ) = [a b; b c];
-                    // the friction's is μ R times it, R = [0 1; −1 0].
-                    let s = push / norm;
-                    let (a, b, c) = (stiff * n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (stiff - s), stiff * n2 * n2 + s * (1.0 - n2 * n2));
-                    t.add(i * DOF, i * DOF, a - mu * b);
-                    t.add(i * DOF, i * DOF + 2, b - mu * c);
-                    t.add(i * DOF + 2, i * DOF, b + mu * a);
-                    t.add(i * DOF + 2, i * DOF + 2, c + mu * b);
-                }
             }
         }
         for &d in held {
             r[d] = 0.0;
         }
-        r
+        (r, energy)
     }
 
-    /// Potential energy of the conservative part, J: ½ xᵀK x − fᵀx plus the
-    /// wall's stored energy (the rotating pipe's friction is left out).
-    fn energy(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64]) -> f64 {
-        let kx = k.mul(x);
-        let mut e: f64 = x.iter().zip(&kx).zip(f).map(|((xi, kxi), fi)| 0.5 * xi * kxi - fi * xi).sum();
+    /// Adds the wall's tangent (−∂f_wall/∂x at `x`) to `t`.
+    pub(super) fn add_wall_tangent(&self, wall: &Wall, x: &[f64], t: &mut Banded) {
         for i in 0..self.nodes() {
-            let gap = x[i * DOF].hypot(x[i * DOF + 2]) - self.clearance[i];
-            e += wall_energy(gap, wall.penalty[i], wall.width[i]);
+            if let Some(c) = self.contact(wall, x, i) {
+                // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ) = [a b; b c];
+                // the friction's is μ R times it, R = [0 1; −1 0].
+                let ([n1, n2], mu) = (c.normal, c.friction);
+                let s = c.push / c.offset;
+                let (a, b, d) = (c.stiffness * n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (c.stiffness - s), c.stiffness * n2 * n2 + s * (1.0 - n2 * n2));
+                t.add(i * DOF, i * DOF, a - mu * b);
+                t.add(i * DOF, i * DOF + 2, b - mu * d);
+                t.add(i * DOF + 2, i * DOF, b + mu * a);
+                t.add(i * DOF + 2, i * DOF + 2, d + mu * b);
+            }
         }
-        e
     }
 
     /// Newton's method from `x` with the `held` unknowns kept as they are,
@@ -448,14 +463,14 @@ impl LateralProblem {
             let stage_penalty: Vec<f64> = wall.penalty.iter().map(|p| p * soft).collect();
             let stage_wall = Wall { penalty: &stage_penalty, width: wall.width };
             let stage_tol = if stage == 0 { tol } else { tol.max(STAGE_TOLERANCE * load_scale) };
-            let mut r = self.residual(k, f, &stage_wall, x, held, None);
+            let (mut r, mut e0) = self.residual(k, f, &stage_wall, x, held);
             res = norm_inf(&r);
             let stage_start = iterations;
             let mut dt = PSEUDO_TIME_START;
             while res > stage_tol && iterations - stage_start < max_iterations {
                 iterations += 1;
                 let mut jac = k.clone();
-                let _ = self.residual(k, f, &stage_wall, x, held, Some(&mut jac));
+                self.add_wall_tangent(&stage_wall, x, &mut jac);
                 if dt < PSEUDO_TIME_NEWTON {
                     for (d, m) in inertia.iter().enumerate() {
                         jac.add(d, d, m / dt);
@@ -482,21 +497,20 @@ impl LateralProblem {
                 // a share of its slope (Armijo) while the residual grows
                 // within bounds (the energy leaves out the rotating pipe's
                 // friction, so it alone is no guide).
-                let (e0, m0) = (self.energy(k, f, &stage_wall, x), merit(&r));
+                let m0 = merit(&r);
                 let mut step = 1.0;
                 let mut accepted = None;
                 for _ in 0..LINE_SEARCH_HALVINGS {
                     let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
-                    let r_trial = self.residual(k, f, &stage_wall, &trial, held, None);
+                    let (r_trial, e1) = self.residual(k, f, &stage_wall, &trial, held);
                     let m1 = merit(&r_trial);
-                    let falls = || self.energy(k, f, &stage_wall, &trial) <= e0 - 1e-4 * step * descent;
-                    if m1.is_finite() && (m1 < m0 || (m1 < RESIDUAL_GROWTH * m0 && falls())) {
-                        accepted = Some((trial, r_trial));
+                    if m1.is_finite() && (m1 < m0 || (m1 < RESIDUAL_GROWTH * m0 && e1 <= e0 - 1e-4 * step * descent)) {
+                        accepted = Some((trial, r_trial, e1));
                         break;
                     }
                     step *= 0.5;
                 }
-                let Some((trial, r_trial)) = accepted else {
+                let Some((trial, r_trial, e1)) = accepted else {
                     dt *= 0.1;
                     continue;
                 };
@@ -504,6 +518,7 @@ impl LateralProblem {
                 *x = trial;
                 res = norm_inf(&r_trial);
                 r = r_trial;
+                e0 = e1;
             }
         }
         (iterations, res)
@@ -514,6 +529,19 @@ impl LateralProblem {
 pub(super) struct Wall<'a> {
     pub(super) penalty: &'a [f64],
     pub(super) width: &'a [f64],
+}
+
+/// The wall touching a node.
+struct Contact {
+    /// Its push, N, and stiffness, N/m.
+    push: f64,
+    stiffness: f64,
+    /// Unit direction of the offset in the frame.
+    normal: [f64; 2],
+    /// The offset's length, m.
+    offset: f64,
+    /// Tangential friction factor of rotating pipe.
+    friction: f64,
 }
 
 /// A lateral problem set up for solving: stiffness and loads without the
