@@ -288,7 +288,7 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
     // spline stiff string's hookloads are within 3 % of the soft string's.
     let dir = tmp("stiff");
     let v = json(&run(&["td", data("small.toml").to_str().unwrap(), "--model", "all", "--json", "--out", dir.to_str().unwrap()]));
-    for f in ["stiff_offset.png", "stiff_wall_force.svg"] {
+    for f in ["stiff_offset.png", "stiff_wall_force.svg", "stiff_side_view.png", "stiff_top_view.svg"] {
         assert!(dir.join(f).exists(), "{f} written");
     }
     let (soft, stiff) = (v["operations"].as_array().unwrap(), v["stiff_operations"].as_array().unwrap());
@@ -298,8 +298,10 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
         assert_eq!(b["solver"]["converged"], true, "{}", b["solver"]);
         let (ha, hb) = (a["hookload_n"].as_f64().unwrap(), b["hookload_n"].as_f64().unwrap());
         assert!((ha - hb).abs() < 0.03 * ha, "{}: soft {ha} N, stiff {hb} N", a["name"]);
+        // Per tool joint: the sum of its nodes' wall forces.
+        assert!(!b["joints"].as_array().unwrap().is_empty());
         let node = &b["profile"][500];
-        for key in ["md_m", "lateral_offset_m", "in_contact", "wall_force_node_n", "effective_tension_n"] {
+        for key in ["md_m", "lateral_offset_m", "in_contact", "clearance_m", "wall_force_node_n", "effective_tension_n"] {
             assert!(!node[key].is_null(), "{key}");
         }
     }

@@ -49,8 +49,9 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
                 "max_penetration_m": r.solver.max_penetration,
                 "converged": r.solver.converged,
             },
+            "joints": r.joints.iter().map(|&(md, f)| json!({"md_m": md, "wall_force_n": f})).collect::<Vec<_>>(),
             "profile": r.nodes.iter().map(|n| json!({
-                "md_m": n.md, "lateral_offset_m": n.lateral_offset, "contact_angle_deg": n.contact_angle_deg,
+                "md_m": n.md, "lateral_offset_m": n.lateral_offset, "contact_angle_deg": n.contact_angle_deg, "clearance_m": n.clearance,
                 "in_contact": n.in_contact, "wall_force_node_n": n.wall_force,
                 "effective_tension_n": n.effective_tension, "torque_n_m": n.torque, "bending_moment_n_m": n.bending_moment,
             })).collect::<Vec<_>>(),
@@ -81,6 +82,10 @@ pub fn print_table(case: &Case, results: &[Result<StiffResult, String>], d: &Dis
     Ok(())
 }
 
+/// Half-width of the window over which the side and top views take the
+/// pipe body's clearance, m (about half a joint).
+const BODY_WINDOW: f64 = 5.0;
+
 /// Plots of the stiff string: the pipe's offset from the hole's axis along
 /// MD (its position in the hole, in units of length), and the wall force
 /// per node of both models (soft where it ran, dashed) side by side.
@@ -89,11 +94,13 @@ pub fn plots(case: &Case, soft: &[SoftStringResult], stiff: &[Result<StiffResult
     let title = |s: &str| format!("{s} — {}", if case.title.is_empty() { &case.file } else { &case.title });
     let solved: Vec<(usize, &LoadCase, &StiffResult)> =
         case.operations.iter().zip(stiff).enumerate().filter_map(|(i, (op, r))| r.as_ref().ok().map(|r| (i, op, r))).collect();
+    // Offsets in inches or millimetres.
+    let small = |m: f64| m / d.length.1 * if d.field { 12.0 } else { 1000.0 };
     let offset = solved
         .iter()
         .map(|&(i, op, r)| Series {
             label: op.name.clone(),
-            points: r.nodes.iter().map(|n| (n.lateral_offset / d.length.1 * if d.field { 12.0 } else { 1000.0 }, d.len(n.md))).collect(),
+            points: r.nodes.iter().map(|n| (small(n.lateral_offset), d.len(n.md))).collect(),
             style: Style::Line,
             color: i,
         })
@@ -117,17 +124,81 @@ pub fn plots(case: &Case, soft: &[SoftStringResult], stiff: &[Result<StiffResult
             color: i,
         });
     }
+    for &(i, op, r) in &solved {
+        wall.push(Series {
+            label: format!("{} (stiff, per tool joint)", op.name),
+            points: r.joints.iter().map(|&(md, f)| (to_unit(f), d.len(md))).collect(),
+            style: Style::Line,
+            color: i,
+        });
+    }
+    // Side and top views: the offset's components towards the high side
+    // and towards the right looking down-hole, inside the clearance.
+    let view = |component: fn(f64, f64) -> f64| -> Vec<Series> {
+        let mut series: Vec<Series> = solved
+            .iter()
+            .map(|&(i, op, r)| Series {
+                label: op.name.clone(),
+                points: r
+                    .nodes
+                    .iter()
+                    .filter(|n| n.contact_angle_deg.is_finite())
+                    .map(|n| (small(component(n.lateral_offset, n.contact_angle_deg.to_radians())), d.len(n.md)))
+                    .collect(),
+                style: Style::Line,
+                color: i,
+            })
+            .collect();
+        // The wall for the pipe body: the largest node clearance within a
+        // joint's length (tool joints' smaller ones stay off the line).
+        if let Some(&(_, _, r)) = solved.first() {
+            let body: Vec<(f64, f64)> = r
+                .nodes
+                .iter()
+                .map(|n| {
+                    let (lo, hi) = (r.nodes.partition_point(|m| m.md < n.md - BODY_WINDOW), r.nodes.partition_point(|m| m.md <= n.md + BODY_WINDOW));
+                    (n.md, r.nodes[lo..hi].iter().map(|m| m.clearance).fold(0.0, f64::max))
+                })
+                .collect();
+            for sign in [1.0, -1.0] {
+                series.push(Series {
+                    label: if sign > 0.0 { "wall (pipe body clearance)".into() } else { String::new() },
+                    points: body.iter().map(|&(md, c)| (small(sign * c), d.len(md))).collect(),
+                    style: Style::Dashed,
+                    color: 9,
+                });
+            }
+        }
+        series
+    };
+    let length_unit = if d.field { "in" } else { "mm" };
     let charts = [
         (
             "stiff_offset",
+            Chart::depth(title("Pipe offset from the hole's axis (stiff string)"), format!("Offset ({length_unit})"), format!("MD ({l})"), offset),
+        ),
+        (
+            "stiff_side_view",
             Chart::depth(
-                title("Pipe offset from the hole's axis (stiff string)"),
-                format!("Offset ({})", if d.field { "in" } else { "mm" }),
+                title("Side view: pipe towards the high side (stiff string)"),
+                format!("Offset to the high side ({length_unit})"),
                 format!("MD ({l})"),
-                offset,
+                view(|u, angle| u * angle.cos()),
             ),
         ),
-        ("stiff_wall_force", Chart::depth(title("Wall force per node, stiff vs soft"), format!("Wall force ({unit})"), format!("MD ({l})"), wall)),
+        (
+            "stiff_top_view",
+            Chart::depth(
+                title("Top view: pipe towards the right, looking down-hole (stiff string)"),
+                format!("Offset to the right ({length_unit})"),
+                format!("MD ({l})"),
+                view(|u, angle| u * angle.sin()),
+            ),
+        ),
+        (
+            "stiff_wall_force",
+            Chart::depth(title("Wall force per node and per tool joint, stiff vs soft"), format!("Wall force ({unit})"), format!("MD ({l})"), wall),
+        ),
     ];
     for (name, chart) in charts {
         plot::write(&out.join(name), &chart).map_err(anyhow::Error::msg)?;

@@ -85,6 +85,8 @@ pub struct StiffNode {
     pub contact_angle_deg: f64,
     /// The wall touches the pipe here.
     pub in_contact: bool,
+    /// Radial clearance of the largest diameter at the node, m.
+    pub clearance: f64,
     /// Force of the wall on the node, N.
     pub wall_force: f64,
     /// Effective tension, N.
@@ -134,6 +136,9 @@ pub struct StiffResult {
     pub surface_torque: f64,
     /// Side force of the centred bit on the pipe, N (magnitude).
     pub bit_side_force: f64,
+    /// Wall force on each tool joint (the sum over its nodes), from surface
+    /// to bit: (connection MD m, force N).
+    pub joints: Vec<(f64, f64)>,
     /// The solver's report.
     pub solver: SolverReport,
 }
@@ -141,6 +146,8 @@ pub struct StiffResult {
 /// A mesh's string as a beam, ready for stiff-string solves.
 #[derive(Debug, Clone)]
 pub struct StiffStringModel {
+    /// Tool joints: (connection MD, half length), m.
+    connections: Vec<(f64, f64)>,
     nodes: Vec<BeamNode>,
     elements: Vec<BeamElement>,
 }
@@ -251,7 +258,7 @@ impl StiffStringModel {
                 mu_rotational: mu_r,
             });
         }
-        Ok(StiffStringModel { nodes, elements })
+        Ok(StiffStringModel { connections, nodes, elements })
     }
 
     /// Number of beam elements.
@@ -417,7 +424,7 @@ impl StiffStringModel {
                 ),
             });
         }
-        let nodes = self
+        let nodes: Vec<StiffNode> = self
             .nodes
             .iter()
             .enumerate()
@@ -437,6 +444,7 @@ impl StiffStringModel {
                     lateral_offset: u.norm(),
                     contact_angle_deg: angle,
                     in_contact: f > 0.0,
+                    clearance: node.clearance,
                     wall_force: f,
                     effective_tension: tension[k],
                     torque: torque[k],
@@ -445,6 +453,21 @@ impl StiffStringModel {
             })
             .collect();
         let bit = sol.end_reactions[1];
-        Ok(StiffResult { nodes, hookload: tension[0] + options.block_weight, surface_torque: torque[0], bit_side_force: bit[0].hypot(bit[1]), solver: report })
+        let joints = self
+            .connections
+            .iter()
+            .map(|&(c, half)| {
+                let (lo, hi) = (nodes.partition_point(|n: &StiffNode| n.md < c - half - 1e-9), nodes.partition_point(|n: &StiffNode| n.md <= c + half + 1e-9));
+                (c, nodes[lo..hi].iter().map(|n| n.wall_force).sum())
+            })
+            .collect();
+        Ok(StiffResult {
+            nodes,
+            hookload: tension[0] + options.block_weight,
+            surface_torque: torque[0],
+            bit_side_force: bit[0].hypot(bit[1]),
+            joints,
+            solver: report,
+        })
     }
 }
