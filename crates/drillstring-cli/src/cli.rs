@@ -135,7 +135,21 @@ pub struct BroomstickArgs {
     /// Worker threads, 1 to 1024 (default: all cores).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024))]
     pub threads: Option<u16>,
+    /// Which model: the soft string (default) or the stiff string (each
+    /// depth's solve started from the last depth's; slow: seconds a solve on
+    /// a long string).
+    #[arg(long, value_enum, default_value_t = BroomstickModel::Soft)]
+    pub model: BroomstickModel,
     /// Output options.
     #[command(flatten)]
     pub output: OutputArgs,
+}
+
+/// The model of `broomstick`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum BroomstickModel {
+    /// Soft string.
+    Soft,
+    /// Stiff string.
+    Stiff,
 }

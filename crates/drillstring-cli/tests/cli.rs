@@ -313,3 +313,32 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
         assert!((ha - hc).abs() < 0.03 * ha, "{}: soft {ha} N, spline stiff {hc} N", a["name"]);
     }
 }
+
+#[test]
+fn stiff_broomstick_follows_the_soft_one() {
+    // `broomstick --model stiff` on the small J-well every 500 m: each depth
+    // warm-started from the last; where the stiff string solved (or locked),
+    // its hookload is within 3 % of the soft string's (smooth well, pipe in
+    // tension or lightly compressed), every other point said to be unsolved.
+    let dir = tmp("stiff-broomstick");
+    let text = std::fs::read_to_string(data("small.toml")).unwrap().replace("depth_step = \"100 m\"", "depth_step = \"500 m\"");
+    assert!(text.contains("500 m"));
+    let case = dir.join("small.toml");
+    std::fs::write(&case, text).unwrap();
+    let c = case.to_str().unwrap();
+    let soft = json(&run(&["broomstick", c, "--json", "--no-plots", "--out", dir.to_str().unwrap()]));
+    let stiff = json(&run(&["broomstick", c, "--model", "stiff", "--json", "--no-plots", "--out", dir.to_str().unwrap()]));
+    assert_eq!(stiff["model"], "stiff");
+    let (a, b) = (soft["points"].as_array().unwrap(), stiff["points"].as_array().unwrap());
+    assert!(b.len() >= a.len() - 1 && !b.is_empty(), "{} soft, {} stiff points", a.len(), b.len());
+    let mut compared = 0;
+    for p in b {
+        let q =
+            a.iter().find(|q| q["bit_depth_m"] == p["bit_depth_m"] && q["operation"] == p["operation"] && q["friction_open"] == p["friction_open"]).unwrap();
+        if let (Some(hs), Some(hq)) = (p["hookload_n"].as_f64(), q["hookload_n"].as_f64()) {
+            assert!((hs - hq).abs() < 0.03 * hq, "{}: stiff {hs} N vs soft {hq} N at {}", p["operation"], p["bit_depth_m"]);
+            compared += 1;
+        }
+    }
+    assert!(compared >= 10, "{compared} points compared");
+}

@@ -33,6 +33,14 @@ pub enum ModelError {
         /// What was expected.
         message: String,
     },
+    /// The string cannot move as asked: the wall's friction holds it.
+    #[error("{item}: locked: {message}")]
+    Locked {
+        /// The solve.
+        item: String,
+        /// How it locked.
+        message: String,
+    },
     /// The string does not reach from the bit to surface.
     #[error("string of length {string_m:.2} m cannot reach from bit depth {bit_m:.2} m to surface")]
     StringTooShort {

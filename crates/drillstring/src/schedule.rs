@@ -94,3 +94,86 @@ pub fn run(
     let chunks: Vec<Vec<SchedulePoint>> = schedule.bit_depths.par_iter().map_init(|| (None, ModelBuffers::default()), per_depth).collect::<Result<_, _>>()?;
     Ok(chunks.into_iter().flatten().collect())
 }
+
+/// A stiff-string trip schedule: its points, and the solves that failed
+/// (bit depth m, friction index, operation index, why) — left out of the
+/// points rather than answered.
+#[derive(Debug, Clone, Default)]
+pub struct StiffSchedule {
+    /// Converged or locked points.
+    pub points: Vec<SchedulePoint>,
+    /// Solves that did not converge.
+    pub failures: Vec<(f64, usize, usize, String)>,
+}
+
+/// Runs every operation at every depth for every friction pair on the stiff
+/// string (direct route), `block_weight` N added to hookloads. Each
+/// (friction, operation) chain marches the depths in order, each solve
+/// started from the last depth's offsets (by MD); chains run in parallel.
+/// `progress` is called once per finished solve.
+#[allow(clippy::too_many_arguments)]
+pub fn run_stiff(
+    traj: &dyn Trajectory,
+    string: &DrillString,
+    hole: &Hole,
+    fluid: &Fluid,
+    mesh_options: &MeshOptions,
+    block_weight: f64,
+    schedule: &Schedule,
+    progress: &(dyn Fn() + Sync),
+) -> Result<StiffSchedule, ModelError> {
+    use crate::beam::{Route, StiffOptions, StiffResult, StiffStringModel};
+    for op in &schedule.operations {
+        op.validate()?;
+    }
+    let frictions: Vec<Option<FrictionOverride>> = if schedule.friction.is_empty() { vec![None] } else { schedule.friction.iter().map(|f| Some(*f)).collect() };
+    let chains: Vec<(usize, usize)> = (0..frictions.len()).flat_map(|f| (0..schedule.operations.len()).map(move |o| (f, o))).collect();
+    let options = StiffOptions { block_weight, ..StiffOptions::default() };
+    let chain = |&(f, o): &(usize, usize)| -> Result<StiffSchedule, ModelError> {
+        let load = &schedule.operations[o];
+        let mut out = StiffSchedule::default();
+        let mut previous: Option<StiffResult> = None;
+        for &d in &schedule.bit_depths {
+            let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
+            if let Some(fr) = frictions[f] {
+                for e in &mut mesh.elements {
+                    let m = if e.cased { fr.cased } else { fr.open };
+                    (e.mu_axial, e.mu_rotational) = (m, m);
+                }
+            }
+            let model = StiffStringModel::new(traj, &mesh)?;
+            let summary = match model.solve_from(load, &options, Route::Direct, previous.as_ref()) {
+                Ok(r) => {
+                    let s = Summary {
+                        top_tension: r.hookload - block_weight,
+                        hookload: r.hookload,
+                        surface_torque: r.surface_torque,
+                        wob: load.wob,
+                        locked: false,
+                    };
+                    previous = Some(r);
+                    Some(s)
+                }
+                Err(ModelError::Locked { .. }) => Some(Summary { top_tension: f64::NAN, hookload: f64::NAN, surface_torque: f64::NAN, wob: 0.0, locked: true }),
+                Err(ModelError::Invalid { message, .. }) => {
+                    out.failures.push((d, f, o, message));
+                    None
+                }
+                Err(e) => return Err(e),
+            };
+            if let Some(summary) = summary {
+                out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary });
+            }
+            progress();
+        }
+        Ok(out)
+    };
+    let results: Vec<StiffSchedule> = chains.par_iter().map(chain).collect::<Result<_, _>>()?;
+    let mut all = StiffSchedule::default();
+    for r in results {
+        all.points.extend(r.points);
+        all.failures.extend(r.failures);
+    }
+    all.points.sort_by(|a, b| a.bit_depth.total_cmp(&b.bit_depth).then(a.friction.cmp(&b.friction)).then(a.operation.cmp(&b.operation)));
+    Ok(all)
+}

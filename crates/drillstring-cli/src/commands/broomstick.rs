@@ -3,7 +3,7 @@
 
 use super::{load_case, out_dir, without_nulls, write_file};
 use crate::case::measured_points;
-use crate::cli::BroomstickArgs;
+use crate::cli::{BroomstickArgs, BroomstickModel};
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use anyhow::Result;
@@ -35,9 +35,15 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
     }
     let ops: Vec<_> = b.operations.iter().map(|&i| case.operations[i].clone()).collect();
     let sched = Schedule { bit_depths: b.depths.clone(), friction: b.friction.clone(), operations: ops.clone() };
-    let bar = if !a.output.json && std::io::stderr().is_terminal() && sched.bit_depths.len() > 20 {
-        let pb = ProgressBar::new(sched.bit_depths.len() as u64);
-        pb.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} depths {eta}").expect("valid template"));
+    let stiff = a.model == BroomstickModel::Stiff;
+    // Ticks: one per depth (soft), one per solve (stiff).
+    let ticks = sched.bit_depths.len() * if stiff { ops.len() * sched.friction.len().max(1) } else { 1 };
+    let bar = if !a.output.json && std::io::stderr().is_terminal() && ticks > 20 {
+        let pb = ProgressBar::new(ticks as u64);
+        pb.set_style(
+            ProgressStyle::with_template(if stiff { "{bar:40} {pos}/{len} solves {eta}" } else { "{bar:40} {pos}/{len} depths {eta}" })
+                .expect("valid template"),
+        );
         Some(pb)
     } else {
         None
@@ -48,17 +54,28 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         }
     };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.map_or(0, usize::from)).build()?;
-    let points = pool
-        .install(|| schedule::run(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, &case.soft, &sched, &tick))
+    let (points, failures) = pool
+        .install(|| {
+            if stiff {
+                schedule::run_stiff(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, case.soft.block_weight, &sched, &tick)
+                    .map(|s| (s.points, s.failures))
+            } else {
+                schedule::run(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, &case.soft, &sched, &tick).map(|p| (p, Vec::new()))
+            }
+        })
         .map_err(|e| anyhow::anyhow!("{}: broomstick: {e}", case.file))?;
     if let Some(pb) = bar {
         pb.finish_and_clear();
+    }
+    for (depth, _, o, message) in &failures {
+        eprintln!("warning: {}: stiff string at bit depth {depth:.1} m, {}: not solved ({message}); point left out", case.file, ops[*o].name);
     }
     let d = Display::new(a.output.units);
     let (l, f, t) = (d.length.0, d.force.0, d.torque.0);
     let doc = without_nulls(json!({
         "title": case.title,
         "buckling_clearance": case.soft.clearance.name(),
+        "model": if stiff { "stiff" } else { "soft" },
         "warnings": case.warnings,
         "points": points.iter().map(|p| json!({
             "bit_depth_m": p.bit_depth, "operation": ops[p.operation].name, "kind": ops[p.operation].kind.name(),
@@ -167,7 +184,10 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
             }
             let cells: String = (0..b.friction.len())
                 .map(|fi| {
-                    let p = points.iter().find(|p| p.operation == oi && p.friction == fi && p.bit_depth == depth).expect("every point computed");
+                    // A stiff solve that did not converge has no point.
+                    let Some(p) = points.iter().find(|p| p.operation == oi && p.friction == fi && p.bit_depth == depth) else {
+                        return format!("{:>11}", "-");
+                    };
                     let v = d.force(p.summary.hookload);
                     // A locked run with no (or a negative) hookload cannot be read on the rig.
                     let cell = if !(v.is_finite() && v >= 0.0) {
@@ -183,7 +203,7 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
             outln!("{:>12.0} {cells}", d.len(depth));
         }
     }
-    outln!("(* = the requested load is not carried: lock-up or a string too light for the WOB)");
+    outln!("(* = the requested load is not carried: lock-up or a string too light for the WOB; - = not solved)");
     outln!("at bit depth {:.1} {l}:", d.len(case.bit_depth));
     outln!("{:<22} {:>12} {:>12} {:>12} {:>8}", "operation", "μ cased/open", format!("HL {f}"), format!("ST {t}"), "limited");
     for p in points.iter().filter(|p| (p.bit_depth - case.bit_depth).abs() < 1e-6) {

@@ -87,6 +87,9 @@ pub struct StiffNode {
     pub in_contact: bool,
     /// Radial clearance of the largest diameter at the node, m.
     pub clearance: f64,
+    /// The offset in the hole's rotation-minimising frame (as the lateral
+    /// solve has it), m: what a neighbouring solve starts from.
+    pub frame_offset: [f64; 2],
     /// Force of the wall on the node, N.
     pub wall_force: f64,
     /// Effective tension, N.
@@ -261,6 +264,27 @@ impl StiffStringModel {
         Ok(StiffStringModel { connections, nodes, elements })
     }
 
+    /// `previous`'s offsets in the hole's frame at this model's nodes,
+    /// linear in MD between its nodes; zero beyond its ends and at this
+    /// model's two held ends.
+    fn interpolated_offsets(&self, previous: &StiffResult) -> Vec<[f64; 2]> {
+        let p = &previous.nodes;
+        let last = self.nodes.len() - 1;
+        self.nodes
+            .iter()
+            .enumerate()
+            .map(|(i, node)| {
+                let k = p.partition_point(|q| q.md <= node.md);
+                if i == 0 || i == last || k == 0 || k >= p.len() {
+                    return [0.0, 0.0];
+                }
+                let (a, b) = (&p[k - 1], &p[k]);
+                let s = if b.md > a.md { (node.md - a.md) / (b.md - a.md) } else { 0.0 };
+                [a.frame_offset[0] + s * (b.frame_offset[0] - a.frame_offset[0]), a.frame_offset[1] + s * (b.frame_offset[1] - a.frame_offset[1])]
+            })
+            .collect()
+    }
+
     /// Number of beam elements.
     pub fn len(&self) -> usize {
         self.elements.len()
@@ -319,6 +343,15 @@ impl StiffStringModel {
     /// Solves one load case as [`StiffStringModel::solve`] does, with every
     /// lateral solve by `route`.
     pub fn solve_by(&self, load: &LoadCase, options: &StiffOptions, route: Route) -> Result<StiffResult, ModelError> {
+        self.solve_from(load, options, route, None)
+    }
+
+    /// Solves as [`StiffStringModel::solve_by`] does, the lateral solve
+    /// started from `previous` (a solution of a neighbouring case, e.g. the
+    /// last bit depth of a trip schedule): its offsets in the hole's frame,
+    /// interpolated by MD; nodes outside its span start from the guess's
+    /// held ends on the axis.
+    pub fn solve_from(&self, load: &LoadCase, options: &StiffOptions, route: Route, previous: Option<&StiffResult>) -> Result<StiffResult, ModelError> {
         load.validate()?;
         let mass: Vec<f64> = self.elements.iter().map(|e| e.mass).collect();
         let n = self.nodes.len();
@@ -340,7 +373,7 @@ impl StiffStringModel {
         };
         march(&vec![0.0; n], &mut tension, &mut torque);
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
-        let mut start: Option<Vec<[f64; 2]>> = None;
+        let mut start: Option<Vec<[f64; 2]>> = previous.map(|p| self.interpolated_offsets(p));
         let mut report = SolverReport {
             outer_iterations: 0,
             lateral_iterations: 0,
@@ -389,10 +422,10 @@ impl StiffStringModel {
             // friction raises compression: the iterates only grow. Once the
             // string would have to be pushed from surface, it is locked.
             if load.axial_speed < 0.0 && t_new[0] + options.block_weight < 0.0 {
-                return Err(ModelError::Invalid {
+                return Err(ModelError::Locked {
                     item: "stiff-string solve".into(),
                     message: format!(
-                        "locked: the wall's friction holds the string (the hookload would fall to {:.1} kN after {} outer iterations: the surface would have to push)",
+                        "the wall's friction holds the string (the hookload would fall to {:.1} kN after {} outer iterations: the surface would have to push)",
                         (t_new[0] + options.block_weight) / 1e3,
                         report.outer_iterations
                     ),
@@ -445,6 +478,7 @@ impl StiffStringModel {
                     contact_angle_deg: angle,
                     in_contact: f > 0.0,
                     clearance: node.clearance,
+                    frame_offset: sol.offset[k],
                     wall_force: f,
                     effective_tension: tension[k],
                     torque: torque[k],
