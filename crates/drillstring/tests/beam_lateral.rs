@@ -331,3 +331,59 @@ fn gauge_stabiliser_and_bit_forces_follow_the_two_span_beam() {
         assert!((stab_force - stab_ref).abs() < 0.03 * stab_ref.abs(), "stabiliser at {a} m: stabiliser {stab_force} N vs {stab_ref} N");
     }
 }
+
+#[test]
+fn helical_range_mean_wall_force_follows_r_f2_over_4ei() {
+    // The pipe of the Dawson–Paslay test (300 m of 5-in pipe, 60°, 8.5-in
+    // hole, seeded imperfection), compression raised past the helical range:
+    // 0, 1, 2, 3 F_dp stay sinusoidal (the pipe snakes on the low side; its
+    // mean wall force is about half of the helix's), and at 5 and 6 F_dp the
+    // pipe winds round the hole (more than 5 turns over the middle 200 m) and
+    // its mean wall force per length there is within 10 % of Mitchell's
+    // r F²/(4EI) (seed 003; docs/soft-string.md). Measured: 0.93 and 0.94 of
+    // it (7 turns where a full helix of pitch √(8π²EI/F) would make 18: the
+    // winding is not complete over the span). Each solve starts from the last
+    // (0, 1, 2, 3, 3.5, 4, 5, 6 F_dp) and the state is path-dependent: with
+    // other iteration caps in the transition at 4 F_dp the ratio at 5 F_dp
+    // was 0.89–0.93. The transition needs many pseudo-time steps (2·10⁴ a
+    // stage allowed).
+    let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
+    let (w, inc) = (250.0, 60f64.to_radians());
+    let q = w * inc.sin();
+    let c = (8.5 - 5.0) * INCH / 2.0;
+    let (h, n) = (0.5, 600);
+    let f_dp = 2.0 * (ei * q / c).sqrt();
+    let mut start: Option<Vec<[f64; 2]>> = None;
+    let options = LateralOptions { max_iterations: 20000, ..LateralOptions::default() };
+    for fraction in [0.0, 1.0, 2.0, 3.0, 3.5, 4.0, 5.0, 6.0] {
+        let p = f_dp * fraction;
+        let elements = (0..n)
+            .map(|k| {
+                let side = 0.01 * q * ((k as f64 * 0.7).sin() + (k as f64 * 0.13).cos());
+                LateralElement { length: h, ei, tension: -p, lateral_weight: [-q, side], curvature: [0.0, 0.0] }
+            })
+            .collect();
+        let sol = LateralProblem { elements, clearance: vec![c; n + 1], rotation_friction: Vec::new() }.solve(start.as_deref(), &options);
+        // At 4 F_dp the sinusoid is giving way to the helix: that solve is
+        // left where it stands (residual ≈ 0.1 N, not converged) and the next
+        // starts from it.
+        assert!(sol.converged || fraction == 4.0, "P = {fraction} F_dp: residual {}", sol.residual);
+        let (a, b) = (n / 6, 5 * n / 6);
+        let mean = sol.wall_force[a..b].iter().map(|f| f[0].hypot(f[1])).sum::<f64>() / ((b - a) as f64 * h);
+        let helix = c * p * p / (4.0 * ei);
+        // Net turns of the offset round the hole's axis.
+        let turns = sol.offset[a..b]
+            .windows(2)
+            .map(|u| (u[1][1].atan2(u[1][0]) - u[0][1].atan2(u[0][0]) + 3.0 * std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI)
+            .sum::<f64>()
+            .abs()
+            / std::f64::consts::TAU;
+        if fraction >= 5.0 {
+            assert!(turns > 5.0, "P = {fraction} F_dp: {turns:.1} turns");
+            assert!((mean / helix - 1.0).abs() < 0.1, "P = {fraction} F_dp: mean wall force {mean:.0} N/m vs r F²/(4EI) = {helix:.0}");
+        } else if fraction >= 2.0 {
+            assert!(turns < 1.0 && mean < 0.7 * helix, "P = {fraction} F_dp: {turns:.1} turns, {mean:.0} vs {helix:.0} N/m");
+        }
+        start = Some(sol.offset.clone());
+    }
+}
