@@ -7,6 +7,54 @@ use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffResult, StiffS
 use drillstring::prelude::*;
 use wellpath::MinCurve;
 
+/// Checks the limp-pipe limit on `traj`: hookload within 1 % of the soft
+/// string's for pickup, slackoff and rotating, and the rotating torque the
+/// soft string's over √(1 + μ²) within 1 %.
+fn check_limp_limit(traj: &dyn wellpath::Trajectory, l: f64, label: &str) {
+    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
+    spec.material.youngs_modulus *= 1e-5;
+    let string = DrillString::new(vec![spec]).unwrap();
+    let hole = Hole::new(vec![HoleSection::open(l, 0.127 + 0.002, 0.25)]).unwrap();
+    let fluid = Fluid::uniform(1198.0);
+    let mesh = Mesh::build(traj, &string, &hole, &fluid, l, &MeshOptions::default()).unwrap();
+    let stiff = StiffStringModel::new(traj, &mesh).unwrap();
+    let soft_opts = SoftStringOptions { buckling: false, ..SoftStringOptions::default() };
+    for load in [LoadCase::trip_out(0.3), LoadCase::trip_in(0.3), LoadCase::rotate_off_bottom(100.0)] {
+        let soft = soft_string::solve(&mesh, &load, &soft_opts).unwrap();
+        let r = stiff.solve(&load, &StiffOptions::default()).unwrap();
+        assert!(r.solver.converged);
+        assert!(rel(r.hookload, soft.hookload_n) < 0.01, "{label} {}: stiff {} vs soft {}", load.name, r.hookload, soft.hookload_n);
+        if soft.surface_torque_n_m > 1.0 {
+            let climbing = soft.surface_torque_n_m / (1.0f64 + 0.25 * 0.25).sqrt();
+            assert!(rel(r.surface_torque, climbing) < 0.01, "{label} {}: torque {} vs {climbing}", load.name, r.surface_torque);
+        }
+    }
+}
+
+#[test]
+fn limp_pipe_follows_the_soft_string_on_random_3d_wells() {
+    // Five random 3-D wells (seeded: kick-off 200–600 m, then four legs of
+    // 300–500 m with inclination 0–70° and any azimuth, doglegs as they
+    // fall, up to about 20°/30 m), the limp-pipe limit of the test below on
+    // each.
+    let mut seed: u64 = 0x5eed_2026;
+    let mut next = move || {
+        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for well in 0..5 {
+        let mut rows = vec![(0.0, 0.0, 0.0)];
+        let mut md = 200.0 + 400.0 * next();
+        rows.push((md, 0.0, 0.0));
+        for _ in 0..4 {
+            md += 300.0 + 200.0 * next();
+            rows.push((md, 70.0 * next(), 360.0 * next()));
+        }
+        let traj = MinCurve::new(&survey(&rows));
+        check_limp_limit(&traj, md, &format!("well {well}"));
+    }
+}
+
 #[test]
 fn limp_pipe_in_a_tight_hole_is_the_soft_string() {
     // A 3-D well (build, turn, drop); 5-in pipe with E scaled by 10⁻⁵ (so EI
@@ -19,25 +67,7 @@ fn limp_pipe_in_a_tight_hole_is_the_soft_string() {
     // (docs/stiff-string.md).
     let traj =
         MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (400.0, 0.0, 0.0), (900.0, 40.0, 30.0), (1400.0, 55.0, 80.0), (1800.0, 45.0, 100.0), (2200.0, 45.0, 100.0)]));
-    let l = 2200.0;
-    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
-    spec.material.youngs_modulus *= 1e-5;
-    let string = DrillString::new(vec![spec]).unwrap();
-    let hole = Hole::new(vec![HoleSection::open(l, 0.127 + 0.002, 0.25)]).unwrap();
-    let fluid = Fluid::uniform(1198.0);
-    let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions::default()).unwrap();
-    let stiff = StiffStringModel::new(&traj, &mesh).unwrap();
-    let soft_opts = SoftStringOptions { buckling: false, ..SoftStringOptions::default() };
-    for load in [LoadCase::trip_out(0.3), LoadCase::trip_in(0.3), LoadCase::rotate_off_bottom(100.0)] {
-        let soft = soft_string::solve(&mesh, &load, &soft_opts).unwrap();
-        let r = stiff.solve(&load, &StiffOptions::default()).unwrap();
-        assert!(r.solver.converged);
-        assert!(rel(r.hookload, soft.hookload_n) < 0.01, "{}: stiff {} vs soft {}", load.name, r.hookload, soft.hookload_n);
-        if soft.surface_torque_n_m > 1.0 {
-            let climbing = soft.surface_torque_n_m / (1.0f64 + 0.25 * 0.25).sqrt();
-            assert!(rel(r.surface_torque, climbing) < 0.01, "{}: torque {} vs {climbing}", load.name, r.surface_torque);
-        }
-    }
+    check_limp_limit(&traj, 2200.0, "3-D well");
 }
 
 #[test]
