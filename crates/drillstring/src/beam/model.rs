@@ -53,6 +53,9 @@ struct BeamElement {
 /// when the lateral solve fails under it.
 const MIN_LOAD_SHARE: f64 = 1.0 / 64.0;
 
+/// Sweeps of the soft-string march that give the first tension.
+const SOFT_START_SWEEPS: usize = 3;
+
 /// Settings of the stiff-string solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StiffOptions {
@@ -371,7 +374,26 @@ impl StiffStringModel {
                 torque[k] = torque[k + 1] + node.mu_rotational * arm * f_wall;
             }
         };
+        // Off bottom, start from the soft string's tension: the wall force at
+        // each node the weight across the hole and the tension's pull round
+        // the bend, |w⊥ + T κ| over the node's share of length, marched to a
+        // fixed point (a few sweeps; the beam then corrects it). On bottom
+        // the first solve under that estimate of the compressed part failed
+        // more often than under the frictionless tension: start from that.
         march(&vec![0.0; n], &mut tension, &mut torque);
+        let frictionless = tension.clone();
+        let sweeps = if load.wob > 0.0 { 0 } else { SOFT_START_SWEEPS };
+        for _ in 0..sweeps {
+            let wall: Vec<f64> = (0..n)
+                .map(|k| {
+                    let share = |e: Option<&BeamElement>| {
+                        e.map_or(Vec3::new(0.0, 0.0, 0.0), |e| ((Vec3::DOWN * e.w).reject(self.nodes[k].tangent) + e.curvature * tension[k]) * (0.5 * e.length))
+                    };
+                    (share(k.checked_sub(1).map(|j| &self.elements[j])) + share(self.elements.get(k))).norm()
+                })
+                .collect();
+            march(&wall, &mut tension, &mut torque);
+        }
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
         let mut start: Option<Vec<[f64; 2]>> = previous.map(|p| self.interpolated_offsets(p));
         let mut report = SolverReport {
@@ -384,11 +406,12 @@ impl StiffStringModel {
             time_steps: 0,
         };
         let mut solution = None;
-        // The tension of the last converged lateral solve, and the share of
-        // the march's change taken towards the next: halved when the lateral
-        // solve fails under the new compression, doubled back after a success
-        // (a continuation in the axial load).
-        let mut base = tension.clone();
+        // The tension of the last converged lateral solve (at first the
+        // frictionless one), and the share of the change taken towards the
+        // next: halved when the lateral solve fails under the new
+        // compression, doubled back after a success (a continuation in the
+        // axial load).
+        let mut base = frictionless;
         let mut share = 1.0;
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
@@ -405,7 +428,7 @@ impl StiffStringModel {
             report.residual = sol.residual;
             report.max_penetration = sol.max_penetration;
             if !sol.converged {
-                if report.outer_iterations == 1 || share < MIN_LOAD_SHARE {
+                if share < MIN_LOAD_SHARE {
                     solution = Some(sol);
                     break;
                 }
