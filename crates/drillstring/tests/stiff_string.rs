@@ -152,3 +152,39 @@ fn time_integration_and_direct_newton_agree() {
         assert!(compared > 50, "{}: {compared} joints compared", load.name);
     }
 }
+
+#[test]
+fn whole_model_bha_follows_the_beam_closed_forms() {
+    // The case path (components → mesh → beam): a horizontal hole, 8.5 in,
+    // frictionless (so the compression is the WOB all along the horizontal
+    // BHA), 6.5 × 2.8125-in collars above the bit, 5-in pipe above them,
+    // mesh 0.1 m. (1) Slick: the bit's side force and the tangency length
+    // follow Lubinski–Woods with q the collar's buoyed weight, WOB 0–100 kN,
+    // within 2 % (measured: side force 2·10⁻⁵, tangency 1.1 %, the mesh's
+    // 0.1 m). A gauge stabiliser through the whole model is not checked
+    // against the point-pin two-span beam: its blades put two or more
+    // nodes at zero clearance, a short clamp that carries a couple (the
+    // point pin is checked at the lateral level, `beam_lateral.rs`).
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (600.0, 0.0, 0.0), (900.0, 90.0, 0.0), (1200.0, 90.0, 0.0)]));
+    let l = 1200.0;
+    let hole = Hole::new(vec![HoleSection::open(l, 8.5 * 0.0254, 0.0)]).unwrap();
+    let fluid = Fluid::uniform(1198.0);
+    let collar = |length: f64| ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 6.5 * 0.0254, 2.8125 * 0.0254, length, 1500.0);
+    let pipe = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 1000.0, DP_WEIGHT);
+    let c = (8.5 - 6.5) * 0.0254 / 2.0;
+    let options = MeshOptions { step: 0.1, ..MeshOptions::default() };
+    let slick = DrillString::new(vec![collar(200.0), pipe]).unwrap();
+    let mesh = Mesh::build(&traj, &slick, &hole, &fluid, l, &options).unwrap();
+    let (ei, q) = (mesh.elements.last().unwrap().ei, mesh.elements.last().unwrap().w_buoyed);
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    for wob in [0.0, 50e3, 100e3] {
+        let load = LoadCase::rotary_drilling(wob, 0.0, 60.0, 0.001);
+        let r = model.solve(&load, &StiffOptions::default()).unwrap();
+        let (l_ref, r_ref) = common::bha::lubinski_woods(ei, q, c, wob);
+        // Tangency: the deepest node on the wall above the bit.
+        let bit = r.nodes.last().unwrap().md;
+        let touching = r.nodes.iter().rev().skip(1).find(|n| n.in_contact).unwrap();
+        assert!(rel(bit - touching.md, l_ref) < 0.02, "WOB {wob}: tangency {} m vs {l_ref} m", bit - touching.md);
+        assert!(rel(r.bit_side_force, r_ref) < 0.02, "WOB {wob}: bit side force {} N vs {r_ref} N", r.bit_side_force);
+    }
+}

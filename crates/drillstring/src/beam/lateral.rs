@@ -326,9 +326,10 @@ impl LateralProblem {
         let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
         // The wall's smoothing width, per node (see WALL_ONSET).
         let width: Vec<f64> = penalty.iter().map(|&k| WALL_ONSET * load_scale / k).collect();
-        // The wall force k (|u| − c) cannot be resolved finer than the
-        // round-off of |u| − c times k: the tolerance never goes below it.
-        let round_off = 100.0 * f64::EPSILON * penalty.iter().zip(&self.clearance).fold(0.0f64, |m, (&k, &c)| m.max(k * c.abs()));
+        // A nodal force of about (K_ii + k) c cannot be resolved finer than
+        // its round-off: the tolerance never goes below 1000 ε times the
+        // largest (short, stiff elements under compression reach it).
+        let round_off = 1e3 * f64::EPSILON * (0..nodes).map(|i| (k.get(i * DOF, i * DOF).abs() + penalty[i]) * self.clearance[i].abs()).fold(0.0f64, f64::max);
         let tol = (options.tolerance * load_scale).max(round_off);
         LateralSystem { k, f, penalty, width, tol, x }
     }

@@ -1,6 +1,8 @@
 //! Shared set-ups for the physics tests.
 #![allow(dead_code)]
 
+pub mod bha;
+
 use drillstring::prelude::*;
 use wellpath::{MinCurve, Station, Survey};
 
