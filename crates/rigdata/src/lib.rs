@@ -1,0 +1,30 @@
+//! Rig data ingest (issue 8, in progress): LAS 2.0 logs, the drilling
+//! channels their mnemonics stand for, and units to SI. Parsing and
+//! conversion only, no physics. Not there yet: WITSML 1.4.1.1, CSV, the
+//! embedded database, and the interpretation built on them.
+
+#![deny(missing_docs)]
+
+pub mod channels;
+pub mod las;
+pub mod log;
+pub mod units;
+
+pub use channels::{Channel, ChannelMap};
+pub use log::{Log, LogChannel};
+pub use units::{Quantity, Unit};
+
+/// What can go wrong reading rig data.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RigDataError {
+    /// A file does not follow its format; `line` is 1-based (0: the whole file).
+    #[error("{file}:{line}: {message}")]
+    Format {
+        /// The file.
+        file: String,
+        /// The line.
+        line: usize,
+        /// What was expected.
+        message: String,
+    },
+}

@@ -1,0 +1,38 @@
+//! The readers never panic: random bytes, and random mutations of a valid
+//! LAS file (lines dropped, doubled, truncated, characters changed).
+
+use proptest::prelude::*;
+use rigdata::{las, ChannelMap, Log};
+
+const VALID: &str = "~V\nVERS. 2.0 : v\nWRAP. YES : w\n~W\nNULL. -999.25 : n\nSTRT.s 0 : s\n~C\nTIME.s : t\nHKLD.klbf : h\nTQA.kN.m : q\nRPMA.rpm : r\n~P\nMW.ppg 10 : mud\n~A\n0\n1 2 3\n1 -999.25 2\n3 4 5\n";
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_text_never_panics(text in "\\PC{0,400}") {
+        if let Ok(file) = las::read(&text, "fuzz") {
+            let _ = Log::from_las(&file, &ChannelMap::new(), "fuzz");
+        }
+    }
+
+    #[test]
+    fn mutated_files_never_panic(ops in proptest::collection::vec((0usize..4, 0usize..40, any::<char>()), 0..12)) {
+        let mut lines: Vec<String> = VALID.lines().map(String::from).collect();
+        for (op, at, c) in ops {
+            if lines.is_empty() { break; }
+            let i = at % lines.len();
+            match op {
+                0 => { lines.remove(i); }
+                1 => { let l = lines[i].clone(); lines.insert(i, l); }
+                2 => { let cut = lines[i].chars().count() / 2; lines[i] = lines[i].chars().take(cut).collect(); }
+                _ => { let mut chars: Vec<char> = lines[i].chars().collect(); if !chars.is_empty() { let k = at % chars.len(); chars[k] = c; } lines[i] = chars.into_iter().collect(); }
+            }
+        }
+        let text = lines.join("\n");
+        if let Ok(file) = las::read(&text, "fuzz") {
+            let _ = Log::from_las(&file, &ChannelMap::new(), "fuzz");
+            let _ = las::read(&las::write(&file), "again");
+        }
+    }
+}
