@@ -103,7 +103,7 @@ impl Channel {
             Channel::StandpipePressure => &["sppa", "spp", "pump", "stand pipe pressure", "standpipe pressure", "pump pressure"],
             Channel::FlowIn => &["mfia", "flowin", "flow in", "mud flow in", "tfla"],
             Channel::Rop => &["ropa", "rop", "rop avg", "rate of penetration", "rop_avg"],
-            Channel::Heave => &["heave", "rig heave", "hve"],
+            Channel::Heave => &["heave", "rig heave", "righeave", "hve"],
             Channel::RigActivity => &["actc", "rigactivitycode", "rig activity code", "rig mode", "rigmode", "activity"],
         }
     }

@@ -1,14 +1,17 @@
-//! Rig data ingest (issue 8, in progress): LAS 2.0 logs, the drilling
-//! channels their mnemonics stand for, and units to SI. Parsing and
-//! conversion only, no physics. Not there yet: WITSML 1.4.1.1, CSV, the
-//! embedded database, and the interpretation built on them.
+//! Rig data ingest (issue 8, in progress): LAS 2.0 and WITSML 1.4.1.1 logs,
+//! the drilling channels their mnemonics stand for, units to SI, ISO-8601
+//! times to UTC. Parsing and conversion only, no physics. Not there yet:
+//! CSV, WITSML trajectory/tubular/wbGeometry, the embedded database, and the
+//! interpretation built on them.
 
 #![deny(missing_docs)]
 
 pub mod channels;
 pub mod las;
 pub mod log;
+pub mod time;
 pub mod units;
+pub mod witsml;
 
 pub use channels::{Channel, ChannelMap};
 pub use log::{Log, LogChannel};

@@ -36,3 +36,22 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_witsml_never_panics(cut in 0usize..400, c in any::<char>(), at in 0usize..400) {
+        let good = "<logs><log><name>L</name><indexType>date time</indexType><nullValue>-999.25</nullValue><logCurveInfo><mnemonic>HKLD</mnemonic><unit>N</unit></logCurveInfo><logData><mnemonicList>Time,HKLD</mnemonicList><unitList>unitless,N</unitList><data>2016-07-01T00:00:00Z,1</data><data>2016-07-01T00:00:01Z,-999.25</data></logData></log></logs>";
+        let mut chars: Vec<char> = good.chars().collect();
+        let k = at % chars.len();
+        chars[k] = c;
+        chars.truncate(cut.max(1).min(chars.len()));
+        let text: String = chars.into_iter().collect();
+        if let Ok(logs) = rigdata::witsml::read_logs(&text, "fuzz") {
+            for log in &logs {
+                let _ = Log::from_witsml(log, &ChannelMap::new(), "fuzz");
+            }
+        }
+    }
+}
