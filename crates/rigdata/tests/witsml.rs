@@ -32,7 +32,8 @@ fn every_volve_log_of_a_wellbore_ingests() {
     // value NaN exactly where the file's cell is empty or the null value
     // (−999.25), the time index strictly increasing UTC seconds within the
     // release's dates (July 2016), and every curve that maps to a drilling
-    // channel carrying a unit of its quantity (else from_witsml fails).
+    // channel carrying a unit of its quantity (else from_witsml fails), or
+    // none, which is warned about.
     let mut files = Vec::new();
     xml_files(&wellbore(), &mut files);
     assert_eq!(files.len(), 3, "{files:?}");
@@ -67,8 +68,9 @@ fn every_volve_log_of_a_wellbore_ingests() {
         }
         let si = Log::from_witsml(log, &map, &name).unwrap();
         assert_eq!(si.channels.len(), log.curves.len());
-        if log.name == "TripTime" {
-            // RIGHEAVE is declared 'unitless' here: said and not used as heave.
+        if log.name == "GenTime" {
+            // RIGHEAVE is declared 'unitless' in F-7's GenTime (m in F-4's):
+            // said, and not used as heave.
             assert!(si.warnings.iter().any(|w| w.contains("RIGHEAVE")), "{:?}", si.warnings);
             assert!(si.get(Channel::Heave).is_none());
         }
