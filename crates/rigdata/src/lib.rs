@@ -1,12 +1,13 @@
-//! Rig data ingest (issue 8, in progress): LAS 2.0 and WITSML 1.4.1.1 logs,
+//! Rig data ingest (issue 8, in progress): LAS 2.0, WITSML 1.4.1.1 and CSV logs,
 //! the drilling channels their mnemonics stand for, units to SI, ISO-8601
 //! times to UTC. Parsing and conversion only, no physics. Not there yet:
-//! CSV, WITSML trajectory/tubular/wbGeometry, the embedded database, and the
+//! WITSML trajectory/tubular/wbGeometry, the embedded database, and the
 //! interpretation built on them.
 
 #![deny(missing_docs)]
 
 pub mod channels;
+pub mod csv_log;
 pub mod las;
 pub mod log;
 pub mod time;

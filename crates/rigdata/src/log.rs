@@ -105,6 +105,11 @@ impl Log {
         Log::from_columns(columns, map, source)
     }
 
+    /// A CSV file's columns in SI (see [`Log::from_columns`]).
+    pub fn from_csv(columns: &[crate::csv_log::CsvColumn], map: &ChannelMap, source: &str) -> Result<Log, RigDataError> {
+        Log::from_columns(columns.iter().map(|c| Column { mnemonic: &c.name, unit: &c.unit, line: 1, values: &c.values }), map, source)
+    }
+
     /// The first channel mapped to `channel`.
     pub fn get(&self, channel: Channel) -> Option<&LogChannel> {
         self.channels.iter().find(|c| c.channel == Some(channel))

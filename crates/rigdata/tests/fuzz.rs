@@ -55,3 +55,14 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_csv_never_panics(text in "[-0-9a-zA-Z.,:\\[\\]() \n\"TZ]{0,300}") {
+        if let Ok(columns) = rigdata::csv_log::read(&text, "fuzz") {
+            let _ = Log::from_csv(&columns, &ChannelMap::new(), "fuzz");
+        }
+    }
+}
