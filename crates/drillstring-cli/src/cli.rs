@@ -26,6 +26,27 @@ pub enum Command {
     Broomstick(BroomstickArgs),
     /// Print the embedded example case (seed 001 extended-reach well) as TOML.
     Example,
+    /// Import rig logs (LAS 2.0, WITSML 1.4.1.1 log XML, CSV with units in
+    /// the header) into a well's SQLite database; a file already imported
+    /// adds nothing, an interrupted import leaves the database as it was.
+    Ingest(IngestArgs),
+}
+
+/// `ingest` arguments.
+#[derive(Debug, Args)]
+pub struct IngestArgs {
+    /// Log files (.las, .xml, .csv).
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// The database (created if missing).
+    #[arg(long)]
+    pub db: PathBuf,
+    /// The well's name (default: the database's file stem).
+    #[arg(long)]
+    pub well: Option<String>,
+    /// Channel overrides (TOML: [channels] MNEMONIC = "hookload" | "ignore").
+    #[arg(long)]
+    pub channels: Option<PathBuf>,
 }
 
 /// Output options shared by the commands.

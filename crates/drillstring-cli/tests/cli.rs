@@ -342,3 +342,76 @@ fn stiff_broomstick_follows_the_soft_one() {
     }
     assert!(compared >= 10, "{compared} points compared");
 }
+
+#[test]
+fn ingest_is_idempotent_and_atomic() {
+    // Real WITSML (Volve 15/9-F-7, three logs) and a LAS file written by
+    // lasio go into one database; the same files again add nothing. A large
+    // LAS import killed midway leaves no trace; run again, it lands whole.
+    let dir = tmp("ingest");
+    let db = dir.join("well.sqlite");
+    let rigdata = Path::new(env!("CARGO_MANIFEST_DIR")).join("../rigdata/tests/data");
+    let volve = rigdata.join("volve/Norway-Statoil-NO 15_$47$_9-F-7/1/log/1");
+    let files: Vec<String> = ["1/1/00001.xml", "2/1/00001.xml", "4/1/00001.xml"]
+        .iter()
+        .map(|f| volve.join(f).display().to_string())
+        .chain([rigdata.join("lasio_unwrapped.las").display().to_string()])
+        .collect();
+    let mut args = vec!["ingest", "--db", db.to_str().unwrap(), "--well", "F-7"];
+    args.extend(files.iter().map(String::as_str));
+    let first = run(&args);
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    let text = String::from_utf8_lossy(&first.stdout);
+    assert_eq!(text.matches("samples ×").count(), 4, "{text}");
+    let again = run(&args);
+    assert!(again.status.success());
+    assert_eq!(String::from_utf8_lossy(&again.stdout).matches("already imported").count(), 4);
+    let count = |db: &Path| -> (usize, usize) {
+        let store = rigdata::store::Store::open(db).unwrap();
+        (store.sources("big").unwrap(), store.samples("big", "hookload", f64::NEG_INFINITY, f64::INFINITY).unwrap().len())
+    };
+    {
+        let store = rigdata::store::Store::open(&db).unwrap();
+        assert_eq!(store.sources("F-7").unwrap(), 4);
+        // lasio's file: 240 hookload samples, 3 of them NULL.
+        let hk = store.samples("F-7", "hookload", 0.0, 300.0).unwrap();
+        assert_eq!(hk.len(), 240);
+        assert_eq!(hk.iter().filter(|s| s.1.is_nan()).count(), 3);
+    }
+    // A big LAS file: 400,000 rows of 8 curves.
+    let big = dir.join("big.las");
+    let mut las = String::from("~V\nVERS. 2.0 : v\nWRAP. NO : w\n~W\nNULL. -999.25 : n\n~C\nTIME.s : t\nHKLD.kN : h\nTQA.kN.m : q\nRPMA.rpm : r\nBITDEP.m : b\nDMEA.m : d\nBPOS.m : p\nSPPA.kPa : s\n~A\n");
+    for i in 0..400_000 {
+        let t = i as f64;
+        las.push_str(&format!("{t} {} 12.5 120 {} 3000 {} 20000\n", 1500.0 + (t * 0.01).sin(), 2000.0 + t * 1e-3, 30.0 - (t % 100.0) * 0.2));
+    }
+    std::fs::write(&big, las).unwrap();
+    let big_db = dir.join("big.sqlite");
+    let mut child = bin().args(["ingest", "--db", big_db.to_str().unwrap(), big.to_str().unwrap()]).spawn().unwrap();
+    // Kill it while its transaction writes: once the write-ahead log holds
+    // more than 4 MB of the 25 MB of samples (pages spilled before commit).
+    let wal = dir.join("big.sqlite-wal");
+    let start = std::time::Instant::now();
+    let mut midway = false;
+    while start.elapsed().as_secs() < 60 {
+        if std::fs::metadata(&wal).map(|m| m.len() > 4 << 20).unwrap_or(false) {
+            midway = child.try_wait().unwrap().is_none();
+            break;
+        }
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    let (sources, samples) = count(&big_db);
+    if midway {
+        assert_eq!((sources, samples), (0, 0), "a partial import survived the kill");
+    } else {
+        // It finished before the log grew that far: whole.
+        assert_eq!((sources, samples), (1, 400_000));
+    }
+    assert!(run(&["ingest", "--db", big_db.to_str().unwrap(), big.to_str().unwrap()]).status.success());
+    assert_eq!(count(&big_db), (1, 400_000));
+}

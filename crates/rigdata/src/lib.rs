@@ -1,8 +1,8 @@
 //! Rig data ingest (issue 8, in progress): LAS 2.0, WITSML 1.4.1.1 and CSV logs,
 //! the drilling channels their mnemonics stand for, units to SI, ISO-8601
-//! times to UTC. Parsing and conversion only, no physics. Not there yet:
-//! WITSML trajectory/tubular/wbGeometry, the embedded database, and the
-//! interpretation built on them.
+//! times to UTC, and the embedded database they are stored in. Parsing and
+//! storage only, no physics. Not there yet: WITSML trajectory, tubular and
+//! wbGeometry objects, and the interpretation built on the logs.
 
 #![deny(missing_docs)]
 
@@ -10,6 +10,7 @@ pub mod channels;
 pub mod csv_log;
 pub mod las;
 pub mod log;
+pub mod store;
 pub mod time;
 pub mod units;
 pub mod witsml;

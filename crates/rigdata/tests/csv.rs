@@ -46,3 +46,31 @@ fn malformed_csv_says_where() {
     let e = Log::from_csv(&read("Hookload [furlong]\n1\n", "c.csv").unwrap(), &ChannelMap::new(), "c.csv").unwrap_err().to_string();
     assert!(e.contains("'furlong' is not known"), "{e}");
 }
+
+#[test]
+fn the_store_keeps_samples_and_imports_once() {
+    // A CSV log into a fresh database: the hookload comes back in SI over a
+    // time range; the same bytes again add nothing.
+    let dir = std::env::temp_dir().join(format!("rigdata-store-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let db = dir.join("w.sqlite");
+    let _ = std::fs::remove_file(&db);
+    let mut text = String::from("Time,Hookload [klbf]\n");
+    for i in 0..10_000 {
+        text.push_str(&format!("{},{}\n", i, 100.0 + (i % 7) as f64));
+    }
+    let log = Log::from_csv(&read(&text, "s.csv").unwrap(), &ChannelMap::new(), "s.csv").unwrap();
+    let mut store = rigdata::store::Store::open(&db).unwrap();
+    assert!(matches!(store.import("W", "s.csv", text.as_bytes(), &log).unwrap(), rigdata::store::Imported::New { samples: 10_000, .. }));
+    assert!(matches!(store.import("W", "s.csv", text.as_bytes(), &log).unwrap(), rigdata::store::Imported::AlreadyThere { .. }));
+    assert_eq!(store.sources("W").unwrap(), 1);
+    // Samples 5000–5100 s (inside one 4096-sample chunk) and 8190–8200 s
+    // (across two).
+    for (from, to) in [(5000.0, 5100.0), (8190.0, 8200.0)] {
+        let s = store.samples("W", "hookload", from, to).unwrap();
+        assert_eq!(s.len(), (to - from) as usize + 1);
+        for (t, v) in s {
+            assert!((v - (100.0 + (t as usize % 7) as f64) * 4_448.221_615_260_5).abs() < 1e-6);
+        }
+    }
+}
