@@ -27,6 +27,7 @@ pub mod component;
 pub mod error;
 pub mod fluid;
 pub mod hole;
+pub mod interpret;
 pub mod material;
 pub mod mesh;
 pub mod schedule;
