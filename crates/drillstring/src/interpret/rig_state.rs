@@ -175,14 +175,14 @@ pub fn classify(c: &Channels, t: &Thresholds) -> Vec<RigState> {
     let mut state = RigState::Unknown;
     let mut candidate = (RigState::Unknown, f64::NEG_INFINITY);
     let mut out = Vec::with_capacity(n);
-    for i in 0..n {
+    for (i, &v) in speed.iter().enumerate() {
         let in_slips = slips.update(c.hookload[i], (t.slips_hookload.0, t.slips_hookload.1));
         // "Below" conditions: enter under the first value, leave over the second.
         let off = c.hole_depth[i] - c.bit_depth[i];
         let on_bottom = bottom.update(off, (t.on_bottom.0, t.on_bottom.1));
         let turning = rotating.update(c.rpm[i], t.rotating);
         let flowing = pumping.update(c.flow.get(i).copied().unwrap_or(0.0), t.pumping);
-        let moves = moving.update(speed[i].abs(), t.moving);
+        let moves = moving.update(v.abs(), t.moving);
         let raw = if c.hookload[i].is_nan() || c.bit_depth[i].is_nan() {
             RigState::Unknown
         } else if in_slips {
@@ -194,7 +194,7 @@ pub fn classify(c: &Channels, t: &Thresholds) -> Vec<RigState> {
                 RigState::Sliding
             }
         } else if moves {
-            match (speed[i] > 0.0, turning) {
+            match (v > 0.0, turning) {
                 (true, true) => RigState::Reaming,
                 (true, false) => RigState::TrippingIn,
                 (false, true) => RigState::BackReaming,
