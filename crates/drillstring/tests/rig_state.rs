@@ -2,9 +2,21 @@
 
 use drillstring::interpret::rig_state::{classify, Channels, RigState, Thresholds};
 
+/// A generated log (SI) and its true states.
+#[derive(Default)]
+struct Generated {
+    time: Vec<f64>,
+    bit: Vec<f64>,
+    hole: Vec<f64>,
+    hookload: Vec<f64>,
+    rpm: Vec<f64>,
+    flow: Vec<f64>,
+    truth: Vec<RigState>,
+}
+
 /// A 1 Hz log through every state with its truth: 1 % hookload noise,
 /// ±1 rpm, ±2 cm on depths, ±20 L/min on flow (seeded).
-fn generated() -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<RigState>) {
+fn generated() -> Generated {
     use RigState::*;
     let plan: [(RigState, usize); 14] = [
         (InSlips, 60),
@@ -29,7 +41,7 @@ fn generated() -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, V
     };
     let (block, string) = (300e3, 900e3);
     let (mut t, mut bit, mut hole) = (0.0, 2000.0, 2600.0);
-    let mut out: (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<RigState>) = Default::default();
+    let mut out = Generated::default();
     for (state, seconds) in plan {
         if matches!(state, Reaming) {
             // Ream down to bottom in this stand.
@@ -52,17 +64,17 @@ fn generated() -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, V
             if matches!(state, RotaryDrilling | Sliding) {
                 hole = bit;
             }
-            if matches!(state, BackReaming) && out.0.last().is_some() && hole - bit < 1.0 {
+            if matches!(state, BackReaming) && !out.time.is_empty() && hole - bit < 1.0 {
                 // Pull off bottom first.
                 bit = hole - 2.0;
             }
-            out.0.push(t);
-            out.1.push(bit + 0.02 * noise());
-            out.2.push(hole);
-            out.3.push(load * (1.0 + 0.01 * noise()));
-            out.4.push((rpm + noise() / 60.0).max(0.0));
-            out.5.push((flow + 20.0 / 60_000.0 * noise()).max(0.0));
-            out.6.push(state);
+            out.time.push(t);
+            out.bit.push(bit + 0.02 * noise());
+            out.hole.push(hole);
+            out.hookload.push(load * (1.0 + 0.01 * noise()));
+            out.rpm.push((rpm + noise() / 60.0).max(0.0));
+            out.flow.push((flow + 20.0 / 60_000.0 * noise()).max(0.0));
+            out.truth.push(state);
             t += 1.0;
         }
     }
@@ -81,11 +93,11 @@ fn generated_log_states_are_right_on_95_percent() {
         &Channels { time: &time, bit_depth: &bit, hole_depth: &hole, hookload: &hookload, rpm: &rpm, flow: &flow },
         &Thresholds::for_block_weight(300e3),
     );
-    let right = states.iter().zip(&truth).filter(|(a, b)| a == b).count();
+    let right = states.iter().zip(truth).filter(|(a, b)| a == b).count();
     let share = right as f64 / truth.len() as f64;
     assert!(share >= 0.95, "right on {:.1} % of samples", 100.0 * share);
     let changes = |s: &[RigState]| s.windows(2).filter(|w| w[0] != w[1]).count();
-    let (got, want) = (changes(&states), changes(&truth));
+    let (got, want) = (changes(&states), changes(truth));
     assert!(got <= want + 3, "{got} state changes where the truth has {want}");
     // Every run lasts at least the minimum duration (except the first).
     let mut run = 0;
