@@ -88,11 +88,10 @@ fn generated_log_states_are_right_on_95_percent() {
     // bit-speed window at the ends of movements); no state shorter than the
     // 5 s minimum, so the state changes as often as the truth does, or
     // nearly.
-    let (time, bit, hole, hookload, rpm, flow, truth) = generated();
-    let states = classify(
-        &Channels { time: &time, bit_depth: &bit, hole_depth: &hole, hookload: &hookload, rpm: &rpm, flow: &flow },
-        &Thresholds::for_block_weight(300e3),
-    );
+    let g = generated();
+    let truth = &g.truth;
+    let channels = Channels { time: &g.time, bit_depth: &g.bit, hole_depth: &g.hole, hookload: &g.hookload, rpm: &g.rpm, flow: &g.flow };
+    let states = classify(&channels, &Thresholds::for_block_weight(300e3));
     let right = states.iter().zip(truth).filter(|(a, b)| a == b).count();
     let share = right as f64 / truth.len() as f64;
     assert!(share >= 0.95, "right on {:.1} % of samples", 100.0 * share);
