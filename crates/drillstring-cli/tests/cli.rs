@@ -415,3 +415,59 @@ fn ingest_is_idempotent_and_atomic() {
     assert!(run(&["ingest", "--db", big_db.to_str().unwrap(), big.to_str().unwrap()]).status.success());
     assert_eq!(count(&big_db), (1, 400_000));
 }
+
+#[test]
+fn volve_rig_state_against_the_logged_activity_code() {
+    // Real data, Volve 15/9-F-7 GenTime (3,016 samples, 2–3 s): our rig
+    // state from hookload, bit and hole depth, RPM and flow (block weight
+    // 650 kN, README) against Baker's RigActivityCode, a reference label, not
+    // the truth: the confusion table is reported (docs/rig-data.md), not
+    // tuned. Checked: every sample is classified and counted once.
+    use drillstring::interpret::rig_state::{classify, Channels, Thresholds};
+    use rigdata::{witsml::read_logs, Channel, ChannelMap, Log};
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../rigdata/tests/data/volve/Norway-Statoil-NO 15_$47$_9-F-7/1/log/1/4/1/00001.xml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let log = Log::from_witsml(&read_logs(&text, "GenTime").unwrap()[0], &ChannelMap::new(), "GenTime").unwrap();
+    let get = |c: Channel| log.get(c).unwrap_or_else(|| panic!("no {}", c.name())).values.clone();
+    let (time, bit, hole, hookload, rpm, flow, code) = (
+        get(Channel::Time),
+        get(Channel::BitDepth),
+        get(Channel::HoleDepth),
+        get(Channel::Hookload),
+        get(Channel::SurfaceRpm),
+        get(Channel::FlowIn),
+        get(Channel::RigActivity),
+    );
+    let states = classify(
+        &Channels { time: &time, bit_depth: &bit, hole_depth: &hole, hookload: &hookload, rpm: &rpm, flow: &flow },
+        &Thresholds::for_block_weight(650e3),
+    );
+    let mut table: std::collections::BTreeMap<(i64, &str), usize> = Default::default();
+    for (s, c) in states.iter().zip(&code) {
+        let base = if c.is_finite() { (*c as i64) % 10 } else { -1 };
+        *table.entry((base, s.name())).or_default() += 1;
+    }
+    eprintln!("GenTime: Baker code (mod 10) × our state: {table:?}");
+    assert_eq!(table.values().sum::<usize>(), time.len());
+    // TripTime (4,674 samples, 17–60 s): `Depth` is the bit's here (the trap
+    // of drilling-channels.md: mapped by an override); no hole depth, RPM or
+    // flow: the hole is the wellbore's 1,083 m, the rest zero.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../rigdata/tests/data/volve/Norway-Statoil-NO 15_$47$_9-F-7/1/log/1/1/1/00001.xml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let map = ChannelMap::with_overrides("[channels]\nDepth = \"bit_depth\"\n", "map").unwrap();
+    let log = Log::from_witsml(&read_logs(&text, "TripTime").unwrap()[0], &map, "TripTime").unwrap();
+    let get = |c: Channel| log.get(c).unwrap_or_else(|| panic!("no {}", c.name())).values.clone();
+    let (time, bit, hookload, code) = (get(Channel::Time), get(Channel::BitDepth), get(Channel::Hookload), get(Channel::RigActivity));
+    let (hole, zero) = (vec![1083.0; time.len()], vec![0.0; time.len()]);
+    let mut thresholds = Thresholds::for_block_weight(650e3);
+    // Samples 17–60 s apart: the speed over two samples, no wait.
+    (thresholds.velocity_window, thresholds.min_duration) = (120.0, 0.0);
+    let states = classify(&Channels { time: &time, bit_depth: &bit, hole_depth: &hole, hookload: &hookload, rpm: &zero, flow: &zero }, &thresholds);
+    let mut table: std::collections::BTreeMap<(i64, &str), usize> = Default::default();
+    for (s, c) in states.iter().zip(&code) {
+        let base = if c.is_finite() { (*c as i64) % 10 } else { -1 };
+        *table.entry((base, s.name())).or_default() += 1;
+    }
+    eprintln!("TripTime: Baker code (mod 10) × our state: {table:?}");
+    assert_eq!(table.values().sum::<usize>(), time.len());
+}
