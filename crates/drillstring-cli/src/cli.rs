@@ -30,6 +30,25 @@ pub enum Command {
     /// the header) into a well's SQLite database; a file already imported
     /// adds nothing, an interrupted import leaves the database as it was.
     Ingest(IngestArgs),
+    /// Write a case file (trajectory, string, hole) from a WITSML 1.4.1.1
+    /// wellbore folder (its trajectory, tubular and wbGeometry objects).
+    ImportWitsml(ImportWitsmlArgs),
+}
+
+/// `import-witsml` arguments.
+#[derive(Debug, Args)]
+pub struct ImportWitsmlArgs {
+    /// The wellbore's folder (searched for trajectory/, tubular/ and wbGeometry/ XML).
+    pub dir: PathBuf,
+    /// The case file to write.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Which tubular (by its WITSML name) is the string (default: the longest).
+    #[arg(long)]
+    pub tubular: Option<String>,
+    /// Fluid density (default seawater, "1025 kg/m3").
+    #[arg(long, default_value = "1025 kg/m3")]
+    pub density: String,
 }
 
 /// `ingest` arguments.

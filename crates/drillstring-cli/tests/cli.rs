@@ -471,3 +471,25 @@ fn volve_rig_state_against_the_logged_activity_code() {
     eprintln!("TripTime: Baker code (mod 10) × our state: {table:?}");
     assert_eq!(table.values().sum::<usize>(), time.len());
 }
+
+#[test]
+fn import_witsml_builds_a_case_that_check_accepts() {
+    // Volve 15/9-F-7: 42 stations to 1,083 m with at most 9.5° (the data's
+    // README), its longest tubular as the string, three wbGeometry sections
+    // (riser and two casings) as the hole; `check` accepts the case.
+    let dir = tmp("import-witsml");
+    let case = dir.join("f7.toml");
+    let wellbore = Path::new(env!("CARGO_MANIFEST_DIR")).join("../rigdata/tests/data/volve/Norway-Statoil-NO 15_$47$_9-F-7");
+    let out = run(&["import-witsml", wellbore.to_str().unwrap(), "--out", case.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("42 stations"));
+    let check = run(&["check", case.to_str().unwrap()]);
+    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
+    let text = String::from_utf8_lossy(&check.stdout).to_string();
+    assert!(text.contains("42 stations") && text.ends_with("ok\n"), "{text}");
+    let stations = rigdata::witsml::read_trajectory(&std::fs::read_to_string(wellbore.join("1/trajectory/1.xml")).unwrap(), "t").unwrap();
+    let max_inc = stations.iter().map(|s| s.inc.to_degrees()).fold(0.0, f64::max);
+    assert!((9.0..10.0).contains(&max_inc) && (stations.last().unwrap().md - 1083.0).abs() < 1e-6, "{max_inc}°");
+    let bad = run(&["import-witsml", wellbore.to_str().unwrap(), "--out", case.to_str().unwrap(), "--tubular", "nope"]);
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("no tubular named 'nope'"));
+}

@@ -11,6 +11,7 @@ macro_rules! outln {
 
 mod broomstick;
 mod check;
+mod import_witsml;
 mod ingest;
 mod spline_stiff;
 mod stiff;
@@ -31,6 +32,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Td(a) => td::run(&a),
         Command::Broomstick(a) => broomstick::run(&a),
         Command::Ingest(a) => ingest::run(&a),
+        Command::ImportWitsml(a) => import_witsml::run(&a),
         Command::Example => {
             std::io::stdout().lock().write_all(case::EXAMPLE_CASE.as_bytes()).map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?;
             Ok(())
