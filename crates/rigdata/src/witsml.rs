@@ -223,13 +223,11 @@ fn items(text: &str, item: &str, source: &str) -> Result<Vec<(Fields, usize)>, R
                     }
                 }
             }
-            Event::End(e) => {
-                if current.is_some() {
-                    if depth_in_item == 0 && e.local_name().as_ref() == item.as_bytes() {
-                        out.extend(current.take());
-                    } else {
-                        depth_in_item = depth_in_item.saturating_sub(1);
-                    }
+            Event::End(e) if current.is_some() => {
+                if depth_in_item == 0 && e.local_name().as_ref() == item.as_bytes() {
+                    out.extend(current.take());
+                } else {
+                    depth_in_item = depth_in_item.saturating_sub(1);
                 }
             }
             Event::Eof => break,
