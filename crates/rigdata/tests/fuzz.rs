@@ -41,13 +41,16 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
 
     #[test]
-    fn random_witsml_never_panics(cut in 0usize..400, c in any::<char>(), at in 0usize..400) {
-        let good = "<logs><log><name>L</name><indexType>date time</indexType><nullValue>-999.25</nullValue><logCurveInfo><mnemonic>HKLD</mnemonic><unit>N</unit></logCurveInfo><logData><mnemonicList>Time,HKLD</mnemonicList><unitList>unitless,N</unitList><data>2016-07-01T00:00:00Z,1</data><data>2016-07-01T00:00:01Z,-999.25</data></logData></log></logs>";
+    fn random_witsml_never_panics(cut in 0usize..900, c in any::<char>(), at in 0usize..900) {
+        let good = "<trajectoryStation><md uom=\"m\">10</md><incl uom=\"rad\">0.1</incl><azi uom=\"dega\">30</azi></trajectoryStation><tubular uid=\"t\"><name>T</name><tubularComponent><typeTubularComp>drill pipe</typeTubularComp><sequence>1</sequence><od uom=\"in\">5</od><len uom=\"m\">9</len></tubularComponent></tubular><wbGeometrySection><typeHoleCasing>casing</typeHoleCasing><mdTop uom=\"m\">0</mdTop><mdBottom uom=\"m\">9</mdBottom><idSection uom=\"m\">0.2</idSection></wbGeometrySection><logs><log><name>L</name><indexType>date time</indexType><nullValue>-999.25</nullValue><logCurveInfo><mnemonic>HKLD</mnemonic><unit>N</unit></logCurveInfo><logData><mnemonicList>Time,HKLD</mnemonicList><unitList>unitless,N</unitList><data>2016-07-01T00:00:00Z,1</data><data>2016-07-01T00:00:01Z,-999.25</data></logData></log></logs>";
         let mut chars: Vec<char> = good.chars().collect();
         let k = at % chars.len();
         chars[k] = c;
         chars.truncate(cut.max(1).min(chars.len()));
         let text: String = chars.into_iter().collect();
+        let _ = rigdata::witsml::read_trajectory(&text, "fuzz");
+        let _ = rigdata::witsml::read_tubulars(&text, "fuzz");
+        let _ = rigdata::witsml::read_geometry(&text, "fuzz");
         if let Ok(logs) = rigdata::witsml::read_logs(&text, "fuzz") {
             for log in &logs {
                 let _ = Log::from_witsml(log, &ChannelMap::new(), "fuzz");
