@@ -3,7 +3,7 @@
 
 mod common;
 use common::*;
-use drillstring::interpret::downhole::{calibrate_open_hole, estimate, Measured};
+use drillstring::interpret::downhole::{calibrate, estimate, FrictionTarget, Measured};
 use drillstring::prelude::*;
 use drillstring::soft_string::FrictionOverride;
 use wellpath::MinCurve;
@@ -42,13 +42,13 @@ fn calibrated_friction_and_downhole_wob_from_noisy_surface_data() {
             points.push(Measured { model, load, value: truth * (1.0 + 0.01 * noise(&mut seed)), torque: false });
         }
     }
-    let fit = calibrate_open_hole(&points, 0.20).unwrap();
-    assert!((fit.open - 0.28).abs() <= 0.02, "fitted μ {:.4}", fit.open);
+    let fit = calibrate(&points, FrictionTarget::Open { cased: 0.20 }).unwrap();
+    assert!((fit.factor - 0.28).abs() <= 0.02, "fitted μ {:.4}", fit.factor);
     assert!(fit.warnings.is_empty(), "{:?}", fit.warnings);
     // Drilling at TD with the fitted factor.
     let at_td = models.last().unwrap();
     let mut fitted = SoftStringModel::new(meshes.last().unwrap(), &options).unwrap();
-    fitted.set_friction(Some(FrictionOverride { cased: 0.20, open: fit.open }));
+    fitted.set_friction(Some(FrictionOverride { cased: 0.20, open: fit.factor }));
     let (rpm, rop) = (120.0, 15.0 / 3600.0);
     let mut sum = 0.0;
     for k in 0..40 {

@@ -92,11 +92,35 @@ pub struct Measured<'m, 'a> {
     pub torque: bool,
 }
 
+/// Which friction factor a fit finds, and the other one's value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FrictionTarget {
+    /// The open-hole factor, the cased one held at this value.
+    Open {
+        /// The cased-hole factor.
+        cased: f64,
+    },
+    /// The cased-hole factor, the open one held at this value.
+    Cased {
+        /// The open-hole factor.
+        open: f64,
+    },
+}
+
+impl FrictionTarget {
+    fn pair(self, mu: f64) -> FrictionOverride {
+        match self {
+            FrictionTarget::Open { cased } => FrictionOverride { cased, open: mu },
+            FrictionTarget::Cased { open } => FrictionOverride { cased: mu, open },
+        }
+    }
+}
+
 /// A friction fit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrictionFit {
-    /// The fitted open-hole factor.
-    pub open: f64,
+    /// The fitted factor.
+    pub factor: f64,
     /// Root-mean-square of model − measured at the fit, in the measured unit.
     pub rms: f64,
     /// How much the RMS rises when the factor moves by ±0.05 (the data's
@@ -106,16 +130,16 @@ pub struct FrictionFit {
     pub warnings: Vec<String>,
 }
 
-/// The open-hole friction factor (cased-hole factor `cased` held) that
-/// minimises the squared misfit over `points`, by golden-section search on
-/// [0, 0.8] to 10⁻⁶. Warns when the data hardly constrain it (the misfit
-/// rises by less than the RMS itself for ±0.05) or the fit is poor (RMS
-/// above 5 % of the mean measured value).
-pub fn calibrate_open_hole(points: &[Measured], cased: f64) -> Result<FrictionFit, ModelError> {
-    let rms_at = |points: &[Measured], open: f64| -> Result<f64, ModelError> {
+/// The friction factor `target` names (the other held) that minimises the
+/// squared misfit over `points`, by golden-section search on [0, 0.8] to
+/// 10⁻⁶. Warns when the data hardly constrain it (the misfit rises by less
+/// than the RMS itself for ±0.05) or the fit is poor (RMS above 5 % of the
+/// mean measured value).
+pub fn calibrate(points: &[Measured], target: FrictionTarget) -> Result<FrictionFit, ModelError> {
+    let rms_at = |points: &[Measured], mu: f64| -> Result<f64, ModelError> {
         let mut sum = 0.0;
         for p in points {
-            let s = p.model.summaries(&[(p.load.clone(), Some(FrictionOverride { cased, open }))])?.remove(0);
+            let s = p.model.summaries(&[(p.load.clone(), Some(target.pair(mu)))])?.remove(0);
             let model = if p.torque { s.surface_torque } else { s.hookload };
             sum += (model - p.value).powi(2);
         }
@@ -142,7 +166,7 @@ pub fn calibrate_open_hole(points: &[Measured], cased: f64) -> Result<FrictionFi
     let mean = points.iter().map(|p| p.value.abs()).sum::<f64>() / points.len().max(1) as f64;
     let mut warnings = Vec::new();
     if sensitivity < rms {
-        warnings.push(format!("the data hardly pin the open-hole factor: ±0.05 raises the misfit by {sensitivity:.3e}, less than the misfit {rms:.3e} itself"));
+        warnings.push(format!("the data hardly pin the friction factor: ±0.05 raises the misfit by {sensitivity:.3e}, less than the misfit {rms:.3e} itself"));
     }
     if rms > 0.05 * mean {
         warnings.push(format!("poor fit: RMS misfit {rms:.3e} is {:.1} % of the mean measured value", 100.0 * rms / mean));
@@ -150,5 +174,5 @@ pub fn calibrate_open_hole(points: &[Measured], cased: f64) -> Result<FrictionFi
     if !(1e-4..=0.8 - 1e-4).contains(&open) {
         warnings.push(format!("the fit sits at the end of the search range (μ = {open:.4})"));
     }
-    Ok(FrictionFit { open, rms, sensitivity, warnings })
+    Ok(FrictionFit { factor: open, rms, sensitivity, warnings })
 }
