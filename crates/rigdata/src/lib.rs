@@ -6,6 +6,7 @@
 
 #![deny(missing_docs)]
 
+pub mod align;
 pub mod channels;
 pub mod csv_log;
 pub mod las;
