@@ -6,3 +6,4 @@
 pub mod downhole;
 pub mod rig_state;
 pub mod stick_slip;
+pub mod synthetic;

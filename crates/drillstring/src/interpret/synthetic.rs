@@ -1,0 +1,175 @@
+//! Synthetic rig data for tests and demos: surface channels from the
+//! soft-string model along a plan of rig states, with a known true WOB and
+//! friction, noise, gaps and stick-slip stretches, and the truth beside them.
+
+use super::rig_state::RigState;
+use crate::error::ModelError;
+use crate::fluid::Fluid;
+use crate::hole::Hole;
+use crate::mesh::{Mesh, MeshOptions};
+use crate::soft_string::{LoadCase, SoftStringModel, SoftStringOptions};
+use crate::string::DrillString;
+use std::collections::HashMap;
+use wellpath::Trajectory;
+
+/// One step of the plan: a state held for a time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// The state.
+    pub state: RigState,
+    /// How long, s.
+    pub seconds: f64,
+}
+
+/// How the data are made.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SynthOptions {
+    /// Sample interval, s.
+    pub dt: f64,
+    /// Travelling block, top drive and hook, N.
+    pub block_weight: f64,
+    /// Trip speed, m/s; reaming speed is a third of it.
+    pub trip_speed: f64,
+    /// Rate of penetration while drilling, m/s.
+    pub rop: f64,
+    /// Surface rotation while rotating, rev/min.
+    pub rpm: f64,
+    /// Flow while pumping, m³/s.
+    pub flow: f64,
+    /// True WOB while drilling: the mean and the amplitude of a slow swing (period 10 min), N.
+    pub wob: (f64, f64),
+    /// True torque on bit while rotary drilling, N·m.
+    pub bit_torque: f64,
+    /// Relative noise on hookload and torque (1 % = 0.01).
+    pub noise: f64,
+    /// Share of samples left empty (gaps).
+    pub gaps: f64,
+    /// Stick-slip while rotary drilling in [start, end) s: frequency Hz; the
+    /// surface RPM swings ±25 % at it.
+    pub stick_slip: Option<(f64, f64, f64)>,
+    /// Seed of the noise.
+    pub seed: u64,
+}
+
+/// Channels (SI, NaN in gaps) and the truth, per sample.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Synthetic {
+    /// Time, s.
+    pub time: Vec<f64>,
+    /// Bit depth, m.
+    pub bit_depth: Vec<f64>,
+    /// Hole depth, m.
+    pub hole_depth: Vec<f64>,
+    /// Hookload, N.
+    pub hookload: Vec<f64>,
+    /// Surface torque, N·m.
+    pub torque: Vec<f64>,
+    /// Surface rotation, rev/s.
+    pub rpm: Vec<f64>,
+    /// Flow in, m³/s.
+    pub flow: Vec<f64>,
+    /// True state.
+    pub state: Vec<RigState>,
+    /// True WOB, N (0 off bottom).
+    pub wob: Vec<f64>,
+    /// True stick-slip (the stretch's samples).
+    pub stick_slip: Vec<bool>,
+}
+
+/// Bit depths are modelled on a grid of this step, m (one model per step).
+const DEPTH_GRID: f64 = 1.0;
+
+/// Generates the plan's log from `bit_depth` m (the hole's bottom at
+/// `hole_depth` m), with the model's friction (`options.friction` or the
+/// hole's).
+#[allow(clippy::too_many_arguments)]
+pub fn generate(
+    traj: &dyn Trajectory,
+    string: &DrillString,
+    hole: &Hole,
+    fluid: &Fluid,
+    options: &SoftStringOptions,
+    mut bit_depth: f64,
+    mut hole_depth: f64,
+    plan: &[Step],
+    o: &SynthOptions,
+) -> Result<Synthetic, ModelError> {
+    let mut seed = o.seed;
+    let mut uniform = move || {
+        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut meshes: HashMap<i64, Mesh> = HashMap::new();
+    let mut out = Synthetic::default();
+    let mut t = 0.0;
+    let rps = o.rpm / 60.0;
+    for step in plan {
+        let n = (step.seconds / o.dt).round() as usize;
+        for _ in 0..n {
+            use RigState::*;
+            let (speed, turning, pumping) = match step.state {
+                TrippingIn => (o.trip_speed, false, false),
+                TrippingOut => (-o.trip_speed, false, false),
+                Reaming => (o.trip_speed / 3.0, true, true),
+                BackReaming => (-o.trip_speed / 3.0, true, true),
+                RotaryDrilling => (o.rop, true, true),
+                Sliding => (o.rop, false, true),
+                RotatingOffBottom => (0.0, true, true),
+                Circulating => (0.0, false, true),
+                InSlips | Idle | Unknown => (0.0, false, false),
+            };
+            bit_depth = (bit_depth + speed * o.dt).min(hole_depth).max(0.0);
+            let drilling = matches!(step.state, RotaryDrilling | Sliding);
+            if drilling {
+                hole_depth = hole_depth.max(bit_depth + speed * o.dt);
+                bit_depth = hole_depth;
+            }
+            let wob = if drilling { o.wob.0 + o.wob.1 * (std::f64::consts::TAU * t / 600.0).sin() } else { 0.0 };
+            let slipping = drilling && turning && o.stick_slip.is_some_and(|(a, b, _)| (a..b).contains(&t));
+            let rpm = if !turning {
+                0.0
+            } else if let (true, Some((_, _, f))) = (slipping, o.stick_slip) {
+                rps * (1.0 + 0.25 * (std::f64::consts::TAU * f * t).sin())
+            } else {
+                rps
+            };
+            let load = match step.state {
+                TrippingIn => LoadCase::trip_in(o.trip_speed),
+                TrippingOut => LoadCase::trip_out(o.trip_speed),
+                Reaming => LoadCase::reaming(o.rpm, o.trip_speed / 3.0),
+                BackReaming => LoadCase::back_reaming(o.rpm, o.trip_speed / 3.0),
+                RotaryDrilling => LoadCase::rotary_drilling(wob, o.bit_torque, o.rpm, o.rop),
+                Sliding => LoadCase::slide_drilling(wob, o.bit_torque, o.rop),
+                RotatingOffBottom => LoadCase::rotate_off_bottom(o.rpm),
+                _ => LoadCase::static_case(),
+            };
+            let (hookload, torque) = if step.state == InSlips {
+                (o.block_weight, 0.0)
+            } else {
+                let key = (bit_depth / DEPTH_GRID).round() as i64;
+                let depth = (key as f64 * DEPTH_GRID).clamp(DEPTH_GRID, hole.depth());
+                let mesh = match meshes.entry(key) {
+                    std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
+                    std::collections::hash_map::Entry::Vacant(e) => e.insert(Mesh::build(traj, string, hole, fluid, depth, &MeshOptions::default())?),
+                };
+                let s = SoftStringModel::new(mesh, options)?.summary(&load)?;
+                (s.hookload + o.block_weight, s.surface_torque)
+            };
+            let gap = uniform() < o.gaps;
+            let noisy = |v: f64, u: f64| if gap { f64::NAN } else { v * (1.0 + o.noise * (2.0 * u - 1.0)) };
+            out.time.push(t);
+            out.bit_depth.push(if gap { f64::NAN } else { bit_depth });
+            out.hole_depth.push(hole_depth);
+            let (u1, u2) = (uniform(), uniform());
+            out.hookload.push(noisy(hookload, u1));
+            out.torque.push(noisy(torque, u2));
+            out.rpm.push(rpm);
+            out.flow.push(if pumping { o.flow } else { 0.0 });
+            out.state.push(step.state);
+            out.wob.push(wob);
+            out.stick_slip.push(slipping);
+            t += o.dt;
+        }
+    }
+    Ok(out)
+}
