@@ -76,7 +76,10 @@ pub fn print_table(case: &Case, results: &[Result<StiffResult, String>], d: &Dis
                 format!("{}/{}", r.solver.outer_iterations, r.solver.lateral_iterations),
                 r.solver.residual
             ),
-            Err(m) => outln!("{:<22} not solved: {m}", op.name),
+            Err(m) => match m.split_once(": locked: ") {
+                Some((_, why)) => outln!("{:<22} {:>10} {:>10}   {why}", op.name, "locked", "locked"),
+                None => outln!("{:<22} not solved: {m}", op.name),
+            },
         }
     }
     Ok(())
