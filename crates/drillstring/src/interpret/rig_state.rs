@@ -139,16 +139,10 @@ impl Trigger {
 /// The bit's speed at each sample (m/s, positive going in): the slope of
 /// bit depth over the samples within ±window/2 (least squares).
 fn bit_speed(time: &[f64], depth: &[f64], window: f64) -> Vec<f64> {
-    let n = time.len();
-    let (mut lo, mut hi) = (0, 0);
-    (0..n)
-        .map(|i| {
-            while time[i] - time[lo] > window / 2.0 {
-                lo += 1;
-            }
-            while hi + 1 < n && time[hi + 1] - time[i] <= window / 2.0 {
-                hi += 1;
-            }
+    super::centred_windows(time, window / 2.0)
+        .into_iter()
+        .enumerate()
+        .map(|(i, (lo, hi))| {
             let pts: Vec<(f64, f64)> = (lo..=hi).filter(|&k| depth[k].is_finite()).map(|k| (time[k] - time[i], depth[k])).collect();
             if pts.len() < 2 {
                 return f64::NAN;

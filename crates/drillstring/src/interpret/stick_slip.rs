@@ -45,17 +45,10 @@ pub fn surface_index(time: &[f64], rpm: &[f64], window: f64) -> Vec<f64> {
 /// the bit RPM over a window of `window` s centred on the sample (about 1
 /// in full stick-slip, where the bit stops and spins to twice the mean).
 pub fn downhole_index(time: &[f64], bit_rpm: &[f64], window: f64) -> Vec<f64> {
-    let n = time.len();
-    let (mut lo, mut hi) = (0, 0);
-    (0..n)
-        .map(|i| {
-            while time[i] - time[lo] > window / 2.0 {
-                lo += 1;
-            }
-            while hi + 1 < n && time[hi + 1] - time[i] <= window / 2.0 {
-                hi += 1;
-            }
-            let vals: Vec<f64> = bit_rpm[lo..=hi.max(i)].iter().copied().filter(|v| v.is_finite()).collect();
+    super::centred_windows(time, window / 2.0)
+        .into_iter()
+        .map(|(lo, hi)| {
+            let vals: Vec<f64> = bit_rpm[lo..=hi].iter().copied().filter(|v| v.is_finite()).collect();
             let mean = vals.iter().sum::<f64>() / vals.len().max(1) as f64;
             let (mx, mn) = vals.iter().fold((f64::NEG_INFINITY, f64::INFINITY), |a, &v| (a.0.max(v), a.1.min(v)));
             if mean > 0.0 {
