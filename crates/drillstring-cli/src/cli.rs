@@ -33,6 +33,27 @@ pub enum Command {
     /// Write a case file (trajectory, string, hole) from a WITSML 1.4.1.1
     /// wellbore folder (its trajectory, tubular and wbGeometry objects).
     ImportWitsml(ImportWitsmlArgs),
+    /// Write synthetic rig data (LAS 2.0 surface channels from the model:
+    /// trips with connections, reaming, rotary drilling with a known WOB and
+    /// a stick-slip stretch, sliding; noise and gaps) and its truth (CSV).
+    Synth(SynthArgs),
+}
+
+/// `synth` arguments.
+#[derive(Debug, Args)]
+pub struct SynthArgs {
+    /// The case (its well, string, hole, fluid, friction and block weight; the plan ends at its bit depth).
+    #[command(flatten)]
+    pub source: CaseSource,
+    /// Directory for synthetic.las and truth.csv.
+    #[arg(long, default_value = "drillstring-out")]
+    pub out: PathBuf,
+    /// Seed of the noise.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Relative noise on hookload and torque.
+    #[arg(long, default_value_t = 0.01)]
+    pub noise: f64,
 }
 
 /// `import-witsml` arguments.

@@ -722,3 +722,22 @@ fn generated_rig_data_end_to_end() {
     }
     eprintln!("end to end: rig state {:.1} %, μ {:.4}, WOB {:.2} % RMS ({count} samples)", 100.0 * right, fit.factor, 100.0 * rms);
 }
+
+#[test]
+fn synth_writes_las_and_truth_that_ingest_reads() {
+    // `synth` on the small J-well: a LAS file every channel of which maps,
+    // and a truth row per sample; `ingest` takes the LAS whole.
+    let dir = tmp("synth");
+    let out = run(&["synth", data("small.toml").to_str().unwrap(), "--out", dir.to_str().unwrap(), "--seed", "3"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let las_text = std::fs::read_to_string(dir.join("synthetic.las")).unwrap();
+    let file = rigdata::las::read(&las_text, "synthetic.las").unwrap();
+    let truth = std::fs::read_to_string(dir.join("truth.csv")).unwrap();
+    assert_eq!(truth.lines().count() - 1, file.data[0].len());
+    let log = rigdata::Log::from_las(&file, &rigdata::ChannelMap::new(), "synthetic.las").unwrap();
+    assert!(log.channels.iter().all(|c| c.channel.is_some()), "{:?}", log.channels.iter().map(|c| &c.mnemonic).collect::<Vec<_>>());
+    let db = dir.join("w.sqlite");
+    let ingest = run(&["ingest", "--db", db.to_str().unwrap(), dir.join("synthetic.las").to_str().unwrap()]);
+    assert!(ingest.status.success() && String::from_utf8_lossy(&ingest.stdout).contains(&format!("{} samples", file.data[0].len())));
+    assert!(!run(&["synth", data("small.toml").to_str().unwrap(), "--out", dir.to_str().unwrap(), "--noise", "2"]).status.success());
+}

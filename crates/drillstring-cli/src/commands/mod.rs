@@ -16,6 +16,7 @@ mod ingest;
 mod spline_stiff;
 mod stiff;
 mod survey;
+mod synth;
 mod td;
 
 use crate::case::{self, Case, Source};
@@ -33,6 +34,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Broomstick(a) => broomstick::run(&a),
         Command::Ingest(a) => ingest::run(&a),
         Command::ImportWitsml(a) => import_witsml::run(&a),
+        Command::Synth(a) => synth::run(&a),
         Command::Example => {
             std::io::stdout().lock().write_all(case::EXAMPLE_CASE.as_bytes()).map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?;
             Ok(())
