@@ -566,102 +566,48 @@ fn volve_cased_friction_from_real_pickups() {
 
 #[test]
 fn generated_rig_data_end_to_end() {
-    // The issue's generated-data check, through LAS: a log made by the model
-    // (60° well to 2,500 m, cased to 1,000 m at μ 0.20, open hole μ 0.28,
-    // block 300 kN; trips in and out with slips between stands, reaming,
-    // 30 min of rotary drilling with a true WOB of 120 ± 40 kN and 4 minutes
-    // of stick-slip at 0.2 Hz, sliding, back-reaming; 1 % noise on hookload
-    // and torque, 0.5 % gaps), written as LAS 2.0, read back and mapped to
-    // SI; then: rig state right on ≥ 95 % of samples; the open-hole factor
-    // fitted to the pickups our rig state finds, within ±0.02 of 0.28; the
-    // downhole WOB of the drilling samples within 5 % RMS of the truth; the
-    // stick-slip index high in the stretch and low elsewhere in drilling.
+    // The issue's generated-data check, through the CLI and LAS: `synth` on
+    // a 60° well to 2,500 m (cased to 1,000 m at μ 0.20, open hole μ 0.28,
+    // block 300 kN; its plan: stands tripped in with slips between,
+    // circulating, rotating off bottom, reaming, 30 min of rotary drilling
+    // with a true WOB of 120 ± 40 kN and 4 minutes of stick-slip at 0.2 Hz,
+    // sliding, back-reaming, stands tripped out; 1 % noise on hookload and
+    // torque, 0.5 % gaps), its LAS read back and mapped to SI; then: rig
+    // state right on ≥ 95 % of samples; the open-hole factor fitted to the
+    // pickups our rig state finds, within ±0.02 of 0.28; the downhole WOB of
+    // the drilling samples within 5 % RMS of the truth; the stick-slip index
+    // high in the stretch and low elsewhere in drilling.
     use drillstring::interpret::downhole::{calibrate, estimate, FrictionTarget, Measured};
     use drillstring::interpret::rig_state::{classify, Channels, RigState, Thresholds};
     use drillstring::interpret::stick_slip::surface_index;
-    use drillstring::interpret::synthetic::{generate, Step, SynthOptions};
     use drillstring::prelude::*;
     use rigdata::{las, Channel, ChannelMap, Log};
-    let survey = wellpath::Survey::new(
-        [(0.0, 0.0, 0.0), (500.0, 0.0, 0.0), (1300.0, 60.0, 0.0), (2600.0, 60.0, 0.0)]
-            .iter()
-            .map(|&(m, i, a)| wellpath::Station::from_degrees(m, i, a))
-            .collect(),
+    let dir = tmp("end-to-end");
+    let case = dir.join("well.toml");
+    std::fs::write(
+        &case,
+        "title = \"60-degree well\"\n[well]\nstations = { md_unit = \"m\", angle_unit = \"deg\", rows = [[0, 0, 0], [500, 0, 0], [1300, 60, 0], [2600, 60, 0]] }\n\
+         [hole]\nsections = [{ type = \"cased\", bottom = \"1000 m\", diameter = \"0.2205 m\", friction = 0.20 }, { type = \"open\", bottom = \"2600 m\", diameter = \"0.2159 m\", friction = 0.28 }]\n\
+         [fluid]\ndensity = \"1200 kg/m3\"\n\
+         [[string]]\nkind = \"drill_collar\"\nod = \"0.1651 m\"\nid = \"0.0714 m\"\nlength = \"100 m\"\nweight = \"1400 N/m\"\n\
+         [[string]]\nkind = \"drill_pipe\"\nod = \"0.127 m\"\nid = \"0.10861 m\"\nlength = \"2550 m\"\nweight = \"19.5 lb/ft\"\n\
+         [settings]\nbit_depth = \"2500 m\"\nblock_weight = \"300 kN\"\n[[operations]]\nkind = \"trip_out\"\nspeed = \"0.3 m/s\"\n",
     )
     .unwrap();
-    let traj = wellpath::MinCurve::new(&survey);
-    let dp = 19.5 * 14.593_903;
-    let string = DrillString::new(vec![
-        ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 0.1651, 0.0714, 100.0, 1400.0),
-        ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 2550.0, dp),
-    ])
-    .unwrap();
-    let hole = Hole::new(vec![HoleSection::cased(1000.0, 0.2205, 0.20), HoleSection::open(2600.0, 0.2159, 0.28)]).unwrap();
-    let fluid = Fluid::uniform(1200.0);
-    let block = 300e3;
-    let options = SoftStringOptions { block_weight: 0.0, ..SoftStringOptions::default() };
-    use RigState::*;
-    let mut plan = vec![Step { state: InSlips, seconds: 60.0 }];
-    for _ in 0..4 {
-        plan.extend([Step { state: TrippingIn, seconds: 90.0 }, Step { state: InSlips, seconds: 60.0 }]);
-    }
-    plan.extend([
-        Step { state: Circulating, seconds: 120.0 },
-        Step { state: RotatingOffBottom, seconds: 120.0 },
-        Step { state: Reaming, seconds: 240.0 },
-        Step { state: RotaryDrilling, seconds: 1800.0 },
-        Step { state: Sliding, seconds: 300.0 },
-        Step { state: BackReaming, seconds: 240.0 },
-        Step { state: Idle, seconds: 60.0 },
-    ]);
-    for _ in 0..4 {
-        plan.extend([Step { state: TrippingOut, seconds: 90.0 }, Step { state: InSlips, seconds: 60.0 }]);
-    }
-    let synth_options = SynthOptions {
-        dt: 1.0,
-        block_weight: block,
-        trip_speed: 0.3,
-        rop: 20.0 / 3600.0,
-        rpm: 120.0,
-        flow: 2e-2,
-        wob: (120e3, 40e3),
-        bit_torque: 5e3,
-        noise: 0.01,
-        gaps: 0.005,
-        stick_slip: Some((2000.0, 2240.0, 0.2)),
-        seed: 5,
-    };
-    let s = generate(&traj, &string, &hole, &fluid, &options, 2300.0, 2500.0, &plan, &synth_options).unwrap();
-    // Through LAS 2.0 and back (field units: klbf, kft.lbf, ft, rpm, gpm).
-    let curve = |m: &str, unit: &str| las::HeaderItem { mnemonic: m.into(), unit: unit.into(), value: String::new(), description: String::new(), line: 0 };
-    let (klbf, kftlbf, ft, gpm) = (4_448.221_615_260_5, 1_355.817_948_331_400_4, 0.3048, 3.785_411_784e-3 / 60.0);
-    let file = las::LasFile {
-        version: "2.0".into(),
-        wrap: false,
-        well: Vec::new(),
-        curves: vec![
-            curve("TIME", "s"),
-            curve("BITDEP", "ft"),
-            curve("DMEA", "ft"),
-            curve("HKLD", "klbf"),
-            curve("TQA", "kft.lbf"),
-            curve("RPMA", "rpm"),
-            curve("MFIA", "gpm"),
-        ],
-        parameters: Vec::new(),
-        null: Some(-999.25),
-        data: vec![
-            s.time.clone(),
-            s.bit_depth.iter().map(|v| v / ft).collect(),
-            s.hole_depth.iter().map(|v| v / ft).collect(),
-            s.hookload.iter().map(|v| v / klbf).collect(),
-            s.torque.iter().map(|v| v / kftlbf).collect(),
-            s.rpm.iter().map(|v| v * 60.0).collect(),
-            s.flow.iter().map(|v| v / gpm).collect(),
-        ],
-    };
-    let text = las::write(&file);
-    let log = Log::from_las(&las::read(&text, "synthetic.las").unwrap(), &ChannelMap::new(), "synthetic.las").unwrap();
+    let out = run(&["synth", case.to_str().unwrap(), "--out", dir.to_str().unwrap(), "--seed", "5"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let log =
+        Log::from_las(&las::read(&std::fs::read_to_string(dir.join("synthetic.las")).unwrap(), "synthetic.las").unwrap(), &ChannelMap::new(), "synthetic.las")
+            .unwrap();
+    let truth_text = std::fs::read_to_string(dir.join("truth.csv")).unwrap();
+    let truth: Vec<(String, f64, bool)> = truth_text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let c: Vec<&str> = l.split(',').collect();
+            (c[1].to_string(), c[2].parse().unwrap(), c[3] == "true")
+        })
+        .collect();
     let get = |c: Channel| log.get(c).unwrap().values.clone();
     let (time, bit, holed, hookload, torque, rpm, flow) = (
         get(Channel::Time),
@@ -672,49 +618,72 @@ fn generated_rig_data_end_to_end() {
         get(Channel::SurfaceRpm),
         get(Channel::FlowIn),
     );
+    assert_eq!(truth.len(), time.len());
     // Rig state.
+    let block = 300e3;
     let states = classify(
         &Channels { time: &time, bit_depth: &bit, hole_depth: &holed, hookload: &hookload, rpm: &rpm, flow: &flow },
         &Thresholds::for_block_weight(block),
     );
-    let right = states.iter().zip(&s.state).filter(|(a, b)| a == b).count() as f64 / states.len() as f64;
+    let right = states.iter().zip(&truth).filter(|(a, b)| a.name() == b.0).count() as f64 / states.len() as f64;
     assert!(right >= 0.95, "rig state right on {:.1} %", 100.0 * right);
-    // Friction from the pickups our rig state finds (every 10th sample).
-    let options_with_block = SoftStringOptions { block_weight: block, ..SoftStringOptions::default() };
-    // Samples well inside a trip out (the state holds 10 s either side: the
-    // 5 s a change waits before it is taken would otherwise put slips
-    // hookloads among the pickups).
+    // The model, for the inversions.
+    let survey = wellpath::Survey::new(
+        [(0.0, 0.0, 0.0), (500.0, 0.0, 0.0), (1300.0, 60.0, 0.0), (2600.0, 60.0, 0.0)]
+            .iter()
+            .map(|&(m, i, a)| wellpath::Station::from_degrees(m, i, a))
+            .collect(),
+    )
+    .unwrap();
+    let traj = wellpath::MinCurve::new(&survey);
+    let string = DrillString::new(vec![
+        ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 0.1651, 0.0714, 100.0, 1400.0),
+        ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 2550.0, 19.5 * 14.593_903),
+    ])
+    .unwrap();
+    let hole = Hole::new(vec![HoleSection::cased(1000.0, 0.2205, 0.20), HoleSection::open(2600.0, 0.2159, 0.28)]).unwrap();
+    let fluid = Fluid::uniform(1200.0);
+    let options = SoftStringOptions { block_weight: block, ..SoftStringOptions::default() };
+    // Friction from the pickups our rig state finds: samples well inside a
+    // trip out (the state holds 10 s either side: the 5 s a change waits
+    // before it is taken would otherwise put slips hookloads among them).
     let steady = |k: usize, state: RigState| k >= 10 && k + 10 < states.len() && states[k - 10..=k + 10].iter().all(|&x| x == state);
-    let picks: Vec<usize> = (0..time.len()).filter(|&k| steady(k, TrippingOut) && hookload[k].is_finite() && bit[k].is_finite()).step_by(10).collect();
+    let picks: Vec<usize> =
+        (0..time.len()).filter(|&k| steady(k, RigState::TrippingOut) && hookload[k].is_finite() && bit[k].is_finite()).step_by(10).collect();
     assert!(picks.len() >= 20, "{} pickup samples", picks.len());
     let meshes: Vec<Mesh> = picks.iter().map(|&k| Mesh::build(&traj, &string, &hole, &fluid, bit[k], &MeshOptions::default()).unwrap()).collect();
-    let models: Vec<SoftStringModel> = meshes.iter().map(|m| SoftStringModel::new(m, &options_with_block).unwrap()).collect();
+    let models: Vec<SoftStringModel> = meshes.iter().map(|m| SoftStringModel::new(m, &options).unwrap()).collect();
     let points: Vec<Measured> =
         models.iter().zip(&picks).map(|(model, &k)| Measured { model, load: LoadCase::trip_out(0.3), value: hookload[k], torque: false }).collect();
     let fit = calibrate(&points, FrictionTarget::Open { cased: 0.20 }).unwrap();
     assert!((fit.factor - 0.28).abs() <= 0.02, "fitted open-hole μ {:.4}", fit.factor);
     // Downhole WOB of the rotary-drilling samples (one model per metre of bit depth).
-    let mut models_at: std::collections::HashMap<i64, Mesh> = Default::default();
+    let mut meshes_at: std::collections::HashMap<i64, Mesh> = Default::default();
     let (mut sum, mut count) = (0.0, 0);
-    for k in (0..time.len()).filter(|&k| steady(k, RotaryDrilling) && hookload[k].is_finite() && bit[k].is_finite()).step_by(5) {
+    // (Samples we and the truth both call drilling: reaming that reaches the
+    // bottom looks like drilling without weight.)
+    for k in (0..time.len())
+        .filter(|&k| steady(k, RigState::RotaryDrilling) && truth[k].0 == "rotary_drilling" && hookload[k].is_finite() && bit[k].is_finite())
+        .step_by(5)
+    {
         let key = bit[k].round() as i64;
-        let mesh = models_at.entry(key).or_insert_with(|| Mesh::build(&traj, &string, &hole, &fluid, key as f64, &MeshOptions::default()).unwrap());
-        let mut model = SoftStringModel::new(mesh, &options_with_block).unwrap();
+        let mesh = meshes_at.entry(key).or_insert_with(|| Mesh::build(&traj, &string, &hole, &fluid, key as f64, &MeshOptions::default()).unwrap());
+        let mut model = SoftStringModel::new(mesh, &options).unwrap();
         model.set_friction(Some(drillstring::soft_string::FrictionOverride { cased: 0.20, open: fit.factor }));
         let e = estimate(&model, 120.0, 20.0 / 3600.0, hookload[k], torque[k], 1e-3).unwrap();
-        sum += ((e.wob - s.wob[k]) / s.wob[k]).powi(2);
+        sum += ((e.wob - truth[k].1) / truth[k].1).powi(2);
         count += 1;
     }
     let rms = (sum / count as f64).sqrt();
     assert!(rms <= 0.05, "WOB {:.1} % RMS over {count} samples", 100.0 * rms);
-    // Stick-slip in the drilling: the 10 s surface index.
+    // Stick-slip in the drilling: the 10 s surface index, away from the stretch's ends.
     let index = surface_index(&time, &rpm, 10.0);
-    for k in (0..time.len()).filter(|&k| s.state[k] == RotaryDrilling) {
-        let edge = [2000.0, 2240.0].iter().any(|e: &f64| (time[k] - e).abs() < 12.0);
-        if edge || !index[k].is_finite() {
+    let ends: Vec<f64> = (1..truth.len()).filter(|&k| truth[k].2 != truth[k - 1].2).map(|k| time[k]).collect();
+    for k in (0..time.len()).filter(|&k| truth[k].0 == "rotary_drilling") {
+        if ends.iter().any(|e| (time[k] - e).abs() < 12.0) || !index[k].is_finite() {
             continue;
         }
-        if s.stick_slip[k] {
+        if truth[k].2 {
             assert!(index[k] > 0.3, "t {}: index {}", time[k], index[k]);
         } else {
             assert!(index[k] < 0.1, "t {}: index {}", time[k], index[k]);
