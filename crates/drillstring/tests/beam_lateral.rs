@@ -189,6 +189,39 @@ fn slick_collar_tangency_and_bit_side_force_follow_lubinski_woods() {
     }
 }
 
+/// The pipe of the emergent-buckling tests: 300 m of plain 5-in pipe
+/// (250 N/m) in a straight 60° hole, 8.5 in, 0.5 m elements, with a seeded
+/// imperfection (a sideways load of about ±1 % of the weight across the hole).
+struct InclinedPipe {
+    ei: f64,
+    q: f64,
+    clearance: f64,
+    h: f64,
+    n: usize,
+    /// Dawson–Paslay load 2 √(EI q / r), N.
+    f_dp: f64,
+}
+
+impl InclinedPipe {
+    fn new() -> Self {
+        let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
+        let q = 250.0 * 60f64.to_radians().sin();
+        let clearance = (8.5 - 5.0) * INCH / 2.0;
+        InclinedPipe { ei, q, clearance, h: 0.5, n: 600, f_dp: 2.0 * (ei * q / clearance).sqrt() }
+    }
+
+    /// The lateral problem under compression `p` N.
+    fn problem(&self, p: f64) -> LateralProblem {
+        let elements = (0..self.n)
+            .map(|k| {
+                let side = 0.01 * self.q * ((k as f64 * 0.7).sin() + (k as f64 * 0.13).cos());
+                LateralElement { length: self.h, ei: self.ei, tension: -p, lateral_weight: [-self.q, side], curvature: [0.0, 0.0] }
+            })
+            .collect();
+        LateralProblem { elements, clearance: vec![self.clearance; self.n + 1], rotation_friction: Vec::new() }
+    }
+}
+
 #[test]
 fn compressed_pipe_buckles_laterally_near_dawson_paslay() {
     // 300 m of plain 5-in pipe in a straight 60° hole, 8.5 in, with a seeded
@@ -199,25 +232,15 @@ fn compressed_pipe_buckles_laterally_near_dawson_paslay() {
     // (sideways offset a few per cent of the clearance); lateral buckling —
     // the sideways offset passing 10 % of the clearance — begins within 10 %
     // of F.
-    let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
-    let (w, inc) = (250.0, 60f64.to_radians());
-    let q = w * inc.sin();
-    let c = (8.5 - 5.0) * INCH / 2.0;
-    let (h, n) = (0.5, 600);
-    let f_dp = 2.0 * (ei * q / c).sqrt();
+    let pipe = InclinedPipe::new();
+    let (c, f_dp) = (pipe.clearance, pipe.f_dp);
     let mut start: Option<Vec<[f64; 2]>> = None;
     let mut onset = None;
     // From no compression, then every 5 % from 0.6 F.
     let loads = [0.0, 0.3].into_iter().chain((0..15).map(|k| 0.6 + 0.05 * k as f64));
     for fraction in loads {
         let p = f_dp * fraction;
-        let elements = (0..n)
-            .map(|k| {
-                let side = 0.01 * q * ((k as f64 * 0.7).sin() + (k as f64 * 0.13).cos());
-                LateralElement { length: h, ei, tension: -p, lateral_weight: [-q, side], curvature: [0.0, 0.0] }
-            })
-            .collect();
-        let sol = LateralProblem { elements, clearance: vec![c; n + 1], rotation_friction: Vec::new() }.solve(start.as_deref(), &LateralOptions::default());
+        let sol = pipe.problem(p).solve(start.as_deref(), &LateralOptions::default());
         assert!(sol.converged, "P = {:.2} F: residual {}", p / f_dp, sol.residual);
         // Away from the held ends.
         let side = sol.offset[100..500].iter().map(|u| u[1].abs()).fold(0.0, f64::max);
@@ -268,30 +291,20 @@ fn helical_range_mean_wall_force_follows_r_f2_over_4ei() {
     // other iteration caps in the transition at 4 F_dp the ratio at 5 F_dp
     // was 0.89–0.93. The transition needs many pseudo-time steps (2·10⁴ a
     // stage allowed).
-    let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
-    let (w, inc) = (250.0, 60f64.to_radians());
-    let q = w * inc.sin();
-    let c = (8.5 - 5.0) * INCH / 2.0;
-    let (h, n) = (0.5, 600);
-    let f_dp = 2.0 * (ei * q / c).sqrt();
+    let pipe = InclinedPipe::new();
+    let (c, h, n, f_dp) = (pipe.clearance, pipe.h, pipe.n, pipe.f_dp);
     let mut start: Option<Vec<[f64; 2]>> = None;
     let options = LateralOptions { max_iterations: 20000, ..LateralOptions::default() };
     for fraction in [0.0, 1.0, 2.0, 3.0, 3.5, 4.0, 5.0, 6.0] {
         let p = f_dp * fraction;
-        let elements = (0..n)
-            .map(|k| {
-                let side = 0.01 * q * ((k as f64 * 0.7).sin() + (k as f64 * 0.13).cos());
-                LateralElement { length: h, ei, tension: -p, lateral_weight: [-q, side], curvature: [0.0, 0.0] }
-            })
-            .collect();
-        let sol = LateralProblem { elements, clearance: vec![c; n + 1], rotation_friction: Vec::new() }.solve(start.as_deref(), &options);
+        let sol = pipe.problem(p).solve(start.as_deref(), &options);
         // At 4 F_dp the sinusoid is giving way to the helix: that solve is
         // left where it stands (residual ≈ 0.1 N, not converged) and the next
         // starts from it.
         assert!(sol.converged || fraction == 4.0, "P = {fraction} F_dp: residual {}", sol.residual);
         let (a, b) = (n / 6, 5 * n / 6);
         let mean = sol.wall_force[a..b].iter().map(|f| f[0].hypot(f[1])).sum::<f64>() / ((b - a) as f64 * h);
-        let helix = c * p * p / (4.0 * ei);
+        let helix = c * p * p / (4.0 * pipe.ei);
         // Net turns of the offset round the hole's axis.
         let turns = sol.offset[a..b]
             .windows(2)
