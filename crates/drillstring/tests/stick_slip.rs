@@ -1,7 +1,7 @@
 //! Stick-slip index and frequency on generated RPM, and the torsional
 //! natural frequency against its limits.
 
-use drillstring::interpret::stick_slip::{dominant_frequency, downhole_index, first_torsional_frequency, surface_index};
+use drillstring::interpret::stick_slip::{dominant_frequency, downhole_index, surface_index, torsional_frequencies, TorsionalSection};
 
 /// 10 Hz samples of 30 minutes: steady 120 rpm with ±2 rpm noise,
 /// then 10 minutes of stick-slip at 0.2 Hz (bit RPM a stick phase at 0 and
@@ -64,20 +64,40 @@ fn index_is_high_in_stick_slip_and_low_elsewhere() {
 }
 
 #[test]
-fn torsional_frequency_meets_its_limits() {
+fn torsional_frequencies_meet_their_closed_forms() {
     // 5,000 m of 5-in pipe (J = π(OD⁴ − ID⁴)/32), steel G = 79.3 GPa,
-    // ρ = 7850 kg/m³: no BHA gives c/(4L) = 0.1589 Hz exactly; a BHA 10⁶
-    // times the pipe's inertia gives the pendulum √(GJ/(L I))/(2π) within
-    // 10⁻⁶; in between, β tan β = μ holds to 10⁻¹².
+    // ρ = 7850 kg/m³. Closed forms (docs/rig-data.md): no BHA, the first
+    // three (2n − 1) c/(4L) to 10⁻⁹; a BHA 10⁶ times the pipe's inertia,
+    // the pendulum √(GJ/(L I))/(2π) to 10⁻⁶; a BHA of twice the pipe's
+    // inertia, β tan β = ρJL/I to 10⁻⁹; 4,700 m of pipe over 300 m of
+    // 6¾ × 2¹³⁄₁₆-in collars, tan(ωL_p/c) tan(ωL_c/c) = Z_p/Z_c (Z = ρcJ)
+    // to 10⁻⁹ for the first three.
+    use std::f64::consts::{PI, TAU};
     let (l, g, rho): (f64, f64, f64) = (5000.0, 79.3e9, 7850.0);
-    let j = std::f64::consts::PI / 32.0 * (0.127f64.powi(4) - 0.108_61f64.powi(4));
+    let j = PI / 32.0 * (0.127f64.powi(4) - 0.108_61f64.powi(4));
     let c = (g / rho).sqrt();
-    assert!((first_torsional_frequency(l, g, rho, j, 0.0) - c / (4.0 * l)).abs() < 1e-15);
+    let pipe = |length: f64, j: f64| TorsionalSection { length, shear_modulus: g, density: rho, polar_moment: j };
+    let free = torsional_frequencies(&[pipe(l, j)], 0.0, 3);
+    assert_eq!(free.len(), 3);
+    for (n, f) in free.iter().enumerate() {
+        let exact = (2 * n + 1) as f64 * c / (4.0 * l);
+        assert!((f / exact - 1.0).abs() < 1e-9, "mode {}: {f} vs {exact}", n + 1);
+    }
     let heavy = 1e6 * rho * j * l;
-    let pendulum = (g * j / (l * heavy)).sqrt() / std::f64::consts::TAU;
-    assert!((first_torsional_frequency(l, g, rho, j, heavy) / pendulum - 1.0).abs() < 1e-6);
+    let pendulum = (g * j / (l * heavy)).sqrt() / TAU;
+    let f = torsional_frequencies(&[pipe(l, j)], heavy, 1)[0];
+    assert!((f / pendulum - 1.0).abs() < 1e-6, "{f} vs {pendulum}");
     let bha = 2.0 * rho * j * l;
-    let f = first_torsional_frequency(l, g, rho, j, bha);
-    let beta = f * std::f64::consts::TAU * l / c;
-    assert!((beta * beta.tan() - rho * j * l / bha).abs() < 1e-12);
+    let beta = torsional_frequencies(&[pipe(l, j)], bha, 1)[0] * TAU * l / c;
+    assert!((beta * beta.tan() - rho * j * l / bha).abs() < 1e-9);
+    let jc = PI / 32.0 * (0.1715f64.powi(4) - 0.0714f64.powi(4));
+    let (lp, lc) = (4700.0, 300.0);
+    let two = torsional_frequencies(&[pipe(lp, j), pipe(lc, jc)], 0.0, 3);
+    assert_eq!(two.len(), 3);
+    for f in two {
+        let w = TAU * f;
+        let residual = (w * lp / c).tan() * (w * lc / c).tan() - j / jc;
+        assert!(residual.abs() < 1e-9 * (1.0 + (w * lp / c).tan().abs()), "{f} Hz: residual {residual}");
+    }
+    assert!(torsional_frequencies(&[], 0.0, 1).is_empty() && torsional_frequencies(&[pipe(-1.0, j)], 0.0, 1).is_empty());
 }

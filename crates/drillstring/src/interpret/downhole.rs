@@ -1,11 +1,11 @@
 //! Downhole weight and torque on bit from surface measurements (seed 001
-//! steps 1–3, seed 003), and the friction factor that fits measured trips.
-//! Both invert the soft-string model of the string at the sample's bit
-//! depth: build one `SoftStringModel` per depth and share it across the
-//! samples there.
+//! steps 1–3, seed 003) for one sample, by inverting the soft-string model
+//! of the string at its bit depth to a stated tolerance: the exact
+//! reference that the tabulated inversion of a long log
+//! (`model_grid`) is tested against.
 
 use crate::error::ModelError;
-use crate::soft_string::{FrictionOverride, LoadCase, SoftStringModel};
+use crate::soft_string::{LoadCase, SoftStringModel};
 
 /// A downhole estimate for one drilling sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,103 +76,4 @@ pub fn estimate(model: &SoftStringModel, rpm: f64, rop: f64, hookload: f64, torq
         }
     }
     Ok(DownholeEstimate { wob: best.wob, bit_torque: torque - best.surface_torque, hookload_residual: best.hookload - hookload, locked: best.locked })
-}
-
-/// A measured point for friction calibration: the model of the string at
-/// its bit depth, the operation, the measured hookload (N) or, when
-/// `torque` is true, surface torque (N·m).
-pub struct Measured<'m, 'a> {
-    /// The model at the point's bit depth.
-    pub model: &'m SoftStringModel<'a>,
-    /// The operation (pickup, slackoff, rotating off bottom…).
-    pub load: LoadCase,
-    /// The measured value.
-    pub value: f64,
-    /// Fit the torque (rotational friction) instead of the hookload.
-    pub torque: bool,
-}
-
-/// Which friction factor a fit finds, and the other one's value.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum FrictionTarget {
-    /// The open-hole factor, the cased one held at this value.
-    Open {
-        /// The cased-hole factor.
-        cased: f64,
-    },
-    /// The cased-hole factor, the open one held at this value.
-    Cased {
-        /// The open-hole factor.
-        open: f64,
-    },
-}
-
-impl FrictionTarget {
-    fn pair(self, mu: f64) -> FrictionOverride {
-        match self {
-            FrictionTarget::Open { cased } => FrictionOverride { cased, open: mu },
-            FrictionTarget::Cased { open } => FrictionOverride { cased: mu, open },
-        }
-    }
-}
-
-/// A friction fit.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FrictionFit {
-    /// The fitted factor.
-    pub factor: f64,
-    /// Root-mean-square of model − measured at the fit, in the measured unit.
-    pub rms: f64,
-    /// How much the RMS rises when the factor moves by ±0.05 (the data's
-    /// grip on it), in the measured unit.
-    pub sensitivity: f64,
-    /// Said when the fit is poor or the data cannot pin the factor.
-    pub warnings: Vec<String>,
-}
-
-/// The friction factor `target` names (the other held) that minimises the
-/// squared misfit over `points`, by golden-section search on [0, 0.8] to
-/// 10⁻⁶. Warns when the data hardly constrain it (the misfit rises by less
-/// than the RMS itself for ±0.05) or the fit is poor (RMS above 5 % of the
-/// mean measured value).
-pub fn calibrate(points: &[Measured], target: FrictionTarget) -> Result<FrictionFit, ModelError> {
-    let rms_at = |points: &[Measured], mu: f64| -> Result<f64, ModelError> {
-        let mut sum = 0.0;
-        for p in points {
-            let s = p.model.summaries(&[(p.load.clone(), Some(target.pair(mu)))])?.remove(0);
-            let model = if p.torque { s.surface_torque } else { s.hookload };
-            sum += (model - p.value).powi(2);
-        }
-        Ok((sum / points.len().max(1) as f64).sqrt())
-    };
-    let (mut a, mut b) = (0.0f64, 0.8f64);
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
-    let (mut fc, mut fd) = (rms_at(points, c)?, rms_at(points, d)?);
-    while b - a > 1e-6 {
-        if fc < fd {
-            (b, d, fd) = (d, c, fc);
-            c = b - g * (b - a);
-            fc = rms_at(points, c)?;
-        } else {
-            (a, c, fc) = (c, d, fd);
-            d = a + g * (b - a);
-            fd = rms_at(points, d)?;
-        }
-    }
-    let open = 0.5 * (a + b);
-    let rms = rms_at(points, open)?;
-    let sensitivity = (rms_at(points, (open - 0.05).max(0.0))? + rms_at(points, open + 0.05)?) / 2.0 - rms;
-    let mean = points.iter().map(|p| p.value.abs()).sum::<f64>() / points.len().max(1) as f64;
-    let mut warnings = Vec::new();
-    if sensitivity < rms {
-        warnings.push(format!("the data hardly pin the friction factor: ±0.05 raises the misfit by {sensitivity:.3e}, less than the misfit {rms:.3e} itself"));
-    }
-    if rms > 0.05 * mean {
-        warnings.push(format!("poor fit: RMS misfit {rms:.3e} is {:.1} % of the mean measured value", 100.0 * rms / mean));
-    }
-    if !(1e-4..=0.8 - 1e-4).contains(&open) {
-        warnings.push(format!("the fit sits at the end of the search range (μ = {open:.4})"));
-    }
-    Ok(FrictionFit { factor: open, rms, sensitivity, warnings })
 }

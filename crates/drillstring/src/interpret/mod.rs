@@ -1,12 +1,41 @@
-//! Interpretation of rig data (issue 8, in progress): what the rig is doing
-//! at each sample, downhole WOB and torque on bit, the friction factor that
-//! fits measured trips, and stick-slip. Not there yet: incremental friction
-//! by depth interval, the downhole tool correction.
+//! Interpretation of rig data: what the rig is doing at each sample,
+//! downhole WOB and torque on bit, the friction that fits measured trips
+//! (wellbore and by depth interval, axial and rotational), stick-slip, the
+//! downhole tool correction, and synthetic logs to test them on.
 
 pub mod downhole;
+pub mod friction;
+pub mod model_grid;
+pub mod pipeline;
 pub mod rig_state;
 pub mod stick_slip;
 pub mod synthetic;
+
+use crate::fluid::Fluid;
+use crate::hole::Hole;
+use crate::mesh::MeshOptions;
+use crate::soft_string::SoftStringOptions;
+use crate::string::DrillString;
+use wellpath::Trajectory;
+
+/// A well as the interpretation models it: trajectory, string, hole, fluid,
+/// the mesh and the soft-string settings (the block weight among them: the
+/// model's hookloads include it, as the rig's do).
+#[derive(Clone, Copy)]
+pub struct Well<'a> {
+    /// The trajectory.
+    pub trajectory: &'a dyn Trajectory,
+    /// The string, bit first.
+    pub string: &'a DrillString,
+    /// The hole with its own friction factors.
+    pub hole: &'a Hole,
+    /// The fluid.
+    pub fluid: &'a Fluid,
+    /// Mesh settings.
+    pub mesh: MeshOptions,
+    /// Soft-string settings.
+    pub options: SoftStringOptions,
+}
 
 /// For each sample, the range (first, last) of the samples within ±`half`
 /// of its time (`time` increasing; the sample itself always in).

@@ -138,7 +138,7 @@ impl Trigger {
 
 /// The bit's speed at each sample (m/s, positive going in): the slope of
 /// bit depth over the samples within ±window/2 (least squares).
-fn bit_speed(time: &[f64], depth: &[f64], window: f64) -> Vec<f64> {
+pub(crate) fn bit_speed(time: &[f64], depth: &[f64], window: f64) -> Vec<f64> {
     super::centred_windows(time, window / 2.0)
         .into_iter()
         .enumerate()

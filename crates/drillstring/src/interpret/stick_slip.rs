@@ -92,28 +92,81 @@ pub fn dominant_frequency(x: &[f64], dt: f64) -> Option<f64> {
     Some((peak as f64 + shift) / (n as f64 * dt))
 }
 
-/// The first torsional natural frequency (Hz) of a uniform pipe of length
-/// `length` m, shear modulus `g` Pa, density `rho` kg/m³, held at the top
-/// (the top drive's speed control) with a BHA of rotary inertia
-/// `bha_inertia` kg·m² at the bottom, per unit of the pipe's polar moment
-/// J: the root β ∈ (0, π/2) of β tan β = ρ J L / I_BHA, f = β c / (2π L)
-/// with c = √(G/ρ). Without a BHA it is c/(4L); with a heavy one,
-/// √(GJ/(L I_BHA))/(2π).
-pub fn first_torsional_frequency(length: f64, g: f64, rho: f64, polar_moment: f64, bha_inertia: f64) -> f64 {
-    let c = (g / rho).sqrt();
-    if bha_inertia <= 0.0 {
-        return c / (4.0 * length);
+/// One section of a string for its torsional natural frequencies: uniform
+/// over `length` m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorsionalSection {
+    /// Length, m.
+    pub length: f64,
+    /// Shear modulus, Pa.
+    pub shear_modulus: f64,
+    /// Density, kg/m³.
+    pub density: f64,
+    /// Polar moment of area J, m⁴ (the body's; tool joints stiffen little).
+    pub polar_moment: f64,
+}
+
+/// Angle at the top per unit angle at the bottom of a string vibrating at
+/// `omega` rad/s with a BHA of rotary inertia `bha_inertia` kg·m² at the
+/// bottom (free there when 0): the transfer matrix of each section, marched
+/// up from the bit. Zero at the natural frequencies of the string held at
+/// the top.
+fn top_angle(sections: &[TorsionalSection], bha_inertia: f64, omega: f64) -> f64 {
+    // State (θ, T) with T = GJ ∂θ/∂x, x down-hole; the BHA's inertia
+    // gives T = I ω² θ at the bit.
+    let (mut theta, mut torque) = (1.0, bha_inertia * omega * omega);
+    for s in sections.iter().rev() {
+        let c = (s.shear_modulus / s.density).sqrt();
+        let k = omega / c;
+        let gjk = s.shear_modulus * s.polar_moment * k;
+        let (sin, cos) = (k * s.length).sin_cos();
+        (theta, torque) = (theta * cos - torque / gjk * sin, gjk * theta * sin + torque * cos);
     }
-    let mu = rho * polar_moment * length / bha_inertia;
-    // β tan β rises from 0 to ∞ over (0, π/2): bisect.
-    let (mut lo, mut hi) = (0.0, std::f64::consts::FRAC_PI_2);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if mid * mid.tan() < mu {
-            lo = mid;
-        } else {
-            hi = mid;
+    theta
+}
+
+/// The first `count` torsional natural frequencies (Hz) of a string of
+/// `sections` (top to bottom) held at the top (the top drive's speed
+/// control) with a BHA of rotary inertia `bha_inertia` kg·m² at the bit:
+/// the roots of the transfer-matrix frequency equation, bracketed on a
+/// geometric scan of ω (steps of 0.1 %) from far below the rigid-body
+/// pendulum and refined by bisection to 10⁻¹² relative. Closed forms it
+/// meets (`docs/rig-data.md`): a uniform pipe without BHA, (2n − 1) c/(4L);
+/// with a BHA, β tan β = ρ J L / I; pipe over collars, tan(ωL_p/c)
+/// tan(ωL_c/c) = Z_p/Z_c. Empty for no sections or non-positive values.
+pub fn torsional_frequencies(sections: &[TorsionalSection], bha_inertia: f64, count: usize) -> Vec<f64> {
+    let valid = |v: f64| v.is_finite() && v > 0.0;
+    if sections.is_empty()
+        || !(bha_inertia.is_finite() && bha_inertia >= 0.0)
+        || !sections.iter().all(|s| valid(s.length) && valid(s.shear_modulus) && valid(s.density) && valid(s.polar_moment))
+    {
+        return Vec::new();
+    }
+    // The lowest root is above a millionth of the shortest travel time's
+    // frequency bound: start there.
+    let travel: f64 = sections.iter().map(|s| s.length / (s.shear_modulus / s.density).sqrt()).sum();
+    let stiffness = 1.0 / sections.iter().map(|s| s.length / (s.shear_modulus * s.polar_moment)).sum::<f64>();
+    let inertia = bha_inertia + sections.iter().map(|s| s.density * s.polar_moment * s.length).sum::<f64>();
+    let mut omega = 1e-3 * (stiffness / inertia).sqrt().min(1.0 / travel);
+    let mut f = top_angle(sections, bha_inertia, omega);
+    let mut roots = Vec::with_capacity(count);
+    while roots.len() < count && omega < 1e9 {
+        let next = omega * 1.001;
+        let g = top_angle(sections, bha_inertia, next);
+        if f == 0.0 || f.signum() != g.signum() {
+            let (mut lo, mut hi, mut f_lo) = (omega, next, f);
+            while hi - lo > 1e-12 * hi {
+                let mid = 0.5 * (lo + hi);
+                let f_mid = top_angle(sections, bha_inertia, mid);
+                if f_mid.signum() == f_lo.signum() && f_mid != 0.0 {
+                    (lo, f_lo) = (mid, f_mid);
+                } else {
+                    hi = mid;
+                }
+            }
+            roots.push(0.5 * (lo + hi) / std::f64::consts::TAU);
         }
+        (omega, f) = (next, g);
     }
-    0.5 * (lo + hi) * c / (std::f64::consts::TAU * length)
+    roots
 }

@@ -247,6 +247,18 @@ impl<'a> SoftStringModel<'a> {
         self.options.friction = friction;
     }
 
+    /// Sets the friction factors element by element (replacing the hole's
+    /// own and any override): `factors(md_top, md_bottom, cased)` gives the
+    /// (axial, rotational) pair of the element between those depths, m.
+    /// For friction that varies along the hole (calibrated by depth
+    /// interval) without rebuilding the model.
+    pub fn set_element_friction(&mut self, mut factors: impl FnMut(f64, f64, bool) -> (f64, f64)) {
+        self.options.friction = None;
+        for (i, p) in self.prep.iter_mut().enumerate() {
+            (p.mu_axial, p.mu_rotational) = factors(self.mesh.nodes[i].md, self.mesh.nodes[i + 1].md, p.cased);
+        }
+    }
+
     /// Wall force per length and dF/dσ at an end of element `p` under
     /// tension `f`: the unbuckled force, or where helically buckled the
     /// force averaged over a pitch of the helix.
