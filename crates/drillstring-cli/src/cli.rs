@@ -37,6 +37,57 @@ pub enum Command {
     /// trips with connections, reaming, rotary drilling with a known WOB and
     /// a stick-slip stretch, sliding; noise and gaps) and its truth (CSV).
     Synth(SynthArgs),
+    /// Interpret a well's time-indexed surface log from its database: rig
+    /// state, friction calibrated on the trips (wellbore and by depth
+    /// interval), model hookload, surface and downhole WOB, torque on bit,
+    /// stick-slip; per-sample CSV and JSON, plots, and the results stored
+    /// back; `--follow FILE` then interprets a growing log live.
+    Interpret(InterpretArgs),
+}
+
+/// `interpret` arguments.
+#[derive(Debug, Args)]
+pub struct InterpretArgs {
+    /// The case (well, string, hole, fluid, friction, block weight).
+    #[arg(long, required_unless_present = "example")]
+    pub case: Option<PathBuf>,
+    /// Use the embedded example case instead of a file.
+    #[arg(long, conflicts_with = "case")]
+    pub example: bool,
+    /// The well's database (written by `ingest`).
+    #[arg(long)]
+    pub db: PathBuf,
+    /// The well's name in the database (default: the database's file stem).
+    #[arg(long)]
+    pub well: Option<String>,
+    /// Weight of the travelling block and top drive, with its unit (default: the case's block_weight).
+    #[arg(long)]
+    pub block_weight: Option<String>,
+    /// Model grid along bit depth, m.
+    #[arg(long, default_value_t = 5.0)]
+    pub depth_step: f64,
+    /// Incremental friction intervals, m (0: wellbore factors only).
+    #[arg(long, default_value_t = 300.0)]
+    pub interval: f64,
+    /// Keep the casing's friction from the case (fit open hole only).
+    #[arg(long)]
+    pub hold_cased: bool,
+    /// Use the case's friction as it is (no calibration).
+    #[arg(long)]
+    pub no_calibrate: bool,
+    /// Trailing window of the surface stick-slip index, s.
+    #[arg(long, default_value_t = 10.0)]
+    pub stick_slip_window: f64,
+    /// After the database's log, interpret this growing LAS or CSV file
+    /// live, printing each new sample as it becomes final.
+    #[arg(long)]
+    pub follow: Option<PathBuf>,
+    /// Stop following after this many seconds without new data (default: never).
+    #[arg(long)]
+    pub follow_idle: Option<f64>,
+    /// Output options.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// `synth` arguments.

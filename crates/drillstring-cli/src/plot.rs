@@ -159,23 +159,34 @@ where
         .map_err(e)?;
     for s in &chart.series {
         let color = PALETTE[s.color % PALETTE.len()];
-        let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
-        let pts = if s.style == Style::Points { pts } else { thin(pts, MAX_LINE_POINTS) };
+        let finite = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite();
         let legend_style = color.stroke_width(2);
         match s.style {
-            Style::Line => {
-                let a = ctx.draw_series(LineSeries::new(pts, color.stroke_width(2))).map_err(e)?;
-                if !s.label.is_empty() {
-                    a.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
-                }
-            }
-            Style::Dashed => {
-                let a = ctx.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2))).map_err(e)?;
-                if !s.label.is_empty() {
-                    a.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+            Style::Line | Style::Dashed => {
+                // A line breaks where a value does not apply (NaN): one
+                // segment per run of finite points, thinned together.
+                let total = s.points.iter().filter(|p| finite(p)).count().max(1);
+                let mut labelled = s.label.is_empty();
+                for run in s.points.split(|p| !finite(p)).filter(|r| !r.is_empty()) {
+                    let max = (MAX_LINE_POINTS * run.len()).div_ceil(total).max(4);
+                    let pts = thin(run.to_vec(), max);
+                    // Dense noisy lines are drawn 1 px wide: plotters' bitmap
+                    // backend throws wide strokes of steep, closely spaced
+                    // segments out of the chart (plotters issue #549).
+                    let width = if total > 500 { 1 } else { 2 };
+                    let a = if s.style == Style::Line {
+                        ctx.draw_series(LineSeries::new(pts, color.stroke_width(width))).map_err(e)?
+                    } else {
+                        ctx.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(width))).map_err(e)?
+                    };
+                    if !labelled {
+                        a.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+                        labelled = true;
+                    }
                 }
             }
             Style::Points => {
+                let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(finite).collect();
                 let a = ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled()))).map_err(e)?;
                 if !s.label.is_empty() {
                     a.label(s.label.as_str()).legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
@@ -196,14 +207,38 @@ where
     Ok(())
 }
 
-/// Writes `<base>.png` and `<base>.svg`.
-pub fn write(base: &Path, chart: &Chart) -> Result<(), String> {
+/// Draws `charts` stacked top to bottom on `root`.
+fn draw_stack<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, charts: &[Chart]) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    for (area, chart) in root.split_evenly((charts.len().max(1), 1)).into_iter().zip(charts) {
+        draw(area, chart)?;
+    }
+    Ok(())
+}
+
+/// Writes `<base>.png` and `<base>.svg`: `charts` stacked, each
+/// `panel_height` pixels high.
+fn write_stack(base: &Path, charts: &[Chart], panel_height: u32) -> Result<(), String> {
     register_font();
     let png = base.with_extension("png");
     let svg = base.with_extension("svg");
-    draw(BitMapBackend::new(&png, (1100, 800)).into_drawing_area(), chart).map_err(|m| format!("{}: {m}", png.display()))?;
-    draw(SVGBackend::new(&svg, (1100, 800)).into_drawing_area(), chart).map_err(|m| format!("{}: {m}", svg.display()))?;
+    let size = (1100, panel_height * charts.len().max(1) as u32);
+    draw_stack(BitMapBackend::new(&png, size).into_drawing_area(), charts).map_err(|m| format!("{}: {m}", png.display()))?;
+    draw_stack(SVGBackend::new(&svg, size).into_drawing_area(), charts).map_err(|m| format!("{}: {m}", svg.display()))?;
     Ok(())
+}
+
+/// Writes `<base>.png` and `<base>.svg`.
+pub fn write(base: &Path, chart: &Chart) -> Result<(), String> {
+    write_stack(base, std::slice::from_ref(chart), 800)
+}
+
+/// Writes `<base>.png` and `<base>.svg` with `charts` stacked top to bottom
+/// (time-history panels).
+pub fn write_panels(base: &Path, charts: &[Chart]) -> Result<(), String> {
+    write_stack(base, charts, 420)
 }
 
 #[cfg(test)]

@@ -504,7 +504,7 @@ fn volve_cased_friction_from_real_pickups() {
     // off at the top). One cased-hole factor is fitted; the model's pickup
     // is compared with the measured one and with the service company's
     // predicted hookload (TRIPEXPHKLD) logged beside it.
-    use drillstring::interpret::downhole::{calibrate, FrictionTarget, Measured};
+    use drillstring::interpret::friction::{calibrate, CalibrationOptions, PointKind, TripPoint};
     use drillstring::prelude::*;
     use rigdata::witsml::{read_geometry, read_logs, read_trajectory, read_tubulars};
     use rigdata::{ChannelMap, Log};
@@ -542,16 +542,17 @@ fn volve_cased_friction_from_real_pickups() {
     let turn = (start + 1..depth.len()).find(|&k| depth[k] > depth[k - 1] + 1.0).unwrap_or(depth.len());
     let rows: Vec<usize> = (start..turn).filter(|&k| pickup[k].is_finite() && predicted[k].is_finite() && predicted[k] > 700e3).collect();
     assert!(rows.len() > 35, "{} stands", rows.len());
-    let meshes: Vec<Mesh> = rows.iter().map(|&k| Mesh::build(&traj, &string, &hole, &fluid, depth[k], &MeshOptions::default()).unwrap()).collect();
-    let models: Vec<SoftStringModel> = meshes.iter().map(|m| SoftStringModel::new(m, &options).unwrap()).collect();
-    let points: Vec<Measured> =
-        models.iter().zip(&rows).map(|(model, &k)| Measured { model, load: LoadCase::trip_out(0.3), value: pickup[k], torque: false }).collect();
-    let fit = calibrate(&points, FrictionTarget::Cased { open: 0.3 }).unwrap();
-    let fitted = drillstring::soft_string::FrictionOverride { cased: fit.factor, open: 0.3 };
+    let well = drillstring::interpret::Well { trajectory: &traj, string: &string, hole: &hole, fluid: &fluid, mesh: MeshOptions::default(), options };
+    let points: Vec<TripPoint> =
+        rows.iter().map(|&k| TripPoint { depth: depth[k], kind: PointKind::Pickup, speed: 0.3, rpm: 0.0, value: pickup[k], time: k as f64 }).collect();
+    let c = calibrate(&well, &points, &CalibrationOptions { interval: None, hold_cased: false }).unwrap();
+    let fit = c.wellbore.iter().find(|f| f.scope == "cased").unwrap();
     let (mut vs_measured, mut vs_predicted, mut predicted_vs_measured) = (0.0, 0.0, 0.0);
     let mut table = String::new();
-    for (p, &k) in points.iter().zip(&rows) {
-        let model = p.model.summaries(&[(p.load.clone(), Some(fitted))]).unwrap()[0].hookload;
+    // The points come back sorted by depth: match them to their rows by time.
+    for p in &c.points {
+        let k = p.point.time as usize;
+        let model = p.model;
         vs_measured += ((model - pickup[k]) / pickup[k]).powi(2);
         vs_predicted += ((model - predicted[k]) / predicted[k]).powi(2);
         predicted_vs_measured += ((predicted[k] - pickup[k]) / pickup[k]).powi(2);
@@ -564,43 +565,51 @@ fn volve_cased_friction_from_real_pickups() {
     assert!(a < 0.05 && b < 0.05, "RMS {a} vs measured, {b} vs predicted");
 }
 
-#[test]
-fn generated_rig_data_end_to_end() {
-    // The issue's generated-data check, through the CLI and LAS: `synth` on
-    // a 60° well to 2,500 m (cased to 1,000 m at μ 0.20, open hole μ 0.28,
-    // block 300 kN; its plan: stands tripped in with slips between,
-    // circulating, rotating off bottom, reaming, 30 min of rotary drilling
-    // with a true WOB of 120 ± 40 kN and 4 minutes of stick-slip at 0.2 Hz,
-    // sliding, back-reaming, stands tripped out; 1 % noise on hookload and
-    // torque, 0.5 % gaps), its LAS read back and mapped to SI; then: rig
-    // state right on ≥ 95 % of samples; the open-hole factor fitted to the
-    // pickups our rig state finds, within ±0.02 of 0.28; the downhole WOB of
-    // the drilling samples within 5 % RMS of the truth; the stick-slip index
-    // high in the stretch and low elsewhere in drilling.
-    use drillstring::interpret::downhole::{calibrate, estimate, FrictionTarget, Measured};
-    use drillstring::interpret::rig_state::{classify, Channels, RigState, Thresholds};
-    use drillstring::interpret::stick_slip::surface_index;
-    use drillstring::prelude::*;
-    use rigdata::{las, Channel, ChannelMap, Log};
-    let dir = tmp("end-to-end");
+/// The 60° test well of the generated-data checks: cased to 1,000 m at
+/// μ 0.20, open hole μ 0.28, block 300 kN, bit at 2,500 m.
+const SIXTY_DEGREE_WELL: &str = "title = \"60-degree well\"\n[well]\nstations = { md_unit = \"m\", angle_unit = \"deg\", rows = [[0, 0, 0], [500, 0, 0], [1300, 60, 0], [2600, 60, 0]] }\n\
+     [hole]\nsections = [{ type = \"cased\", bottom = \"1000 m\", diameter = \"0.2205 m\", friction = 0.20 }, { type = \"open\", bottom = \"2600 m\", diameter = \"0.2159 m\", friction = 0.28 }]\n\
+     [fluid]\ndensity = \"1200 kg/m3\"\n\
+     [[string]]\nkind = \"drill_collar\"\nod = \"0.1651 m\"\nid = \"0.0714 m\"\nlength = \"100 m\"\nweight = \"1400 N/m\"\n\
+     [[string]]\nkind = \"drill_pipe\"\nod = \"0.127 m\"\nid = \"0.10861 m\"\nlength = \"2550 m\"\nweight = \"19.5 lb/ft\"\n\
+     [settings]\nbit_depth = \"2500 m\"\nblock_weight = \"300 kN\"\n[[operations]]\nkind = \"trip_out\"\nspeed = \"0.3 m/s\"\n";
+
+/// `synth` then `ingest` of the 60° well in `dir`: the case, the database.
+fn synthetic_well_db(dir: &Path) -> (PathBuf, PathBuf) {
     let case = dir.join("well.toml");
-    std::fs::write(
-        &case,
-        "title = \"60-degree well\"\n[well]\nstations = { md_unit = \"m\", angle_unit = \"deg\", rows = [[0, 0, 0], [500, 0, 0], [1300, 60, 0], [2600, 60, 0]] }\n\
-         [hole]\nsections = [{ type = \"cased\", bottom = \"1000 m\", diameter = \"0.2205 m\", friction = 0.20 }, { type = \"open\", bottom = \"2600 m\", diameter = \"0.2159 m\", friction = 0.28 }]\n\
-         [fluid]\ndensity = \"1200 kg/m3\"\n\
-         [[string]]\nkind = \"drill_collar\"\nod = \"0.1651 m\"\nid = \"0.0714 m\"\nlength = \"100 m\"\nweight = \"1400 N/m\"\n\
-         [[string]]\nkind = \"drill_pipe\"\nod = \"0.127 m\"\nid = \"0.10861 m\"\nlength = \"2550 m\"\nweight = \"19.5 lb/ft\"\n\
-         [settings]\nbit_depth = \"2500 m\"\nblock_weight = \"300 kN\"\n[[operations]]\nkind = \"trip_out\"\nspeed = \"0.3 m/s\"\n",
-    )
-    .unwrap();
+    std::fs::write(&case, SIXTY_DEGREE_WELL).unwrap();
     let out = run(&["synth", case.to_str().unwrap(), "--out", dir.to_str().unwrap(), "--seed", "5"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let log =
-        Log::from_las(&las::read(&std::fs::read_to_string(dir.join("synthetic.las")).unwrap(), "synthetic.las").unwrap(), &ChannelMap::new(), "synthetic.las")
-            .unwrap();
-    let truth_text = std::fs::read_to_string(dir.join("truth.csv")).unwrap();
-    let truth: Vec<(String, f64, bool)> = truth_text
+    let db = dir.join("w.sqlite");
+    let _ = std::fs::remove_file(&db);
+    let out = run(&["ingest", "--db", db.to_str().unwrap(), dir.join("synthetic.las").to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    (case, db)
+}
+
+#[test]
+fn generated_rig_data_end_to_end() {
+    // The issue's generated-data check, through the CLI: `synth` on the 60°
+    // well (its plan: stands tripped in with slips between, circulating,
+    // rotating off bottom, reaming, 30 min of rotary drilling with a true
+    // WOB of 120 ± 40 kN and 4 minutes of stick-slip at 0.2 Hz from
+    // 2,000 s, sliding, back-reaming, stands tripped out; 1 % noise on
+    // hookload and torque, 0.5 % gaps), `ingest` of its LAS, `interpret`.
+    // Expected: rig state right on ≥ 95 % of samples; the open-hole axial
+    // factor fitted to the trips the rig state finds within ±0.02 of 0.28;
+    // the downhole WOB of the samples we and the truth call rotary
+    // drilling within 5 % RMS of the truth; the stick-slip index above 0.3
+    // inside the stretch and below 0.1 elsewhere in drilling (away from
+    // its ends by the 10 s window), one stretch reported, its frequency
+    // within 10 % of 0.2 Hz; the results stored back in the database.
+    let dir = tmp("end-to-end");
+    let (case, db) = synthetic_well_db(&dir);
+    let out_dir = dir.join("out");
+    let out = run(&["interpret", "--case", case.to_str().unwrap(), "--db", db.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let truth: Vec<(String, f64, bool)> = std::fs::read_to_string(dir.join("truth.csv"))
+        .unwrap()
         .lines()
         .skip(1)
         .map(|l| {
@@ -608,88 +617,112 @@ fn generated_rig_data_end_to_end() {
             (c[1].to_string(), c[2].parse().unwrap(), c[3] == "true")
         })
         .collect();
-    let get = |c: Channel| log.get(c).unwrap().values.clone();
-    let (time, bit, holed, hookload, torque, rpm, flow) = (
-        get(Channel::Time),
-        get(Channel::BitDepth),
-        get(Channel::HoleDepth),
-        get(Channel::Hookload),
-        get(Channel::SurfaceTorque),
-        get(Channel::SurfaceRpm),
-        get(Channel::FlowIn),
-    );
-    assert_eq!(truth.len(), time.len());
-    // Rig state.
-    let block = 300e3;
-    let states = classify(
-        &Channels { time: &time, bit_depth: &bit, hole_depth: &holed, hookload: &hookload, rpm: &rpm, flow: &flow },
-        &Thresholds::for_block_weight(block),
-    );
-    let right = states.iter().zip(&truth).filter(|(a, b)| a.name() == b.0).count() as f64 / states.len() as f64;
+    let csv = std::fs::read_to_string(out_dir.join("interpret.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let rows: Vec<Vec<String>> = csv.lines().skip(1).map(|l| l.split(',').map(String::from).collect()).collect();
+    assert_eq!(rows.len(), truth.len());
+    let num = |r: &Vec<String>, c: usize| r[c].parse::<f64>().unwrap_or(f64::NAN);
+    let (state, wob, index, time) = (col("state"), col("downhole_wob_n"), col("stick_slip_index"), col("time_s"));
+    let right = rows.iter().zip(&truth).filter(|(r, t)| r[state] == t.0).count() as f64 / rows.len() as f64;
     assert!(right >= 0.95, "rig state right on {:.1} %", 100.0 * right);
-    // The model, for the inversions.
-    let survey = wellpath::Survey::new(
-        [(0.0, 0.0, 0.0), (500.0, 0.0, 0.0), (1300.0, 60.0, 0.0), (2600.0, 60.0, 0.0)]
-            .iter()
-            .map(|&(m, i, a)| wellpath::Station::from_degrees(m, i, a))
-            .collect(),
-    )
-    .unwrap();
-    let traj = wellpath::MinCurve::new(&survey);
-    let string = DrillString::new(vec![
-        ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 0.1651, 0.0714, 100.0, 1400.0),
-        ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 2550.0, 19.5 * 14.593_903),
-    ])
-    .unwrap();
-    let hole = Hole::new(vec![HoleSection::cased(1000.0, 0.2205, 0.20), HoleSection::open(2600.0, 0.2159, 0.28)]).unwrap();
-    let fluid = Fluid::uniform(1200.0);
-    let options = SoftStringOptions { block_weight: block, ..SoftStringOptions::default() };
-    // Friction from the pickups our rig state finds: samples well inside a
-    // trip out (the state holds 10 s either side: the 5 s a change waits
-    // before it is taken would otherwise put slips hookloads among them).
-    let steady = |k: usize, state: RigState| k >= 10 && k + 10 < states.len() && states[k - 10..=k + 10].iter().all(|&x| x == state);
-    let picks: Vec<usize> =
-        (0..time.len()).filter(|&k| steady(k, RigState::TrippingOut) && hookload[k].is_finite() && bit[k].is_finite()).step_by(10).collect();
-    assert!(picks.len() >= 20, "{} pickup samples", picks.len());
-    let meshes: Vec<Mesh> = picks.iter().map(|&k| Mesh::build(&traj, &string, &hole, &fluid, bit[k], &MeshOptions::default()).unwrap()).collect();
-    let models: Vec<SoftStringModel> = meshes.iter().map(|m| SoftStringModel::new(m, &options).unwrap()).collect();
-    let points: Vec<Measured> =
-        models.iter().zip(&picks).map(|(model, &k)| Measured { model, load: LoadCase::trip_out(0.3), value: hookload[k], torque: false }).collect();
-    let fit = calibrate(&points, FrictionTarget::Open { cased: 0.20 }).unwrap();
-    assert!((fit.factor - 0.28).abs() <= 0.02, "fitted open-hole μ {:.4}", fit.factor);
-    // Downhole WOB of the rotary-drilling samples (one model per metre of bit depth).
-    let mut meshes_at: std::collections::HashMap<i64, Mesh> = Default::default();
-    let (mut sum, mut count) = (0.0, 0);
-    // (Samples we and the truth both call drilling: reaming that reaches the
-    // bottom looks like drilling without weight.)
-    for k in (0..time.len())
-        .filter(|&k| steady(k, RigState::RotaryDrilling) && truth[k].0 == "rotary_drilling" && hookload[k].is_finite() && bit[k].is_finite())
-        .step_by(5)
-    {
-        let key = bit[k].round() as i64;
-        let mesh = meshes_at.entry(key).or_insert_with(|| Mesh::build(&traj, &string, &hole, &fluid, key as f64, &MeshOptions::default()).unwrap());
-        let mut model = SoftStringModel::new(mesh, &options).unwrap();
-        model.set_friction(Some(drillstring::soft_string::FrictionOverride { cased: 0.20, open: fit.factor }));
-        let e = estimate(&model, 120.0, 20.0 / 3600.0, hookload[k], torque[k], 1e-3).unwrap();
-        sum += ((e.wob - truth[k].1) / truth[k].1).powi(2);
-        count += 1;
-    }
-    let rms = (sum / count as f64).sqrt();
-    assert!(rms <= 0.05, "WOB {:.1} % RMS over {count} samples", 100.0 * rms);
-    // Stick-slip in the drilling: the 10 s surface index, away from the stretch's ends.
-    let index = surface_index(&time, &rpm, 10.0);
-    let ends: Vec<f64> = (1..truth.len()).filter(|&k| truth[k].2 != truth[k - 1].2).map(|k| time[k]).collect();
-    for k in (0..time.len()).filter(|&k| truth[k].0 == "rotary_drilling") {
-        if ends.iter().any(|e| (time[k] - e).abs() < 12.0) || !index[k].is_finite() {
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out_dir.join("interpret.json")).unwrap()).unwrap();
+    let open = json["calibration"]["wellbore"].as_array().unwrap().iter().find(|f| f["scope"] == "open" && f["component"] == "axial").unwrap();
+    let mu = open["factor"].as_f64().unwrap();
+    assert!((mu - 0.28).abs() <= 0.02, "fitted open-hole μ {mu:.4}");
+    let drilling: Vec<(f64, f64)> = rows
+        .iter()
+        .zip(&truth)
+        .filter(|(r, t)| r[state] == "rotary_drilling" && t.0 == "rotary_drilling" && num(r, wob).is_finite())
+        .map(|(r, t)| (num(r, wob), t.1))
+        .collect();
+    assert!(drilling.len() > 1000, "{} drilling samples", drilling.len());
+    let rms = (drilling.iter().map(|(e, t)| ((e - t) / t).powi(2)).sum::<f64>() / drilling.len() as f64).sqrt();
+    assert!(rms <= 0.05, "WOB {:.1} % RMS", 100.0 * rms);
+    let ends: Vec<f64> = (1..truth.len()).filter(|&k| truth[k].2 != truth[k - 1].2).map(|k| num(&rows[k], time)).collect();
+    for (r, t) in rows.iter().zip(&truth).filter(|(r, t)| t.0 == "rotary_drilling" && num(r, index).is_finite()) {
+        if ends.iter().any(|e| (num(r, time) - e).abs() < 12.0) {
             continue;
         }
-        if truth[k].2 {
-            assert!(index[k] > 0.3, "t {}: index {}", time[k], index[k]);
-        } else {
-            assert!(index[k] < 0.1, "t {}: index {}", time[k], index[k]);
-        }
+        let v = num(r, index);
+        assert!(if t.2 { v > 0.3 } else { v < 0.1 }, "t {}: index {v} (stick-slip {})", num(r, time), t.2);
     }
-    eprintln!("end to end: rig state {:.1} %, μ {:.4}, WOB {:.2} % RMS ({count} samples)", 100.0 * right, fit.factor, 100.0 * rms);
+    let stretches = json["stick_slip"].as_array().unwrap();
+    assert_eq!(stretches.len(), 1, "{stretches:?}");
+    let f = stretches[0]["frequency_hz"].as_f64().unwrap();
+    assert!((f - 0.2).abs() <= 0.02, "{f} Hz");
+    assert!(stretches[0]["first_torsional_hz"].as_f64().unwrap() > 0.0);
+    // Stored back: the downhole WOB channel has a value per sample.
+    let store = rigdata::store::Store::open(&db).unwrap();
+    assert_eq!(store.derived("w", "interpret", "downhole_wob").unwrap().len(), rows.len());
+    for plot in ["interpret_time", "interpret_friction", "interpret_broomstick_hookload", "interpret_broomstick_torque"] {
+        assert!(out_dir.join(format!("{plot}.png")).exists() && out_dir.join(format!("{plot}.svg")).exists(), "{plot}");
+    }
+    eprintln!(
+        "end to end: rig state {:.1} %, μ {mu:.4}, WOB {:.2} % RMS ({} samples), stick-slip {f:.3} Hz\n{stdout}",
+        100.0 * right,
+        100.0 * rms,
+        drilling.len()
+    );
+}
+
+#[test]
+fn interpret_says_what_is_missing() {
+    // No database, no time log, no block weight: one line naming it, exit 2.
+    let dir = tmp("interpret-errors");
+    let case = dir.join("well.toml");
+    std::fs::write(&case, SIXTY_DEGREE_WELL).unwrap();
+    let db = dir.join("none.sqlite");
+    let out = run(&["interpret", "--case", case.to_str().unwrap(), "--db", db.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no such database"), "{}", String::from_utf8_lossy(&out.stderr));
+    let empty = dir.join("empty.sqlite");
+    drop(rigdata::store::Store::open(&empty).unwrap());
+    let out = run(&["interpret", "--case", case.to_str().unwrap(), "--db", empty.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no time-indexed hookload"), "{}", String::from_utf8_lossy(&out.stderr));
+    let no_block = dir.join("noblock.toml");
+    std::fs::write(&no_block, SIXTY_DEGREE_WELL.replace("block_weight = \"300 kN\"\n", "")).unwrap();
+    let out = run(&["interpret", "--case", no_block.to_str().unwrap(), "--db", empty.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("block_weight"), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn interpret_follows_a_growing_log() {
+    // The database holds the synthetic log's first hour; the rest of the
+    // LAS is appended to a followed file in two pieces while `interpret
+    // --follow` runs. Expected: every appended sample printed once (but
+    // the last 5 s, not yet final when the file stops growing), in order,
+    // with its state; the command stops after 3 s without new data.
+    let dir = tmp("follow");
+    let (case, db) = synthetic_well_db(&dir);
+    let text = std::fs::read_to_string(dir.join("synthetic.las")).unwrap();
+    let (head, data) = text.split_at(text.find("~A").unwrap());
+    let mut lines = data.lines();
+    let a_line = lines.next().unwrap();
+    let rows: Vec<&str> = lines.collect();
+    let live = dir.join("live.las");
+    let first = 3600;
+    std::fs::write(&live, format!("{head}{a_line}\n{}\n", rows[first..first + 100].join("\n"))).unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_drillstring"))
+        .args(["interpret", "--case", case.to_str().unwrap(), "--db", db.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap()])
+        .args(["--no-plots", "--follow", live.to_str().unwrap(), "--follow-idle", "3"])
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let mut f = std::fs::OpenOptions::new().append(true).open(&live).unwrap();
+    std::io::Write::write_all(&mut f, format!("{}\n", rows[first + 100..first + 250].join("\n")).as_bytes()).unwrap();
+    drop(f);
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let printed: Vec<f64> =
+        stdout.lines().skip_while(|l| !l.starts_with("following")).skip(1).map(|l| l.split_whitespace().next().unwrap().parse().unwrap()).collect();
+    let expected: Vec<f64> = (first..first + 245).map(|k| rows[k].split_whitespace().next().unwrap().parse().unwrap()).collect();
+    assert_eq!(printed, expected, "{stdout}");
+    assert!(stdout.lines().skip_while(|l| !l.starts_with("following")).nth(1).unwrap().contains("tripping_out") || stdout.contains("in_slips"));
 }
 
 #[test]

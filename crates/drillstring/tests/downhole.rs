@@ -90,7 +90,9 @@ fn wellbore_factors_from_noisy_trips_axial_and_rotational_apart() {
     let points = setup.points(600.0, 2500.0, 0.01, &mut seed);
     let c = calibrate(&setup.well(), &points, &CalibrationOptions { interval: None, hold_cased: false }).unwrap();
     let get = |scope: &str, comp: Component| c.wellbore.iter().find(|f| f.scope == scope && f.component == comp).unwrap();
-    for (scope, comp, truth) in [("cased", Component::Axial, 0.20), ("cased", Component::Rotational, 0.20), ("open", Component::Axial, 0.28), ("open", Component::Rotational, 0.22)] {
+    for (scope, comp, truth) in
+        [("cased", Component::Axial, 0.20), ("cased", Component::Rotational, 0.20), ("open", Component::Axial, 0.28), ("open", Component::Rotational, 0.22)]
+    {
         let f = get(scope, comp);
         assert!((f.factor - truth).abs() <= 0.02, "{scope} {}: {:.4} vs {truth}", comp.name(), f.factor);
         if scope == "open" {
@@ -149,7 +151,8 @@ fn tabulated_inversion_agrees_with_the_exact_one() {
     let mut grid = ModelGrid::new(&well, Default::default(), 5.0).unwrap();
     let (rpm, rop) = (120.0, 15.0 / 3600.0);
     let need = Need::RotaryDrilling(ratio_bin(rop, rpm));
-    let cases: Vec<(f64, f64, f64)> = (0..23).map(|k| (1603.7 + 39.3 * k as f64, 20e3 + 180e3 * ((k * 5) % 23) as f64 / 22.0, 2e3 + 6e3 * ((k * 3) % 23) as f64 / 22.0)).collect();
+    let cases: Vec<(f64, f64, f64)> =
+        (0..23).map(|k| (1603.7 + 39.3 * k as f64, 20e3 + 180e3 * ((k * 5) % 23) as f64 / 22.0, 2e3 + 6e3 * ((k * 3) % 23) as f64 / 22.0)).collect();
     grid.prepare(cases.iter().map(|c| (c.0, need)), &|_, _| {}).unwrap();
     for &(depth, wob, tob) in &cases {
         let truth = setup.truth(depth, &LoadCase::rotary_drilling(wob, tob, rpm, rop));

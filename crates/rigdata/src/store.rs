@@ -80,6 +80,33 @@ fn floats(bytes: &[u8]) -> Vec<f64> {
     bytes.chunks_exact(8).map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes"))).collect()
 }
 
+/// A closure making a [`StoreError`] of database `db` for what was being done.
+fn failure(db: &str) -> impl Fn(&'static str) -> Box<dyn Fn(rusqlite::Error) -> StoreError> + '_ {
+    move |doing| {
+        let db = db.to_string();
+        Box::new(move |e| StoreError { db: db.clone(), doing: doing.into(), message: e.to_string() })
+    }
+}
+
+/// Stores one channel's `values` against `index` in chunks of CHUNK.
+fn insert_chunks(add_chunk: &mut rusqlite::Statement, channel_id: i64, index: &[f64], values: &[f64]) -> rusqlite::Result<()> {
+    for (seq, (idx, vals)) in index.chunks(CHUNK).zip(values.chunks(CHUNK)).enumerate() {
+        let (first, last) = idx.iter().filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        add_chunk.execute(params![channel_id, seq as i64, first, last, blob(idx), blob(vals)])?;
+    }
+    Ok(())
+}
+
+/// The (index, value) pairs of chunk rows (idx blob, vals blob).
+fn chunk_samples(rows: impl Iterator<Item = rusqlite::Result<(Vec<u8>, Vec<u8>)>>) -> rusqlite::Result<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    for row in rows {
+        let (idx, vals) = row?;
+        out.extend(floats(&idx).into_iter().zip(floats(&vals)));
+    }
+    Ok(out)
+}
+
 impl Store {
     /// Opens (creating if needed) the database at `path`.
     pub fn open(path: &Path) -> Result<Store, StoreError> {
@@ -101,11 +128,7 @@ impl Store {
     /// index (time s or depth m). One transaction: all or nothing.
     pub fn import(&mut self, well: &str, path: &str, bytes: &[u8], log: &Log) -> Result<Imported, StoreError> {
         let sha = format!("{:x}", Sha256::digest(bytes));
-        let name = self.name.clone();
-        let fail = move |doing: &'static str| {
-            let name = name.clone();
-            move |e: rusqlite::Error| StoreError { db: name.clone(), doing: doing.into(), message: e.to_string() }
-        };
+        let fail = failure(&self.name);
         let tx = self.conn.transaction().map_err(fail("begin"))?;
         tx.execute("INSERT OR IGNORE INTO wells (name) VALUES (?1)", params![well]).map_err(fail("add the well"))?;
         let well_id: i64 = tx.query_row("SELECT id FROM wells WHERE name = ?1", params![well], |r| r.get(0)).map_err(fail("find the well"))?;
@@ -131,10 +154,7 @@ impl Store {
                 let si = c.unit.map(|u| u.quantity.si_symbol());
                 add_channel.execute(params![source, c.mnemonic, c.unit_text, c.channel.map(|ch| ch.name()), si]).map_err(fail("add a channel"))?;
                 let channel_id = tx.last_insert_rowid();
-                for (seq, (idx, vals)) in index.chunks(CHUNK).zip(c.values.chunks(CHUNK)).enumerate() {
-                    let (first, last) = idx.iter().filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
-                    add_chunk.execute(params![channel_id, seq as i64, first, last, blob(idx), blob(vals)]).map_err(fail("add samples"))?;
-                }
+                insert_chunks(&mut add_chunk, channel_id, index, &c.values).map_err(fail("add samples"))?;
             }
         }
         tx.commit().map_err(fail("commit"))?;
@@ -143,23 +163,90 @@ impl Store {
 
     /// Samples (index, value) of `channel` (a drilling channel name) in
     /// well `well` with the index in [from, to], over every source, sorted
-    /// by index.
+    /// by index (time s or depth m, as each source was indexed).
     pub fn samples(&self, well: &str, channel: &str, from: f64, to: f64) -> Result<Vec<(f64, f64)>, StoreError> {
+        self.query_samples(well, channel, None, from, to)
+    }
+
+    /// As [`Store::samples`], from time-indexed sources only (index in s:
+    /// seconds of the log's own time, or since 1970 UTC for date-time logs).
+    pub fn time_samples(&self, well: &str, channel: &str, from: f64, to: f64) -> Result<Vec<(f64, f64)>, StoreError> {
+        self.query_samples(well, channel, Some("s"), from, to)
+    }
+
+    fn query_samples(&self, well: &str, channel: &str, index_unit: Option<&str>, from: f64, to: f64) -> Result<Vec<(f64, f64)>, StoreError> {
+        // A source's index is its first channel.
         let mut q = self
             .conn
             .prepare(
                 "SELECT k.idx, k.vals FROM chunks k JOIN channels c ON c.id = k.channel_id JOIN sources s ON s.id = c.source_id \
-                 JOIN wells w ON w.id = s.well_id WHERE w.name = ?1 AND c.channel = ?2 AND k.index_last >= ?3 AND k.index_first <= ?4",
+                 JOIN wells w ON w.id = s.well_id WHERE w.name = ?1 AND c.channel = ?2 AND k.index_last >= ?3 AND k.index_first <= ?4 \
+                 AND (?5 IS NULL OR (SELECT i.si_unit FROM channels i WHERE i.source_id = s.id ORDER BY i.id LIMIT 1) = ?5) \
+                 ORDER BY k.index_first",
             )
             .map_err(self.fail("query"))?;
-        let rows = q.query_map(params![well, channel, from, to], |r| Ok((r.get::<_, Vec<u8>>(0)?, r.get::<_, Vec<u8>>(1)?))).map_err(self.fail("query"))?;
-        let mut out = Vec::new();
-        for row in rows {
-            let (idx, vals) = row.map_err(self.fail("read samples"))?;
-            out.extend(floats(&idx).into_iter().zip(floats(&vals)).filter(|(i, _)| *i >= from && *i <= to));
-        }
+        let rows = q
+            .query_map(params![well, channel, from, to, index_unit], |r| Ok((r.get::<_, Vec<u8>>(0)?, r.get::<_, Vec<u8>>(1)?)))
+            .map_err(self.fail("query"))?;
+        let mut out = chunk_samples(rows).map_err(self.fail("read samples"))?;
+        out.retain(|(i, _)| *i >= from && *i <= to);
         out.sort_by(|a, b| a.0.total_cmp(&b.0));
         Ok(out)
+    }
+
+    /// Stores derived channels `columns` (mnemonic, SI unit, values; the
+    /// first the time index, s) for `well` under `name` (e.g.
+    /// "interpret"), replacing what was stored under that name before; one
+    /// transaction. They are a source of path `derived:<name>`, not mapped
+    /// to drilling channels.
+    pub fn replace_derived(&mut self, well: &str, name: &str, columns: &[(&str, &str, &[f64])]) -> Result<(), StoreError> {
+        let fail = failure(&self.name);
+        let path = format!("derived:{name}");
+        let tx = self.conn.transaction().map_err(fail("begin"))?;
+        tx.execute("INSERT OR IGNORE INTO wells (name) VALUES (?1)", params![well]).map_err(fail("add the well"))?;
+        let well_id: i64 = tx.query_row("SELECT id FROM wells WHERE name = ?1", params![well], |r| r.get(0)).map_err(fail("find the well"))?;
+        tx.execute(
+            "DELETE FROM chunks WHERE channel_id IN (SELECT c.id FROM channels c JOIN sources s ON s.id = c.source_id WHERE s.well_id = ?1 AND s.path = ?2)",
+            params![well_id, path],
+        )
+        .map_err(fail("remove the earlier results"))?;
+        tx.execute("DELETE FROM channels WHERE source_id IN (SELECT id FROM sources WHERE well_id = ?1 AND path = ?2)", params![well_id, path])
+            .map_err(fail("remove the earlier results"))?;
+        tx.execute("DELETE FROM sources WHERE well_id = ?1 AND path = ?2", params![well_id, path]).map_err(fail("remove the earlier results"))?;
+        let samples = columns.first().map_or(0, |c| c.2.len());
+        tx.execute("INSERT INTO sources (well_id, path, sha256, samples) VALUES (?1, ?2, ?3, ?4)", params![well_id, path, path, samples as i64])
+            .map_err(fail("add the results"))?;
+        let source = tx.last_insert_rowid();
+        let index = columns.first().map(|c| c.2).unwrap_or(&[]);
+        {
+            let mut add_channel =
+                tx.prepare("INSERT INTO channels (source_id, mnemonic, unit, channel, si_unit) VALUES (?1, ?2, ?3, NULL, ?3)").map_err(fail("prepare"))?;
+            let mut add_chunk = tx
+                .prepare("INSERT INTO chunks (channel_id, seq, index_first, index_last, idx, vals) VALUES (?1, ?2, ?3, ?4, ?5, ?6)")
+                .map_err(fail("prepare"))?;
+            for (mnemonic, unit, values) in columns {
+                add_channel.execute(params![source, mnemonic, unit]).map_err(fail("add a channel"))?;
+                let channel_id = tx.last_insert_rowid();
+                insert_chunks(&mut add_chunk, channel_id, index, values).map_err(fail("add samples"))?;
+            }
+        }
+        tx.commit().map_err(fail("commit"))?;
+        Ok(())
+    }
+
+    /// Derived channel `mnemonic` stored under `name` for `well`: (time s, value).
+    pub fn derived(&self, well: &str, name: &str, mnemonic: &str) -> Result<Vec<(f64, f64)>, StoreError> {
+        let mut q = self
+            .conn
+            .prepare(
+                "SELECT k.idx, k.vals FROM chunks k JOIN channels c ON c.id = k.channel_id JOIN sources s ON s.id = c.source_id \
+                 JOIN wells w ON w.id = s.well_id WHERE w.name = ?1 AND s.path = ?2 AND c.mnemonic = ?3 ORDER BY k.seq",
+            )
+            .map_err(self.fail("query"))?;
+        let rows = q
+            .query_map(params![well, format!("derived:{name}"), mnemonic], |r| Ok((r.get::<_, Vec<u8>>(0)?, r.get::<_, Vec<u8>>(1)?)))
+            .map_err(self.fail("query"))?;
+        chunk_samples(rows).map_err(self.fail("read samples"))
     }
 
     /// Number of sources imported for `well`.

@@ -13,6 +13,7 @@ mod broomstick;
 mod check;
 mod import_witsml;
 mod ingest;
+mod interpret;
 mod spline_stiff;
 mod stiff;
 mod survey;
@@ -35,6 +36,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Ingest(a) => ingest::run(&a),
         Command::ImportWitsml(a) => import_witsml::run(&a),
         Command::Synth(a) => synth::run(&a),
+        Command::Interpret(a) => interpret::run(&a),
         Command::Example => {
             std::io::stdout().lock().write_all(case::EXAMPLE_CASE.as_bytes()).map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?;
             Ok(())

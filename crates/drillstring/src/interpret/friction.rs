@@ -200,7 +200,13 @@ impl Curve {
 
 /// The response of `point` on `model` (profile `base`, factors `own`) with
 /// the factor `component` set to μ on the elements `trial(md, cased)` picks.
-fn response(model: &mut SoftStringModel, own: &[Factors], base: &FrictionProfile, point: &TripPoint, trial: impl Fn(f64, bool) -> bool) -> Result<Curve, ModelError> {
+fn response(
+    model: &mut SoftStringModel,
+    own: &[Factors],
+    base: &FrictionProfile,
+    point: &TripPoint,
+    trial: impl Fn(f64, bool) -> bool,
+) -> Result<Curve, ModelError> {
     let component = point.kind.component();
     let load = point.load();
     let mut values = [0.0; NODES];

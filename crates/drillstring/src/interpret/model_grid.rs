@@ -284,7 +284,9 @@ impl<'w> ModelGrid<'w> {
         let [(g0, s0), (g1, s1)] = self.around(depth);
         let t0 = self.nodes.get(&g0)?.tables.get(&need)?;
         let t1 = if s1 > 0.0 { self.nodes.get(&g1)?.tables.get(&need)? } else { t0 };
-        let at = |w: f64| (s0 * lerp(&t0.wob, &t0.hookload, w) + s1 * lerp(&t1.wob, &t1.hookload, w), s0 * lerp(&t0.wob, &t0.torque, w) + s1 * lerp(&t1.wob, &t1.torque, w));
+        let at = |w: f64| {
+            (s0 * lerp(&t0.wob, &t0.hookload, w) + s1 * lerp(&t1.wob, &t1.hookload, w), s0 * lerp(&t0.wob, &t0.torque, w) + s1 * lerp(&t1.wob, &t1.torque, w))
+        };
         let top = t0.wob.last().copied().unwrap_or(0.0).min(t1.wob.last().copied().unwrap_or(0.0));
         let (h0, _) = at(0.0);
         let (h_top, _) = at(top);

@@ -158,7 +158,7 @@ fn trip_points(s: &Samples, state: &[RigState], speed: &[f64], min_segment: f64)
             _ => continue,
         };
         let duration = s.time[last] - s.time[first];
-        if !(duration >= min_segment) {
+        if duration.is_nan() || duration < min_segment {
             continue;
         }
         let pieces = (duration / (4.0 * min_segment)).ceil().max(1.0) as usize;
@@ -232,10 +232,20 @@ fn torsional_sections(well: &Well, depth: f64) -> Vec<TorsionalSection> {
 }
 
 /// Interprets the log `s` of `well` (its model's block weight in the
-/// hookloads); `progress(stage, done, total)` as it goes.
-pub fn interpret(well: &Well, s: &Samples, settings: &Settings, progress: &(dyn Fn(&str, usize, usize) + Sync)) -> Result<Interpretation, ModelError> {
+/// hookloads), calibrating the friction on its trips unless `prior` gives
+/// a calibration to use (a live log after its history) or the settings
+/// say not to; `progress(stage, done, total)` as it goes.
+pub fn interpret(
+    well: &Well,
+    s: &Samples,
+    settings: &Settings,
+    prior: Option<&Calibration>,
+    progress: &(dyn Fn(&str, usize, usize) + Sync),
+) -> Result<Interpretation, ModelError> {
     let n = s.time.len();
-    for (name, len) in [("bit depth", s.bit_depth.len()), ("hole depth", s.hole_depth.len()), ("hookload", s.hookload.len()), ("torque", s.torque.len()), ("rpm", s.rpm.len())] {
+    for (name, len) in
+        [("bit depth", s.bit_depth.len()), ("hole depth", s.hole_depth.len()), ("hookload", s.hookload.len()), ("torque", s.torque.len()), ("rpm", s.rpm.len())]
+    {
         if len != n {
             return Err(ModelError::Invalid { item: "log".into(), message: format!("{name} has {len} samples, time {n}") });
         }
@@ -248,11 +258,10 @@ pub fn interpret(well: &Well, s: &Samples, settings: &Settings, progress: &(dyn 
     let speed = bit_speed(s.time, s.bit_depth, settings.thresholds.velocity_window);
     let rop = rop(s);
     progress("friction", 0, 1);
-    let calibration = if settings.calibrate {
-        let points = trip_points(s, &state, &speed, settings.min_segment);
-        calibrate(well, &points, &settings.calibration)?
-    } else {
-        Calibration::default()
+    let calibration = match prior {
+        Some(c) => c.clone(),
+        None if settings.calibrate => calibrate(well, &trip_points(s, &state, &speed, settings.min_segment), &settings.calibration)?,
+        None => Calibration::default(),
     };
     let mut grid = ModelGrid::new(well, calibration.profile.clone(), settings.depth_step)?;
     let needs: Vec<Option<Need>> = (0..n).map(|i| need(state[i], speed[i], s.rpm[i], rop[i])).collect();
@@ -315,8 +324,28 @@ pub fn interpret(well: &Well, s: &Samples, settings: &Settings, progress: &(dyn 
     }
     progress("stick-slip", 0, 1);
     let rotating = |st: RigState| matches!(st, RigState::RotaryDrilling | RigState::RotatingOffBottom | RigState::Reaming | RigState::BackReaming);
+    // The index where the string has rotated for a whole window (a
+    // start-up ramp or a stop is not stick-slip).
     let index = surface_index(s.time, s.rpm, settings.stick_slip_window);
-    out.stick_slip_index = index.iter().zip(&state).map(|(&v, &st)| if rotating(st) { v } else { f64::NAN }).collect();
+    let mut since = f64::NAN;
+    out.stick_slip_index = (0..n)
+        .map(|i| {
+            // (An unlogged RPM leaves the run as it was.)
+            let turning = rotating(state[i]) && (s.rpm[i].is_nan() || s.rpm[i] > settings.thresholds.rotating.1);
+            if !turning {
+                since = f64::NAN;
+                return f64::NAN;
+            }
+            if since.is_nan() {
+                since = s.time[i];
+            }
+            if s.time[i] - since >= settings.stick_slip_window {
+                index[i]
+            } else {
+                f64::NAN
+            }
+        })
+        .collect();
     out.stick_slip = stretches(well, s, &out.stick_slip_index, settings);
     out.state = state;
     out.calibration = calibration;
@@ -332,7 +361,7 @@ fn stretches(well: &Well, s: &Samples, index: &[f64], settings: &Settings) -> Ve
     let mut i = 0;
     let n = index.len();
     while i < n {
-        if !(index[i] > settings.stick_slip_threshold) {
+        if index[i].is_nan() || index[i] <= settings.stick_slip_threshold {
             i += 1;
             continue;
         }

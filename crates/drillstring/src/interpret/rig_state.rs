@@ -33,6 +33,26 @@ pub enum RigState {
 }
 
 impl RigState {
+    /// Every state, in the order of their codes.
+    pub const ALL: [RigState; 11] = [
+        RigState::InSlips,
+        RigState::TrippingIn,
+        RigState::TrippingOut,
+        RigState::RotatingOffBottom,
+        RigState::RotaryDrilling,
+        RigState::Sliding,
+        RigState::Reaming,
+        RigState::BackReaming,
+        RigState::Circulating,
+        RigState::Idle,
+        RigState::Unknown,
+    ];
+
+    /// Number in stored channels and plots: the index in [`RigState::ALL`].
+    pub fn code(self) -> usize {
+        RigState::ALL.iter().position(|&s| s == self).unwrap_or(RigState::ALL.len() - 1)
+    }
+
     /// Name in outputs.
     pub fn name(self) -> &'static str {
         match self {

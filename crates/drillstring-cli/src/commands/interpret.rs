@@ -1,0 +1,457 @@
+//! `drillstring interpret --case CASE --db WELL.sqlite`: the well's
+//! time-indexed surface log read from its database, interpreted (rig
+//! state, friction, model hookload, surface and downhole WOB, torque on
+//! bit, stick-slip), written per sample (CSV and JSON), summarised, drawn,
+//! and stored back as derived channels; `--follow FILE` then interprets a
+//! growing log live.
+
+use super::{load_case, out_dir, write_file, write_streamed};
+use crate::cli::{CaseSource, InterpretArgs};
+use crate::display::{cell, Display};
+use crate::plot::{self, Chart, Series, Style};
+use anyhow::{Context, Result};
+use drillstring::interpret::friction::{CalibrationOptions, PointKind};
+use drillstring::interpret::model_grid::Need;
+use drillstring::interpret::pipeline::{interpret, Interpretation, Samples, Settings};
+use drillstring::interpret::rig_state::RigState;
+use drillstring::interpret::Well;
+use indicatif::{ProgressBar, ProgressStyle};
+use rigdata::store::Store;
+use rigdata::Channel;
+use serde_json::json;
+use std::io::{IsTerminal, Write};
+
+mod follow;
+
+/// A log's channels on the hookload's time base, SI.
+#[derive(Debug, Clone, Default)]
+pub struct Aligned {
+    pub time: Vec<f64>,
+    pub bit_depth: Vec<f64>,
+    pub hole_depth: Vec<f64>,
+    pub hookload: Vec<f64>,
+    pub torque: Vec<f64>,
+    pub rpm: Vec<f64>,
+    pub flow: Vec<f64>,
+    pub rop: Vec<f64>,
+}
+
+impl Aligned {
+    pub fn samples(&self) -> Samples<'_> {
+        Samples {
+            time: &self.time,
+            bit_depth: &self.bit_depth,
+            hole_depth: &self.hole_depth,
+            hookload: &self.hookload,
+            torque: &self.torque,
+            rpm: &self.rpm,
+            flow: &self.flow,
+            rop: &self.rop,
+        }
+    }
+}
+
+/// `series` (time-sorted) at the times `at`: the sample at the same time
+/// when there is one (a logged null stays a null), else linear between the
+/// finite neighbours when they are at most `max_gap` s apart, else NaN.
+pub fn resample(series: &[(f64, f64)], at: &[f64], max_gap: f64) -> Vec<f64> {
+    let finite: Vec<(f64, f64)> = series.iter().copied().filter(|p| p.1.is_finite()).collect();
+    at.iter()
+        .map(|&t| {
+            let k = series.partition_point(|p| p.0 < t);
+            if series.get(k).is_some_and(|p| p.0 == t) {
+                return series[k].1;
+            }
+            let j = finite.partition_point(|p| p.0 < t);
+            match (j.checked_sub(1).map(|i| finite[i]), finite.get(j)) {
+                (Some(a), Some(b)) if b.0 - a.0 <= max_gap => a.1 + (b.1 - a.1) * (t - a.0) / (b.0 - a.0),
+                _ => f64::NAN,
+            }
+        })
+        .collect()
+}
+
+/// Reads the well's time-indexed channels from the database onto the
+/// hookload's time base (duplicate times from overlapping sources kept once).
+fn read_log(store: &Store, well: &str, db: &str) -> Result<Aligned> {
+    let get = |c: Channel| store.time_samples(well, c.name(), f64::NEG_INFINITY, f64::INFINITY);
+    let mut master = get(Channel::Hookload)?;
+    master.dedup_by(|a, b| a.0 == b.0);
+    if master.is_empty() {
+        anyhow::bail!("{db}: well '{well}' has no time-indexed hookload channel (ingest a time log first: drillstring ingest FILE --db {db})");
+    }
+    let time: Vec<f64> = master.iter().map(|p| p.0).collect();
+    let mut steps: Vec<f64> = time.windows(2).map(|w| w[1] - w[0]).collect();
+    steps.sort_by(f64::total_cmp);
+    let max_gap = 3.0 * steps.get(steps.len() / 2).copied().unwrap_or(1.0).max(1e-3);
+    let need = |c: Channel, what: &str| -> Result<Vec<f64>> {
+        let s = get(c)?;
+        if s.is_empty() {
+            anyhow::bail!("{db}: well '{well}' has no time-indexed {} channel ({what})", c.name());
+        }
+        Ok(resample(&s, &time, max_gap))
+    };
+    let optional = |c: Channel| -> Result<Vec<f64>> {
+        let s = get(c)?;
+        Ok(if s.is_empty() { Vec::new() } else { resample(&s, &time, max_gap) })
+    };
+    Ok(Aligned {
+        bit_depth: need(Channel::BitDepth, "needed for the rig state and the model")?,
+        hole_depth: need(Channel::HoleDepth, "needed for on-bottom detection")?,
+        torque: need(Channel::SurfaceTorque, "needed for torque on bit and rotational friction")?,
+        rpm: need(Channel::SurfaceRpm, "needed for the rig state and stick-slip")?,
+        flow: optional(Channel::FlowIn)?,
+        rop: optional(Channel::Rop)?,
+        hookload: master.iter().map(|p| p.1).collect(),
+        time,
+    })
+}
+
+/// The case's well, with its block weight (or the given one).
+fn well_of<'c>(case: &'c crate::case::Case, block_weight: Option<f64>) -> Result<Well<'c>> {
+    let mut options = case.soft;
+    if let Some(b) = block_weight {
+        options.block_weight = b;
+    }
+    if options.block_weight.is_nan() || options.block_weight <= 0.0 {
+        anyhow::bail!(
+            "{}: interpret needs the weight of the travelling block and top drive (settings.block_weight in the case, or --block-weight): the rig's hookload includes it and the slips are found by it",
+            case.file
+        );
+    }
+    Ok(Well { trajectory: case.trajectory.as_dyn(), string: &case.string, hole: &case.hole, fluid: &case.fluid, mesh: case.mesh, options })
+}
+
+/// The interpretation settings from the arguments.
+fn settings(a: &InterpretArgs, block_weight: f64) -> Result<Settings> {
+    let mut s = Settings::for_block_weight(block_weight);
+    let positive = |v: f64, what: &str| if v.is_finite() && v > 0.0 { Ok(v) } else { Err(anyhow::anyhow!("--{what} must be a positive number, got {v}")) };
+    s.depth_step = positive(a.depth_step, "depth-step")?;
+    s.calibration = CalibrationOptions { interval: if a.interval == 0.0 { None } else { Some(positive(a.interval, "interval")?) }, hold_cased: a.hold_cased };
+    s.calibrate = !a.no_calibrate;
+    s.stick_slip_window = positive(a.stick_slip_window, "stick-slip-window")?;
+    Ok(s)
+}
+
+/// A progress bar on a terminal's stderr for long logs.
+fn progress_bar(samples: usize, quiet: bool) -> Option<ProgressBar> {
+    if quiet || samples < 10_000 || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let pb = ProgressBar::new(1);
+    pb.set_style(ProgressStyle::with_template("{msg:12} {bar:40} {pos}/{len} {eta}").expect("valid template"));
+    Some(pb)
+}
+
+pub fn run(a: &InterpretArgs) -> Result<()> {
+    let case = load_case(&CaseSource { case: a.case.clone(), example: a.example })?;
+    let block = match &a.block_weight {
+        Some(t) => Some(crate::units::parse(t, crate::units::Quantity::Force).map_err(|m| anyhow::anyhow!("--block-weight: {m}"))?),
+        None => None,
+    };
+    let well = well_of(&case, block)?;
+    let settings = settings(a, well.options.block_weight)?;
+    let db = a.db.display().to_string();
+    let well_name = a.well.clone().unwrap_or_else(|| a.db.file_stem().map_or("well".into(), |s| s.to_string_lossy().into_owned()));
+    if !a.db.exists() {
+        anyhow::bail!("{db}: no such database (create it with drillstring ingest FILE --db {db})");
+    }
+    let mut store = Store::open(&a.db)?;
+    let log = read_log(&store, &well_name, &db)?;
+    let bar = progress_bar(log.time.len(), a.output.json);
+    let started = std::time::Instant::now();
+    let result = interpret(&well, &log.samples(), &settings, None, &|stage, done, total| {
+        if let Some(pb) = &bar {
+            pb.set_message(stage.to_string());
+            pb.set_length(total as u64);
+            pb.set_position(done as u64);
+        }
+    })
+    .map_err(|e| anyhow::anyhow!("{}: interpret: {e}", case.file))?;
+    if let Some(pb) = bar {
+        pb.finish_and_clear();
+    }
+    let seconds = started.elapsed().as_secs_f64();
+    out_dir(&a.output.out)?;
+    write_csv(&a.output.out.join("interpret.csv"), &log, &result)?;
+    let summary = summary_json(&case.title, &well_name, &log, &result, seconds);
+    let mut full = summary.clone();
+    full["samples"] = samples_json(&log, &result);
+    write_file(&a.output.out.join("interpret.json"), &serde_json::to_string(&super::without_nulls(full))?)?;
+    store_results(&mut store, &well_name, &log, &result)?;
+    if !a.output.no_plots {
+        plots(&a.output.out, &Display::new(a.output.units), &well, &settings, &log, &result)?;
+    }
+    if a.output.json {
+        outln!("{}", serde_json::to_string_pretty(&super::without_nulls(summary))?);
+    } else {
+        print_summary(&Display::new(a.output.units), &well_name, &log, &result, seconds)?;
+    }
+    if let Some(file) = &a.follow {
+        follow::run(&well, &settings, &result, file, a.follow_idle, &Display::new(a.output.units))?;
+    }
+    Ok(())
+}
+
+/// Per-sample CSV (SI, unit in every column name).
+fn write_csv(path: &std::path::Path, log: &Aligned, r: &Interpretation) -> Result<()> {
+    write_streamed(path, |w| {
+        writeln!(
+            w,
+            "time_s,bit_depth_m,state,hookload_n,model_hookload_n,surface_wob_n,downhole_wob_n,torque_n_m,bit_torque_n_m,friction_axial,friction_rotational,stick_slip_index,locked"
+        )?;
+        for i in 0..log.time.len() {
+            writeln!(
+                w,
+                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                cell(log.time[i], 3),
+                cell(log.bit_depth[i], 3),
+                r.state[i].name(),
+                cell(log.hookload[i], 1),
+                cell(r.model_hookload[i], 1),
+                cell(r.surface_wob[i], 1),
+                cell(r.downhole_wob[i], 1),
+                cell(log.torque[i], 1),
+                cell(r.bit_torque[i], 1),
+                cell(r.friction_axial[i], 4),
+                cell(r.friction_rotational[i], 4),
+                cell(r.stick_slip_index[i], 4),
+                r.locked[i]
+            )?;
+        }
+        Ok(())
+    })
+}
+
+/// Per-sample columns for the JSON (null where a value does not apply).
+fn samples_json(log: &Aligned, r: &Interpretation) -> serde_json::Value {
+    json!({
+        "time_s": log.time, "bit_depth_m": log.bit_depth, "state": r.state.iter().map(|s| s.name()).collect::<Vec<_>>(),
+        "hookload_n": log.hookload, "model_hookload_n": r.model_hookload, "surface_wob_n": r.surface_wob,
+        "downhole_wob_n": r.downhole_wob, "torque_n_m": log.torque, "bit_torque_n_m": r.bit_torque,
+        "friction_axial": r.friction_axial, "friction_rotational": r.friction_rotational,
+        "stick_slip_index": r.stick_slip_index, "locked": r.locked,
+    })
+}
+
+/// Share of samples in each state, in a fixed order.
+fn state_counts(r: &Interpretation) -> Vec<(RigState, usize)> {
+    RigState::ALL.into_iter().map(|s| (s, r.state.iter().filter(|&&x| x == s).count())).filter(|c| c.1 > 0).collect()
+}
+
+fn summary_json(title: &str, well: &str, log: &Aligned, r: &Interpretation, seconds: f64) -> serde_json::Value {
+    let fit = |f: &drillstring::interpret::friction::Fit| {
+        json!({"scope": f.scope, "component": f.component.name(), "top_md_m": f.top, "bottom_md_m": f.bottom, "factor": f.factor,
+               "points": f.points, "rms": f.rms, "sensitivity": f.sensitivity, "warnings": f.warnings})
+    };
+    json!({
+        "case": title, "well": well, "samples": log.time.len(), "seconds": seconds,
+        "states": state_counts(r).into_iter().map(|(s, n)| (s.name().to_string(), json!(n))).collect::<serde_json::Map<_, _>>(),
+        "calibration": {
+            "wellbore": r.calibration.wellbore.iter().map(fit).collect::<Vec<_>>(),
+            "intervals": r.calibration.intervals.iter().map(fit).collect::<Vec<_>>(),
+            "points": r.calibration.points.iter().map(|p| json!({
+                "time_s": p.point.time, "bit_depth_m": p.point.depth, "kind": p.point.kind.name(),
+                "measured": p.point.value, "model": p.model, "apparent_factor": p.apparent,
+                "unit": if p.point.kind == PointKind::RotatingOffBottom { "N.m" } else { "N" }})).collect::<Vec<_>>(),
+        },
+        "stick_slip": r.stick_slip.iter().map(|s| json!({"start_s": s.start, "end_s": s.end, "bit_depth_m": s.bit_depth,
+            "peak_index": s.peak_index, "frequency_hz": s.frequency, "first_torsional_hz": s.first_torsional})).collect::<Vec<_>>(),
+    })
+}
+
+fn print_summary(d: &Display, well: &str, log: &Aligned, r: &Interpretation, seconds: f64) -> Result<()> {
+    let n = log.time.len();
+    outln!("well '{well}': {n} samples over {:.1} h interpreted in {seconds:.2} s", (log.time[n - 1] - log.time[0]) / 3600.0);
+    for (s, c) in state_counts(r) {
+        outln!("  {:<20} {:>9} samples  {:>5.1} %", s.name(), c, 100.0 * c as f64 / n as f64);
+    }
+    outln!("friction (wellbore):");
+    for f in &r.calibration.wellbore {
+        outln!("  {:<6} {:<10} μ {:.3}  from {} points, RMS {:.3e}", f.scope, f.component.name(), f.factor, f.points, f.rms);
+    }
+    if !r.calibration.intervals.is_empty() {
+        outln!("friction by interval ({}):", d.length.0);
+        for f in &r.calibration.intervals {
+            outln!("  {:>8}–{:<8} {:<10} μ {:.3}  ({} points)", cell(d.len(f.top), 0), cell(d.len(f.bottom), 0), f.component.name(), f.factor, f.points);
+        }
+    }
+    for w in r.calibration.wellbore.iter().chain(&r.calibration.intervals).flat_map(|f| &f.warnings) {
+        outln!("  warning: {w}");
+    }
+    let drilling: Vec<usize> = (0..n).filter(|&i| r.downhole_wob[i].is_finite()).collect();
+    if !drilling.is_empty() {
+        let mean = |v: &[f64]| drilling.iter().map(|&i| v[i]).filter(|x| x.is_finite()).sum::<f64>() / drilling.len() as f64;
+        outln!(
+            "drilling: {} samples, mean downhole WOB {} {f}, surface WOB {} {f}, torque on bit {} {t}",
+            drilling.len(),
+            cell(d.force(mean(&r.downhole_wob)), 1),
+            cell(d.force(mean(&r.surface_wob)), 1),
+            cell(d.torque(mean(&r.bit_torque)), 2),
+            f = d.force.0,
+            t = d.torque.0
+        );
+    }
+    for s in &r.stick_slip {
+        outln!(
+            "stick-slip {:.0}–{:.0} s: peak index {:.2}, {} Hz (first torsional mode {} Hz)",
+            s.start,
+            s.end,
+            s.peak_index,
+            s.frequency.map_or("-".into(), |f| format!("{f:.3}")),
+            s.first_torsional.map_or("-".into(), |f| format!("{f:.3}"))
+        );
+    }
+    Ok(())
+}
+
+/// Derived channels back into the database (replacing an earlier interpretation's).
+fn store_results(store: &mut Store, well: &str, log: &Aligned, r: &Interpretation) -> Result<()> {
+    let code: Vec<f64> = r.state.iter().map(|s| s.code() as f64).collect();
+    let columns: [(&str, &str, &[f64]); 9] = [
+        ("time", "s", &log.time),
+        ("rig_state_code", "", &code),
+        ("model_hookload", "N", &r.model_hookload),
+        ("surface_wob", "N", &r.surface_wob),
+        ("downhole_wob", "N", &r.downhole_wob),
+        ("bit_torque", "N.m", &r.bit_torque),
+        ("friction_axial", "", &r.friction_axial),
+        ("friction_rotational", "", &r.friction_rotational),
+        ("stick_slip_index", "", &r.stick_slip_index),
+    ];
+    store.replace_derived(well, "interpret", &columns).context("storing the interpretation")?;
+    Ok(())
+}
+
+/// Time-based and depth-based plots.
+fn plots(dir: &std::path::Path, d: &Display, well: &Well, settings: &Settings, log: &Aligned, r: &Interpretation) -> Result<()> {
+    let t0 = log.time[0];
+    let hours = |i: usize| (log.time[i] - t0) / 3600.0;
+    let n = log.time.len();
+    let line = |label: &str, v: &[f64], scale: f64, color: usize, style: Style| Series {
+        label: label.into(),
+        points: (0..n).map(|i| (hours(i), v[i] * scale)).collect(),
+        style,
+        color,
+    };
+    let time_chart = |title: &str, y: String, series: Vec<Series>| Chart {
+        title: title.into(),
+        x_label: "time, h".into(),
+        y_label: y,
+        series,
+        y_down: false,
+        equal_axes: false,
+    };
+    let hookload = time_chart(
+        "Hookload: measured and model",
+        format!("hookload, {}", d.force.0),
+        vec![line("measured", &log.hookload, 1.0 / d.force.1, 0, Style::Line), line("model", &r.model_hookload, 1.0 / d.force.1, 1, Style::Line)],
+    );
+    let wob = time_chart(
+        "WOB: surface and downhole (model)",
+        format!("WOB, {}", d.force.0),
+        vec![line("surface", &r.surface_wob, 1.0 / d.force.1, 0, Style::Line), line("downhole", &r.downhole_wob, 1.0 / d.force.1, 1, Style::Line)],
+    );
+    let states = time_chart(
+        "Rig state",
+        "state".into(),
+        state_counts(r)
+            .into_iter()
+            .enumerate()
+            .map(|(k, (s, _))| Series {
+                label: s.name().into(),
+                points: (0..n).filter(|&i| r.state[i] == s).map(|i| (hours(i), s.code() as f64)).collect(),
+                style: Style::Points,
+                color: k,
+            })
+            .collect(),
+    );
+    let index = time_chart(
+        "Stick-slip index (surface RPM)",
+        "index".into(),
+        vec![
+            line("index", &r.stick_slip_index, 1.0, 0, Style::Line),
+            Series {
+                label: "threshold".into(),
+                points: vec![(0.0, settings.stick_slip_threshold), (hours(n - 1), settings.stick_slip_threshold)],
+                style: Style::Dashed,
+                color: plot::BLACK_INDEX,
+            },
+        ],
+    );
+    plot::write_panels(&dir.join("interpret_time"), &[hookload, wob, states, index]).map_err(|e| anyhow::anyhow!(e))?;
+    // Depth-based: friction vs depth, broomsticks with the measured points.
+    let points = &r.calibration.points;
+    let depth_of = |p: &drillstring::interpret::friction::PointFit| d.len(p.point.depth);
+    let mut friction = vec![];
+    for (k, kind) in [PointKind::Pickup, PointKind::Slackoff, PointKind::RotatingOffBottom].into_iter().enumerate() {
+        friction.push(Series {
+            label: format!("{} (apparent)", kind.name()),
+            points: points.iter().filter(|p| p.point.kind == kind).filter_map(|p| p.apparent.map(|a| (a, depth_of(p)))).collect(),
+            style: Style::Points,
+            color: k,
+        });
+    }
+    for (k, comp) in [drillstring::interpret::friction::Component::Axial, drillstring::interpret::friction::Component::Rotational].into_iter().enumerate() {
+        let steps: Vec<(f64, f64)> =
+            r.calibration.intervals.iter().filter(|f| f.component == comp).flat_map(|f| [(f.factor, d.len(f.top)), (f.factor, d.len(f.bottom))]).collect();
+        friction.push(Series { label: format!("{} by interval", comp.name()), points: steps, style: Style::Line, color: 4 + k });
+    }
+    plot::write(
+        &dir.join("interpret_friction"),
+        &Chart::depth("Friction factor vs depth".into(), "friction factor".into(), format!("bit depth, {}", d.length.0), friction),
+    )
+    .map_err(|e| anyhow::anyhow!(e))?;
+    // Broomstick: the calibrated model's pickup, slackoff and rotating lines over the points' depths.
+    let (lo, hi) = points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| (a.0.min(p.point.depth), a.1.max(p.point.depth)));
+    if lo.is_finite() {
+        let mut grid = drillstring::interpret::model_grid::ModelGrid::new(well, r.calibration.profile.clone(), settings.depth_step)?;
+        let step = ((hi - lo) / 100.0).max(settings.depth_step);
+        let depths: Vec<f64> = (0..=((hi - lo) / step).ceil() as usize).map(|k| (lo + k as f64 * step).min(hi)).collect();
+        let needs = [Need::Pickup, Need::Slackoff, Need::RotatingOffBottom];
+        grid.prepare(depths.iter().flat_map(|&z| needs.iter().map(move |&nd| (z, nd))), &|_, _| {})?;
+        let model_line = |need: Need, torque: bool, scale: f64, color: usize, label: &str| Series {
+            label: label.into(),
+            points: depths.iter().filter_map(|&z| grid.operation(z, need).map(|(h, t)| (if torque { t } else { h } * scale, d.len(z)))).collect(),
+            style: Style::Line,
+            color,
+        };
+        let measured = |kind: PointKind, scale: f64, color: usize| Series {
+            label: format!("{} measured", kind.name()),
+            points: points.iter().filter(|p| p.point.kind == kind).map(|p| (p.point.value * scale, depth_of(p))).collect(),
+            style: Style::Points,
+            color,
+        };
+        let hook = vec![
+            model_line(Need::Pickup, false, 1.0 / d.force.1, 0, "pickup model"),
+            model_line(Need::Slackoff, false, 1.0 / d.force.1, 1, "slackoff model"),
+            measured(PointKind::Pickup, 1.0 / d.force.1, 0),
+            measured(PointKind::Slackoff, 1.0 / d.force.1, 1),
+        ];
+        plot::write(
+            &dir.join("interpret_broomstick_hookload"),
+            &Chart::depth(
+                "Hookload broomstick: calibrated model and measured".into(),
+                format!("hookload, {}", d.force.0),
+                format!("bit depth, {}", d.length.0),
+                hook,
+            ),
+        )
+        .map_err(|e| anyhow::anyhow!(e))?;
+        let torque = vec![
+            model_line(Need::RotatingOffBottom, true, 1.0 / d.torque.1, 2, "rotating off bottom model"),
+            measured(PointKind::RotatingOffBottom, 1.0 / d.torque.1, 2),
+        ];
+        plot::write(
+            &dir.join("interpret_broomstick_torque"),
+            &Chart::depth(
+                "Torque broomstick: calibrated model and measured".into(),
+                format!("surface torque, {}", d.torque.0),
+                format!("bit depth, {}", d.length.0),
+                torque,
+            ),
+        )
+        .map_err(|e| anyhow::anyhow!(e))?;
+    }
+    Ok(())
+}
