@@ -64,7 +64,7 @@ pub struct InterpretArgs {
     #[arg(long)]
     pub block_weight: Option<String>,
     /// Model grid along bit depth, m.
-    #[arg(long, default_value_t = 5.0)]
+    #[arg(long, default_value_t = 10.0)]
     pub depth_step: f64,
     /// Incremental friction intervals, m (0: wellbore factors only).
     #[arg(long, default_value_t = 300.0)]
@@ -105,6 +105,11 @@ pub struct SynthArgs {
     /// Relative noise on hookload and torque.
     #[arg(long, default_value_t = 0.01)]
     pub noise: f64,
+    /// Instead of the short plan, this many bit runs (trip in by stands,
+    /// drill the case's last 40 % in stands with connections, trip out):
+    /// long logs for benchmarks and demos.
+    #[arg(long, default_value_t = 0)]
+    pub runs: usize,
 }
 
 /// `import-witsml` arguments.

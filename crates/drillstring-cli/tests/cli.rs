@@ -545,7 +545,7 @@ fn volve_cased_friction_from_real_pickups() {
     let well = drillstring::interpret::Well { trajectory: &traj, string: &string, hole: &hole, fluid: &fluid, mesh: MeshOptions::default(), options };
     let points: Vec<TripPoint> =
         rows.iter().map(|&k| TripPoint { depth: depth[k], kind: PointKind::Pickup, speed: 0.3, rpm: 0.0, value: pickup[k], time: k as f64 }).collect();
-    let c = calibrate(&well, &points, &CalibrationOptions { interval: None, hold_cased: false }).unwrap();
+    let c = calibrate(&well, &points, &CalibrationOptions { interval: None, hold_cased: false, depth_step: 10.0 }).unwrap();
     let fit = c.wellbore.iter().find(|f| f.scope == "cased").unwrap();
     let (mut vs_measured, mut vs_predicted, mut predicted_vs_measured) = (0.0, 0.0, 0.0);
     let mut table = String::new();

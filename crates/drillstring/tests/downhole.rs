@@ -88,7 +88,7 @@ fn wellbore_factors_from_noisy_trips_axial_and_rotational_apart() {
     let setup = Setup::new(&[(2500.0, 0.28, 0.22)]);
     let mut seed = 2026;
     let points = setup.points(600.0, 2500.0, 0.01, &mut seed);
-    let c = calibrate(&setup.well(), &points, &CalibrationOptions { interval: None, hold_cased: false }).unwrap();
+    let c = calibrate(&setup.well(), &points, &CalibrationOptions { interval: None, hold_cased: false, depth_step: 10.0 }).unwrap();
     let get = |scope: &str, comp: Component| c.wellbore.iter().find(|f| f.scope == scope && f.component == comp).unwrap();
     for (scope, comp, truth) in
         [("cased", Component::Axial, 0.20), ("cased", Component::Rotational, 0.20), ("open", Component::Axial, 0.28), ("open", Component::Rotational, 0.22)]
@@ -117,7 +117,7 @@ fn incremental_factors_find_a_friction_change_with_depth() {
     let setup = Setup::new(&[(1800.0, 0.20, 0.25), (2500.0, 0.35, 0.40)]);
     let mut seed = 7;
     let points = setup.points(1050.0, 2500.0, 0.0, &mut seed);
-    let c = calibrate(&setup.well(), &points, &CalibrationOptions { interval: Some(400.0), hold_cased: true }).unwrap();
+    let c = calibrate(&setup.well(), &points, &CalibrationOptions { interval: Some(400.0), hold_cased: true, depth_step: 10.0 }).unwrap();
     assert!(c.intervals.len() >= 6, "{:?}", c.intervals);
     for f in &c.intervals {
         let (shallow, deep) = match f.component {
@@ -153,7 +153,7 @@ fn tabulated_inversion_agrees_with_the_exact_one() {
     let need = Need::RotaryDrilling(ratio_bin(rop, rpm));
     let cases: Vec<(f64, f64, f64)> =
         (0..23).map(|k| (1603.7 + 39.3 * k as f64, 20e3 + 180e3 * ((k * 5) % 23) as f64 / 22.0, 2e3 + 6e3 * ((k * 3) % 23) as f64 / 22.0)).collect();
-    grid.prepare(cases.iter().map(|c| (c.0, need)), &|_, _| {}).unwrap();
+    grid.prepare(cases.iter().map(|c| (c.0, need, 0.9 * setup.truth(c.0, &LoadCase::rotary_drilling(200e3, 0.0, rpm, rop)).hookload)), &|_, _| {}).unwrap();
     for &(depth, wob, tob) in &cases {
         let truth = setup.truth(depth, &LoadCase::rotary_drilling(wob, tob, rpm, rop));
         let e = grid.downhole(depth, need, truth.hookload, truth.surface_torque).unwrap();
@@ -168,6 +168,6 @@ fn tabulated_inversion_agrees_with_the_exact_one() {
     }
     // Off bottom (a hookload above the off-bottom one): no WOB.
     let off = setup.truth(2000.0, &LoadCase::rotary_drilling(0.0, 0.0, rpm, rop));
-    grid.prepare([(2000.0, need)], &|_, _| {}).unwrap();
+    grid.prepare([(2000.0, need, f64::NAN)], &|_, _| {}).unwrap();
     assert_eq!(grid.downhole(2000.0, need, off.hookload * 1.01, 0.0).unwrap().wob, 0.0);
 }

@@ -126,8 +126,11 @@ fn well_of<'c>(case: &'c crate::case::Case, block_weight: Option<f64>) -> Result
 fn settings(a: &InterpretArgs, block_weight: f64) -> Result<Settings> {
     let mut s = Settings::for_block_weight(block_weight);
     let positive = |v: f64, what: &str| if v.is_finite() && v > 0.0 { Ok(v) } else { Err(anyhow::anyhow!("--{what} must be a positive number, got {v}")) };
-    s.depth_step = positive(a.depth_step, "depth-step")?;
-    s.calibration = CalibrationOptions { interval: if a.interval == 0.0 { None } else { Some(positive(a.interval, "interval")?) }, hold_cased: a.hold_cased };
+    s.calibration = CalibrationOptions {
+        interval: if a.interval == 0.0 { None } else { Some(positive(a.interval, "interval")?) },
+        hold_cased: a.hold_cased,
+        depth_step: positive(a.depth_step, "depth-step")?,
+    };
     s.calibrate = !a.no_calibrate;
     s.stick_slip_window = positive(a.stick_slip_window, "stick-slip-window")?;
     Ok(s)
@@ -360,8 +363,9 @@ fn plots(dir: &std::path::Path, d: &Display, well: &Well, settings: &Settings, l
             .enumerate()
             .map(|(k, (s, _))| Series {
                 label: s.name().into(),
-                points: (0..n).filter(|&i| r.state[i] == s).map(|i| (hours(i), s.code() as f64)).collect(),
-                style: Style::Points,
+                // A band: the state's code where it holds, broken elsewhere.
+                points: (0..n).map(|i| (hours(i), if r.state[i] == s { s.code() as f64 } else { f64::NAN })).collect(),
+                style: Style::Line,
                 color: k,
             })
             .collect(),
@@ -405,11 +409,11 @@ fn plots(dir: &std::path::Path, d: &Display, well: &Well, settings: &Settings, l
     // Broomstick: the calibrated model's pickup, slackoff and rotating lines over the points' depths.
     let (lo, hi) = points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| (a.0.min(p.point.depth), a.1.max(p.point.depth)));
     if lo.is_finite() {
-        let mut grid = drillstring::interpret::model_grid::ModelGrid::new(well, r.calibration.profile.clone(), settings.depth_step)?;
-        let step = ((hi - lo) / 100.0).max(settings.depth_step);
+        let mut grid = drillstring::interpret::model_grid::ModelGrid::new(well, r.calibration.profile.clone(), settings.calibration.depth_step)?;
+        let step = ((hi - lo) / 100.0).max(settings.calibration.depth_step);
         let depths: Vec<f64> = (0..=((hi - lo) / step).ceil() as usize).map(|k| (lo + k as f64 * step).min(hi)).collect();
         let needs = [Need::Pickup, Need::Slackoff, Need::RotatingOffBottom];
-        grid.prepare(depths.iter().flat_map(|&z| needs.iter().map(move |&nd| (z, nd))), &|_, _| {})?;
+        grid.prepare(depths.iter().flat_map(|&z| needs.iter().map(move |&nd| (z, nd, f64::NAN))), &|_, _| {})?;
         let model_line = |need: Need, torque: bool, scale: f64, color: usize, label: &str| Series {
             label: label.into(),
             points: depths.iter().filter_map(|&z| grid.operation(z, need).map(|(h, t)| (if torque { t } else { h } * scale, d.len(z)))).collect(),

@@ -34,6 +34,46 @@ fn plan() -> Vec<Step> {
     plan
 }
 
+/// Stand length tripped at 0.3 m/s in 90 s, m.
+const STAND: f64 = 27.0;
+
+/// `runs` bit runs for long logs (benchmarks, demos), from the bit at
+/// `start` m with the hole's bottom at `bottom` m: each trips in by stands
+/// to bottom, circulates, rotates off bottom, reams down, drills
+/// `per_run` m in stands (20 m/h: 81 min a stand) with a connection
+/// between stands (back-reaming, slips, rotating off bottom, reaming
+/// down), and trips out by stands to surface.
+fn bit_runs(start: f64, bottom: f64, runs: usize, per_run: f64) -> Vec<Step> {
+    use RigState::*;
+    let mut plan = vec![Step { state: InSlips, seconds: 60.0 }];
+    let (mut bit, mut bottom) = (start, bottom);
+    let stands = |from: f64, to: f64| ((to - from).abs() / STAND).ceil() as usize;
+    for _ in 0..runs {
+        for _ in 0..stands(bit, bottom) {
+            plan.extend([Step { state: TrippingIn, seconds: 90.0 }, Step { state: InSlips, seconds: 60.0 }]);
+        }
+        plan.extend([Step { state: Circulating, seconds: 120.0 }, Step { state: RotatingOffBottom, seconds: 120.0 }, Step { state: Reaming, seconds: 120.0 }]);
+        let drilled = (per_run / STAND).ceil() as usize;
+        for k in 0..drilled {
+            plan.push(Step { state: RotaryDrilling, seconds: STAND / (20.0 / 3600.0) });
+            if k + 1 < drilled {
+                plan.extend([
+                    Step { state: BackReaming, seconds: 90.0 },
+                    Step { state: InSlips, seconds: 120.0 },
+                    Step { state: RotatingOffBottom, seconds: 60.0 },
+                    Step { state: Reaming, seconds: 100.0 },
+                ]);
+            }
+        }
+        bottom += drilled as f64 * STAND;
+        for _ in 0..stands(0.0, bottom) {
+            plan.extend([Step { state: TrippingOut, seconds: 90.0 }, Step { state: InSlips, seconds: 60.0 }]);
+        }
+        bit = 0.0;
+    }
+    plan
+}
+
 pub fn run(a: &SynthArgs) -> Result<()> {
     let case = load_case(&a.source)?;
     if !(a.noise.is_finite() && (0.0..0.5).contains(&a.noise)) {
@@ -55,10 +95,15 @@ pub fn run(a: &SynthArgs) -> Result<()> {
         stick_slip: Some((2000.0, 2240.0, 0.2)),
         seed: a.seed,
     };
-    // Start where four stands in at 27 m each and the reaming reach the bit depth.
-    let start = (case.bit_depth - 4.0 * 27.0 - 30.0).max(1.0);
-    let reach = case.bit_depth - 10.0;
-    let s = generate(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &options, start, reach, &plan(), &o)
+    let (start, reach, steps) = if a.runs > 0 {
+        // Bit runs drilling the case's last 40 % to its bit depth.
+        let per_run = 0.4 * case.bit_depth / a.runs as f64;
+        (1.0, 0.6 * case.bit_depth, bit_runs(1.0, 0.6 * case.bit_depth, a.runs, per_run))
+    } else {
+        // Start where four stands in at 27 m each and the reaming reach the bit depth.
+        ((case.bit_depth - 4.0 * STAND - 30.0).max(1.0), case.bit_depth - 10.0, plan())
+    };
+    let s = generate(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &options, start, reach, &steps, &o)
         .map_err(|e| anyhow::anyhow!("{}: synth: {e}", case.file))?;
     let curve = |m: &str, unit: &str, d: &str| HeaderItem { mnemonic: m.into(), unit: unit.into(), value: String::new(), description: d.into(), line: 0 };
     let (klbf, kftlbf, ft, gpm) = (4_448.221_615_260_5, 1_355.817_948_331_400_4, 0.3048, 3.785_411_784e-3 / 60.0);

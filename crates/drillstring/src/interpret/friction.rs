@@ -10,16 +10,18 @@
 //! [0, MU_MAX] and interpolated (barycentric), so a fit over thousands of
 //! points costs a few marches a point and holds no meshes.
 
+use super::model_grid::DepthGrid;
 use super::Well;
 use crate::error::ModelError;
 use crate::hole::{Hole, HoleKind};
 use crate::soft_string::{LoadCase, SoftStringModel};
+use std::collections::HashMap;
 
 /// Friction factors are searched on [0, MU_MAX].
 pub const MU_MAX: f64 = 0.8;
 
 /// Chebyshev nodes per response curve.
-const NODES: usize = 12;
+const NODES: usize = 9;
 
 /// Which measurement a point carries.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -209,15 +211,23 @@ fn response(
 ) -> Result<Curve, ModelError> {
     let component = point.kind.component();
     let load = point.load();
+    // Each element's factors over `base`, and whether the trial sets it.
+    let mut i = 0;
+    let mut elements: Vec<(Factors, bool)> = Vec::with_capacity(own.len());
+    model.set_element_friction(|top, bottom, cased| {
+        let md = 0.5 * (top + bottom);
+        let f = base.at(md, cased, own[i]);
+        i += 1;
+        elements.push((f, trial(md, cased)));
+        (f.axial, f.rotational)
+    });
     let mut values = [0.0; NODES];
     for (k, v) in values.iter_mut().enumerate() {
         let mu = chebyshev_node(k);
-        let mut i = 0;
-        model.set_element_friction(|top, bottom, cased| {
-            let md = 0.5 * (top + bottom);
-            let mut f = base.at(md, cased, own[i]);
-            i += 1;
-            if trial(md, cased) {
+        let mut e = elements.iter();
+        model.set_element_friction(|_, _, _| {
+            let (mut f, set) = e.next().copied().unwrap_or((Factors { axial: 0.0, rotational: 0.0 }, false));
+            if set {
                 f.set(component, mu);
             }
             (f.axial, f.rotational)
@@ -272,6 +282,8 @@ pub struct CalibrationOptions {
     pub interval: Option<f64>,
     /// Keep the casing's own factors (fit open hole only).
     pub hold_cased: bool,
+    /// Grid of model bit depths, m.
+    pub depth_step: f64,
 }
 
 /// A calibration: the fits, each point's apparent factor and the profile
@@ -342,129 +354,192 @@ fn in_casing(hole: &Hole, md: f64) -> bool {
     hole.sections()[hole.section_at(md)].kind == HoleKind::Cased
 }
 
-/// Calibrates the well's friction on `points` (any order): the wellbore
-/// factors, in casing from the points with the bit in casing (unless held)
-/// and in open hole from the others with the casing at its fit; then, with
-/// `options.interval`, incremental factors from the shallowest interval
-/// down, each from the points whose bit is in it, the factors above held.
-/// Points with a non-finite value or depth are left out.
+/// Where a curve's trial factor applies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Trial {
+    /// Every cased element (wellbore cased factor).
+    Casing,
+    /// Every open-hole element (wellbore open factor).
+    OpenHole,
+    /// Every element below this MD (its bits), m: an incremental interval.
+    Below(u64),
+}
+
+impl Trial {
+    fn applies(self, md: f64, cased: bool) -> bool {
+        match self {
+            Trial::Casing => cased,
+            Trial::OpenHole => !cased,
+            Trial::Below(top) => md >= f64::from_bits(top),
+        }
+    }
+}
+
+/// Response curves at grid nodes: each node's model built once for all the
+/// kinds of points that use it, per trial; a point's curve is the linear
+/// blend of its two nodes' curves in depth.
+struct NodeCurves<'w> {
+    well: &'w Well<'w>,
+    grid: DepthGrid,
+    /// Kinds of the points that use each node.
+    kinds: HashMap<i64, Vec<PointKind>>,
+    curves: HashMap<(i64, Trial, PointKind), Curve>,
+}
+
+impl NodeCurves<'_> {
+    /// The curve of a `kind` point at `depth` for `trial` over `base`.
+    fn at(&mut self, depth: f64, kind: PointKind, trial: Trial, base: &FrictionProfile) -> Result<Curve, ModelError> {
+        let mut out = [0.0; NODES];
+        for (g, w) in self.grid.around(depth) {
+            if w == 0.0 {
+                continue;
+            }
+            if !self.curves.contains_key(&(g, trial, kind)) {
+                let mesh =
+                    crate::mesh::Mesh::build(self.well.trajectory, self.well.string, self.well.hole, self.well.fluid, self.grid.depth(g), &self.well.mesh)?;
+                let own = own_factors(&mesh);
+                let mut model = SoftStringModel::new(&mesh, &self.well.options)?;
+                for &k in self.kinds.get(&g).map_or(&[kind][..], |v| v.as_slice()) {
+                    let probe = TripPoint { depth: self.grid.depth(g), kind: k, speed: 0.3, rpm: 60.0, value: 0.0, time: 0.0 };
+                    let c = response(&mut model, &own, base, &probe, |md, cased| trial.applies(md, cased))?;
+                    self.curves.insert((g, trial, k), c);
+                }
+            }
+            for (o, v) in out.iter_mut().zip(&self.curves[&(g, trial, kind)].0) {
+                *o += w * v;
+            }
+        }
+        Ok(Curve(out))
+    }
+}
+
+/// Calibrates the well's friction on `points` (any order) with the model
+/// on a grid of bit depths `options.depth_step` apart (each point's model
+/// response interpolated linearly in depth between its two grid depths).
+/// First the wellbore factors: in casing from the points with the bit in
+/// casing (unless held), in open hole from the others with the casing at
+/// its fit. Then, with `options.interval`, incremental factors from the
+/// shallowest interval down, each from the points whose bit is in it with
+/// the factors above held (the wellbore ones above the first interval with
+/// points). Points with a non-finite value or depth are left out.
 pub fn calibrate(well: &Well, points: &[TripPoint], options: &CalibrationOptions) -> Result<Calibration, ModelError> {
+    if !(options.depth_step.is_finite() && options.depth_step > 0.0) {
+        return Err(ModelError::Invalid { item: "calibration".into(), message: format!("depth step must be positive, got {} m", options.depth_step) });
+    }
     let mut points: Vec<TripPoint> = points.iter().copied().filter(|p| p.value.is_finite() && p.depth.is_finite() && p.depth > 0.0).collect();
     points.sort_by(|a, b| a.depth.total_cmp(&b.depth));
     let hole = well.hole;
     let depth_total = hole.depth();
-    // Interval boundaries: every `interval` m from surface and at the shoes.
-    let mut bounds: Vec<f64> = Vec::new();
-    if let Some(step) = options.interval.filter(|s| s.is_finite() && *s > 0.0) {
-        let mut d = step;
-        while d < depth_total && bounds.len() < 100_000 {
-            bounds.push(d);
-            d += step;
+    let grid = DepthGrid { step: options.depth_step, bottom: depth_total };
+    let mut kinds: HashMap<i64, Vec<PointKind>> = HashMap::new();
+    for p in &points {
+        for (g, _) in grid.around(p.depth) {
+            let v = kinds.entry(g).or_default();
+            if !v.contains(&p.kind) {
+                v.push(p.kind);
+            }
         }
+    }
+    let mut nodes = NodeCurves { well, grid, kinds, curves: HashMap::new() };
+    let mut calibration = Calibration::default();
+    // Wellbore factors: casing first, then open hole with the casing's fit.
+    let mut profile = FrictionProfile::default();
+    // Each point's wellbore curve (its apparent factor) and the curve its
+    // model value comes from (the wellbore one, or its interval's).
+    let mut wellbore_of: Vec<Option<Curve>> = vec![None; points.len()];
+    let mut model_curves: Vec<Option<(Curve, Trial)>> = vec![None; points.len()];
+    for cased in [true, false] {
+        if cased && options.hold_cased {
+            continue;
+        }
+        let trial = if cased { Trial::Casing } else { Trial::OpenHole };
+        let mut data: Vec<(Component, Curve, f64)> = Vec::new();
+        for (i, p) in points.iter().enumerate().filter(|(_, p)| in_casing(hole, p.depth) == cased) {
+            let c = nodes.at(p.depth, p.kind, trial, &profile)?;
+            wellbore_of[i] = Some(c.clone());
+            model_curves[i] = Some((c.clone(), trial));
+            data.push((p.kind.component(), c, p.value));
+        }
+        for c in [Component::Axial, Component::Rotational] {
+            let fit_data: Vec<(&Curve, f64)> = data.iter().filter(|d| d.0 == c).map(|d| (&d.1, d.2)).collect();
+            if fit_data.is_empty() {
+                continue;
+            }
+            let range = if cased { (0.0, deepest_shoe(hole)) } else { (deepest_shoe(hole), depth_total) };
+            let f = fit(if cased { "cased" } else { "open" }, c, range, &fit_data);
+            if cased {
+                profile.cased[slot(c)] = Some(f.factor);
+            } else {
+                profile.open[slot(c)] = Some(f.factor);
+            }
+            calibration.wellbore.push(f);
+        }
+    }
+    // Incremental factors, interval by interval from the top.
+    if let Some(step) = options.interval.filter(|s| s.is_finite() && *s > 0.0) {
+        let mut bounds: Vec<f64> = (1..).map(|k| k as f64 * step).take_while(|&d| d < depth_total).take(100_000).collect();
         bounds.extend(hole.sections().iter().filter(|s| s.kind == HoleKind::Cased).map(|s| s.bottom_md));
         bounds.sort_by(f64::total_cmp);
         bounds.dedup_by(|a, b| (*a - *b).abs() < 1e-6);
-    }
-    let interval_of = |md: f64| -> (f64, f64) {
-        let k = bounds.partition_point(|&b| b <= md);
-        (if k == 0 { 0.0 } else { bounds[k - 1] }, bounds.get(k).copied().unwrap_or(depth_total))
-    };
-    let mut profile = FrictionProfile::default();
-    let mut calibration = Calibration::default();
-    // Curves for the wellbore fits, by (cased, component).
-    let mut wellbore: Vec<(bool, Component, Curve, f64)> = Vec::new();
-    let mut pending: Vec<(Component, Curve, f64)> = Vec::new();
-    let mut current: Option<(f64, f64)> = None;
-    let mut cased_done = options.hold_cased;
-    let flush = |pending: &mut Vec<(Component, Curve, f64)>, range: (f64, f64), profile: &mut FrictionProfile, out: &mut Vec<Fit>| {
-        for c in [Component::Axial, Component::Rotational] {
-            let data: Vec<(&Curve, f64)> = pending.iter().filter(|p| p.0 == c).map(|p| (&p.1, p.2)).collect();
-            if !data.is_empty() {
-                let f = fit("interval", c, range, &data);
-                profile.intervals.push((range.0, f64::INFINITY, c, f.factor));
-                out.push(f);
+        let interval_of = |md: f64| -> (f64, f64) {
+            let k = bounds.partition_point(|&b| b < md);
+            (if k == 0 { 0.0 } else { bounds[k - 1] }, bounds.get(k).copied().unwrap_or(depth_total))
+        };
+        let mut incremental = profile.clone();
+        let mut start = 0;
+        while start < points.len() {
+            let range = interval_of(points[start].depth);
+            let end = start + points[start..].iter().take_while(|p| interval_of(p.depth) == range).count();
+            let trial = Trial::Below(range.0.to_bits());
+            let mut data: Vec<(Component, Curve, f64, usize)> = Vec::new();
+            for (i, p) in points.iter().enumerate().take(end).skip(start) {
+                data.push((p.kind.component(), nodes.at(p.depth, p.kind, trial, &incremental)?, p.value, i));
             }
-        }
-        pending.clear();
-    };
-    let fit_wellbore = |wellbore: &[(bool, Component, Curve, f64)], cased: bool, profile: &mut FrictionProfile, out: &mut Vec<Fit>| {
-        for c in [Component::Axial, Component::Rotational] {
-            let data: Vec<(&Curve, f64)> = wellbore.iter().filter(|w| w.0 == cased && w.1 == c).map(|w| (&w.2, w.3)).collect();
-            if !data.is_empty() {
-                let range = if cased { (0.0, deepest_shoe(hole)) } else { (deepest_shoe(hole), depth_total) };
-                let f = fit(if cased { "cased" } else { "open" }, c, range, &data);
-                if cased {
-                    profile.cased[slot(c)] = Some(f.factor);
-                } else {
-                    profile.open[slot(c)] = Some(f.factor);
+            for c in [Component::Axial, Component::Rotational] {
+                let fit_data: Vec<(&Curve, f64)> = data.iter().filter(|d| d.0 == c).map(|d| (&d.1, d.2)).collect();
+                if fit_data.is_empty() {
+                    continue;
                 }
-                out.push(f);
+                let f = fit("interval", c, range, &fit_data);
+                incremental.intervals.push((range.0, f64::INFINITY, c, f.factor));
+                calibration.intervals.push(f);
             }
+            for d in data {
+                model_curves[d.3] = Some((d.1, trial));
+            }
+            start = end;
+        }
+        // Close each interval at the next one's top (same component).
+        let open_ended = std::mem::take(&mut incremental.intervals);
+        for (k, &(top, _, c, v)) in open_ended.iter().enumerate() {
+            let bottom = open_ended[k + 1..].iter().find(|i| i.2 == c).map_or(depth_total, |i| i.0);
+            incremental.intervals.push((top, bottom, c, v));
+        }
+        for (f, &(_, bottom, _, _)) in calibration.intervals.iter_mut().zip(&incremental.intervals) {
+            f.bottom = bottom;
+        }
+        profile = incremental;
+    }
+    // Each point: its apparent (wellbore-style) factor, and the model at the
+    // calibrated profile (its curve at the factor fitted where its bit is:
+    // the string above the bit sees exactly the fitted factors).
+    let factor_of = |trial: Trial, c: Component, md: f64| -> Option<f64> {
+        match trial {
+            Trial::Casing => profile.cased[slot(c)],
+            Trial::OpenHole => profile.open[slot(c)],
+            Trial::Below(_) => profile.intervals.iter().rev().find(|i| i.2 == c && md >= i.0).map(|i| i.3),
         }
     };
-    // The incremental fits go into a profile of their own as they are made
-    // (each open-ended below until the next one), the wellbore fits into
-    // `profile`.
-    let mut incremental = FrictionProfile::default();
-    for p in &points {
-        let cased = in_casing(hole, p.depth);
-        if !cased && !cased_done {
-            fit_wellbore(&wellbore, true, &mut profile, &mut calibration.wellbore);
-            incremental.cased = profile.cased;
-            cased_done = true;
-        }
-        let range = interval_of(p.depth);
-        if !bounds.is_empty() && current != Some(range) {
-            if let Some(r) = current {
-                flush(&mut pending, r, &mut incremental, &mut calibration.intervals);
-            }
-            current = Some(range);
-        }
-        let mesh = crate::mesh::Mesh::build(well.trajectory, well.string, hole, well.fluid, p.depth, &well.mesh)?;
-        let own = own_factors(&mesh);
-        let mut model = SoftStringModel::new(&mesh, &well.options)?;
-        let curve = response(&mut model, &own, &profile, p, |_, c| c == cased)?;
-        wellbore.push((cased, p.kind.component(), curve, p.value));
-        if !bounds.is_empty() {
-            let top = range.0;
-            let curve = response(&mut model, &own, &incremental, p, |md, _| md >= top)?;
-            pending.push((p.kind.component(), curve, p.value));
-        }
-    }
-    if let Some(r) = current {
-        flush(&mut pending, r, &mut incremental, &mut calibration.intervals);
-    }
-    if !cased_done {
-        fit_wellbore(&wellbore, true, &mut profile, &mut calibration.wellbore);
-    }
-    fit_wellbore(&wellbore, false, &mut profile, &mut calibration.wellbore);
-    // Close each incremental interval at the next one's top (same component).
-    let mut closed = Vec::new();
-    for (k, &(top, _, c, v)) in incremental.intervals.iter().enumerate() {
-        let bottom = incremental.intervals[k + 1..].iter().find(|i| i.2 == c).map_or(depth_total, |i| i.0);
-        closed.push((top, bottom, c, v));
-    }
-    for (f, &(_, bottom, _, _)) in calibration.intervals.iter_mut().zip(&closed) {
-        f.bottom = bottom;
-    }
-    profile.intervals = closed;
-    // Apparent factors and the profile's model value at each point.
     calibration.points = points
         .iter()
-        .zip(&wellbore)
-        .map(|(p, (_, _, curve, _))| {
-            let apparent = apparent(curve, p.value);
-            Ok(PointFit { point: *p, apparent, model: f64::NAN })
+        .enumerate()
+        .map(|(i, p)| {
+            let apparent = wellbore_of[i].as_ref().and_then(|c| apparent(c, p.value));
+            let model =
+                model_curves[i].as_ref().and_then(|(curve, trial)| factor_of(*trial, p.kind.component(), p.depth).map(|mu| curve.at(mu))).unwrap_or(f64::NAN);
+            PointFit { point: *p, apparent, model }
         })
-        .collect::<Result<Vec<_>, ModelError>>()?;
-    for pf in &mut calibration.points {
-        let mesh = crate::mesh::Mesh::build(well.trajectory, well.string, hole, well.fluid, pf.point.depth, &well.mesh)?;
-        let own = own_factors(&mesh);
-        let mut model = SoftStringModel::new(&mesh, &well.options)?;
-        profile.apply(&mut model, &own);
-        let s = model.summary(&pf.point.load())?;
-        pf.model = if pf.point.kind == PointKind::RotatingOffBottom { s.surface_torque } else { s.hookload };
-    }
+        .collect();
     calibration.profile = profile;
     Ok(calibration)
 }

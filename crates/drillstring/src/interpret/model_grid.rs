@@ -6,10 +6,11 @@
 //! the samples there need, and for drilling a table of hookload and surface
 //! torque against WOB, refined until linear interpolation in it is within
 //! 10⁻⁴ of the off-bottom hookload; WOB is then found in the table (exact
-//! given the table: bisection to 10⁻⁹ of the range). Rotary speed enters
+//! given the table: false position to 10⁻⁹ of the hookload). Rotary speed enters
 //! the soft string only through the ratio of axial speed to rotation speed
 //! (the velocity split), so rotating operations are keyed by that ratio in
-//! 5 % bins.
+//! 25 % bins (while drilling the axial share of friction is about 1 %, so
+//! a ratio off by 12 % moves the hookload by about 10⁻⁴ of itself).
 
 use super::friction::{own_factors, FrictionProfile};
 use super::Well;
@@ -17,7 +18,7 @@ use crate::error::ModelError;
 use crate::mesh::Mesh;
 use crate::soft_string::{LoadCase, SoftStringModel};
 use rayon::prelude::*;
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, HashMap};
 
 /// What the samples at a depth need from the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -41,11 +42,17 @@ pub enum Need {
 }
 
 /// Width of a speed-ratio bin (ratio of axial speed m/s to rotation rev/s).
-const RATIO_BIN: f64 = 1.05;
+const RATIO_BIN: f64 = 1.25;
+
+/// Ratios below this share one bin, m/rev: the axial share of friction is
+/// about ratio / (2π r), under 0.3 % for pipe of 5-in OD or larger, so a
+/// slower axial speed than 1 mm a turn (7 m/h at 120 rpm, or the start of a
+/// drilling stretch) moves the hookload by less than 10⁻⁴ of itself.
+const RATIO_FLOOR: f64 = 1e-3;
 
 /// The ratio bin of axial speed `speed` m/s (either sign) at `rpm` rev/min.
 pub fn ratio_bin(speed: f64, rpm: f64) -> i32 {
-    let r = (speed.abs() / (rpm / 60.0).max(1e-9)).clamp(1e-9, 1e3);
+    let r = (speed.abs() / (rpm / 60.0).max(1e-9)).clamp(RATIO_FLOOR, 1e3);
     (r.ln() / RATIO_BIN.ln()).round() as i32
 }
 
@@ -104,7 +111,10 @@ fn lerp(x: &[f64], y: &[f64], v: f64) -> f64 {
 const REFINE_LEVELS: usize = 6;
 
 impl Table {
-    fn build(model: &SoftStringModel, need: Need, block_weight: f64) -> Result<Table, ModelError> {
+    /// The table from WOB 0 to where the hookload falls below `lowest` N
+    /// (the lowest hookload the samples need), the string locks, or the
+    /// WOB reaches the off-bottom tension.
+    fn build(model: &SoftStringModel, need: Need, block_weight: f64, lowest: f64) -> Result<Table, ModelError> {
         let at = |w: f64| model.summary(&need.load(w));
         let off = at(0.0)?;
         let top = (off.hookload - block_weight).max(1e3);
@@ -114,10 +124,20 @@ impl Table {
         if off.locked {
             return Ok(t);
         }
-        // Coarse pass: 8 intervals up to the off-bottom tension, stopping at lock-up.
+        // The range: about one newton of WOB per newton of hookload lost,
+        // widened until the lowest hookload is inside it.
+        let mut reach = (1.2 * (off.hookload - lowest)).clamp(1e3, top);
+        while reach < top {
+            let s = at(reach)?;
+            if s.locked || s.hookload < lowest {
+                break;
+            }
+            reach = (1.5 * reach).min(top);
+        }
+        // Coarse pass: 8 intervals, stopping at lock-up.
         let mut coarse = vec![(0.0, off)];
         for k in 1..=8 {
-            let w = top * k as f64 / 8.0;
+            let w = reach * k as f64 / 8.0;
             let s = at(w)?;
             if s.locked {
                 t.locked = true;
@@ -176,11 +196,41 @@ pub struct Downhole {
     pub locked: bool,
 }
 
+/// Bit depths `step` m apart down to the hole's bottom; node g at
+/// min(g · step, bottom), node 0 (the surface) never used.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DepthGrid {
+    /// Spacing, m.
+    pub step: f64,
+    /// The hole's bottom, m.
+    pub bottom: f64,
+}
+
+impl DepthGrid {
+    /// The depth of node `g`, m.
+    pub fn depth(&self, g: i64) -> f64 {
+        (g as f64 * self.step).min(self.bottom)
+    }
+
+    /// The two nodes around `depth` with their linear weights (above the
+    /// first node: that node alone).
+    pub fn around(&self, depth: f64) -> [(i64, f64); 2] {
+        let depth = depth.clamp(0.0, self.bottom);
+        let b = (depth / self.step).floor() as i64;
+        if b == 0 {
+            return [(1, 1.0), (1, 0.0)];
+        }
+        let (d0, d1) = (self.depth(b), self.depth(b + 1));
+        let s = if d1 > d0 { ((depth - d0) / (d1 - d0)).clamp(0.0, 1.0) } else { 0.0 };
+        [(b, 1.0 - s), (b + 1, s)]
+    }
+}
+
 /// The model on a grid of bit depths.
 pub struct ModelGrid<'w> {
     well: &'w Well<'w>,
     profile: FrictionProfile,
-    step: f64,
+    depths: DepthGrid,
     nodes: HashMap<i64, NodeResults>,
 }
 
@@ -190,39 +240,29 @@ impl<'w> ModelGrid<'w> {
         if !(step.is_finite() && step > 0.0) {
             return Err(ModelError::Invalid { item: "model grid".into(), message: format!("depth step must be positive, got {step} m") });
         }
-        Ok(ModelGrid { well, profile, step, nodes: HashMap::new() })
+        Ok(ModelGrid { well, profile, depths: DepthGrid { step, bottom: well.hole.depth() }, nodes: HashMap::new() })
     }
 
-    /// The grid depth of node `g`, m (0 for the surface node, which holds nothing).
-    fn node_depth(&self, g: i64) -> f64 {
-        (g as f64 * self.step).min(self.well.hole.depth())
-    }
-
-    /// The nodes around `depth` with their weights.
     fn around(&self, depth: f64) -> [(i64, f64); 2] {
-        let depth = depth.clamp(0.0, self.well.hole.depth());
-        let b = (depth / self.step).floor() as i64;
-        if b == 0 {
-            return [(1, 1.0), (1, 0.0)];
-        }
-        let (d0, d1) = (self.node_depth(b), self.node_depth(b + 1));
-        let s = if d1 > d0 { ((depth - d0) / (d1 - d0)).clamp(0.0, 1.0) } else { 0.0 };
-        [(b, 1.0 - s), (b + 1, s)]
+        self.depths.around(depth)
     }
 
     /// Solves what `requests` (bit depth m, need) require and the grid does
     /// not hold yet: each grid depth's model built once, in parallel over
     /// depths; `progress(done, total)` after each depth.
-    pub fn prepare(&mut self, requests: impl IntoIterator<Item = (f64, Need)>, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<(), ModelError> {
-        let mut wanted: BTreeMap<i64, BTreeSet<Need>> = BTreeMap::new();
-        for (depth, need) in requests {
+    /// Each request is (bit depth m, need, hookload N): for a drilling
+    /// need, the table reaches that hookload (NaN: the off-bottom one only).
+    pub fn prepare(&mut self, requests: impl IntoIterator<Item = (f64, Need, f64)>, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<(), ModelError> {
+        let mut wanted: BTreeMap<i64, BTreeMap<Need, f64>> = BTreeMap::new();
+        for (depth, need, hookload) in requests {
             if !depth.is_finite() {
                 continue;
             }
             for (g, _) in self.around(depth) {
                 let have = self.nodes.get(&g).is_some_and(|n| n.operations.contains_key(&need) || n.tables.contains_key(&need));
                 if !have {
-                    wanted.entry(g).or_default().insert(need);
+                    let lowest = wanted.entry(g).or_default().entry(need).or_insert(f64::INFINITY);
+                    *lowest = lowest.min(if hookload.is_nan() { f64::INFINITY } else { hookload });
                 }
             }
         }
@@ -244,20 +284,20 @@ impl<'w> ModelGrid<'w> {
         Ok(())
     }
 
-    fn solve_node(&self, g: i64, needs: &BTreeSet<Need>) -> Result<NodeResults, ModelError> {
+    fn solve_node(&self, g: i64, needs: &BTreeMap<Need, f64>) -> Result<NodeResults, ModelError> {
         let w = self.well;
-        let mesh = Mesh::build(w.trajectory, w.string, w.hole, w.fluid, self.node_depth(g), &w.mesh)?;
+        let mesh = Mesh::build(w.trajectory, w.string, w.hole, w.fluid, self.depths.depth(g), &w.mesh)?;
         let own = own_factors(&mesh);
         let mut model = SoftStringModel::new(&mesh, &w.options)?;
         self.profile.apply(&mut model, &own);
         let mut r = NodeResults::default();
-        let plain: Vec<Need> = needs.iter().copied().filter(|n| !n.drilling()).collect();
+        let plain: Vec<Need> = needs.keys().copied().filter(|n| !n.drilling()).collect();
         let cases: Vec<_> = plain.iter().map(|n| (n.load(0.0), None)).collect();
         for (n, s) in plain.iter().zip(model.summaries(&cases)?) {
             r.operations.insert(*n, (s.hookload, s.surface_torque));
         }
-        for &n in needs.iter().filter(|n| n.drilling()) {
-            r.tables.insert(n, Table::build(&model, n, w.options.block_weight)?);
+        for (&n, &lowest) in needs.iter().filter(|n| n.0.drilling()) {
+            r.tables.insert(n, Table::build(&model, n, w.options.block_weight, lowest)?);
         }
         Ok(r)
     }
@@ -295,16 +335,31 @@ impl<'w> ModelGrid<'w> {
         } else if hookload <= h_top {
             (top, true)
         } else {
-            let (mut lo, mut hi) = (0.0, top);
-            while hi - lo > 1e-9 * top.max(1.0) {
-                let mid = 0.5 * (lo + hi);
-                if at(mid).0 > hookload {
-                    lo = mid;
+            // Illinois false position on the (near-linear) blended table.
+            let (mut lo, mut hi, mut f_lo, mut f_hi) = (0.0, top, h0 - hookload, h_top - hookload);
+            let mut side = 0i8;
+            let mut w = 0.0;
+            for _ in 0..100 {
+                w = (lo - f_lo * (hi - lo) / (f_hi - f_lo)).clamp(lo, hi);
+                let f = at(w).0 - hookload;
+                if f.abs() <= 1e-9 * hookload.abs() || hi - lo <= 1e-9 * top {
+                    break;
+                }
+                if f > 0.0 {
+                    (lo, f_lo) = (w, f);
+                    if side == 1 {
+                        f_hi *= 0.5;
+                    }
+                    side = 1;
                 } else {
-                    hi = mid;
+                    (hi, f_hi) = (w, f);
+                    if side == -1 {
+                        f_lo *= 0.5;
+                    }
+                    side = -1;
                 }
             }
-            (0.5 * (lo + hi), false)
+            (w, false)
         };
         let (h, t) = at(wob);
         Some(Downhole { wob, bit_torque: torque - t, hookload_residual: h - hookload, locked: locked && (t0.locked || t1.locked) })

@@ -38,12 +38,10 @@ pub struct Samples<'a> {
 pub struct Settings {
     /// Rig-state thresholds.
     pub thresholds: Thresholds,
-    /// Friction calibration.
+    /// Friction calibration (its depth step is also the model grid's).
     pub calibration: CalibrationOptions,
     /// Calibrate at all (false: the case's friction).
     pub calibrate: bool,
-    /// Grid of model depths, m.
-    pub depth_step: f64,
     /// A trip or rotating segment shorter than this gives no calibration
     /// point, s; one longer is cut into pieces of at most 4× it.
     pub min_segment: f64,
@@ -56,15 +54,14 @@ pub struct Settings {
 }
 
 impl Settings {
-    /// Defaults for a rig whose block weighs `block_weight` N: 5 m grid,
+    /// Defaults for a rig whose block weighs `block_weight` N: 10 m grid,
     /// 20 s segments, wellbore and 300 m incremental factors, a 10 s
     /// stick-slip window with threshold 0.3 and stretches of 30 s or more.
     pub fn for_block_weight(block_weight: f64) -> Self {
         Settings {
             thresholds: Thresholds::for_block_weight(block_weight),
-            calibration: CalibrationOptions { interval: Some(300.0), hold_cased: false },
+            calibration: CalibrationOptions { interval: Some(300.0), hold_cased: false, depth_step: 10.0 },
             calibrate: true,
-            depth_step: 5.0,
             min_segment: 20.0,
             stick_slip_window: 10.0,
             stick_slip_threshold: 0.3,
@@ -263,9 +260,9 @@ pub fn interpret(
         None if settings.calibrate => calibrate(well, &trip_points(s, &state, &speed, settings.min_segment), &settings.calibration)?,
         None => Calibration::default(),
     };
-    let mut grid = ModelGrid::new(well, calibration.profile.clone(), settings.depth_step)?;
+    let mut grid = ModelGrid::new(well, calibration.profile.clone(), settings.calibration.depth_step)?;
     let needs: Vec<Option<Need>> = (0..n).map(|i| need(state[i], speed[i], s.rpm[i], rop[i])).collect();
-    grid.prepare((0..n).filter_map(|i| needs[i].map(|nd| (s.bit_depth[i], nd))), &|d, t| progress("model", d, t))?;
+    grid.prepare((0..n).filter_map(|i| needs[i].map(|nd| (s.bit_depth[i], nd, s.hookload[i]))), &|d, t| progress("model", d, t))?;
     let mut out = Interpretation {
         model_hookload: vec![f64::NAN; n],
         model_torque: vec![f64::NAN; n],

@@ -81,7 +81,9 @@ const DEPTH_GRID: f64 = 1.0;
 
 /// Generates the plan's log from `bit_depth` m (the hole's bottom at
 /// `hole_depth` m), with the model's friction (`options.friction` or the
-/// hole's).
+/// hole's). Two passes: the kinematics of every sample (depths, speeds,
+/// true WOB), then the model at each bit-depth key (1 m) once for all the
+/// samples there.
 #[allow(clippy::too_many_arguments)]
 pub fn generate(
     traj: &dyn Trajectory,
@@ -99,25 +101,15 @@ pub fn generate(
         seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
-    let mut meshes: HashMap<i64, Mesh> = HashMap::new();
     let mut out = Synthetic::default();
     let mut t = 0.0;
     let rps = o.rpm / 60.0;
+    let mut exact_depth = Vec::new();
     for step in plan {
         let n = (step.seconds / o.dt).round() as usize;
         for _ in 0..n {
             use RigState::*;
-            let (speed, turning, pumping) = match step.state {
-                TrippingIn => (o.trip_speed, false, false),
-                TrippingOut => (-o.trip_speed, false, false),
-                Reaming => (o.trip_speed / 3.0, true, true),
-                BackReaming => (-o.trip_speed / 3.0, true, true),
-                RotaryDrilling => (o.rop, true, true),
-                Sliding => (o.rop, false, true),
-                RotatingOffBottom => (0.0, true, true),
-                Circulating => (0.0, false, true),
-                InSlips | Idle | Unknown => (0.0, false, false),
-            };
+            let (speed, turning, pumping) = motion(step.state, o);
             bit_depth = (bit_depth + speed * o.dt).min(hole_depth).max(0.0);
             let drilling = matches!(step.state, RotaryDrilling | Sliding);
             if drilling {
@@ -133,36 +125,9 @@ pub fn generate(
             } else {
                 rps
             };
-            let load = match step.state {
-                TrippingIn => LoadCase::trip_in(o.trip_speed),
-                TrippingOut => LoadCase::trip_out(o.trip_speed),
-                Reaming => LoadCase::reaming(o.rpm, o.trip_speed / 3.0),
-                BackReaming => LoadCase::back_reaming(o.rpm, o.trip_speed / 3.0),
-                RotaryDrilling => LoadCase::rotary_drilling(wob, o.bit_torque, o.rpm, o.rop),
-                Sliding => LoadCase::slide_drilling(wob, o.bit_torque, o.rop),
-                RotatingOffBottom => LoadCase::rotate_off_bottom(o.rpm),
-                _ => LoadCase::static_case(),
-            };
-            let (hookload, torque) = if step.state == InSlips {
-                (o.block_weight, 0.0)
-            } else {
-                let key = (bit_depth / DEPTH_GRID).round() as i64;
-                let depth = (key as f64 * DEPTH_GRID).clamp(DEPTH_GRID, hole.depth());
-                let mesh = match meshes.entry(key) {
-                    std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
-                    std::collections::hash_map::Entry::Vacant(e) => e.insert(Mesh::build(traj, string, hole, fluid, depth, &MeshOptions::default())?),
-                };
-                let s = SoftStringModel::new(mesh, options)?.summary(&load)?;
-                (s.hookload + o.block_weight, s.surface_torque)
-            };
-            let gap = uniform() < o.gaps;
-            let noisy = |v: f64, u: f64| if gap { f64::NAN } else { v * (1.0 + o.noise * (2.0 * u - 1.0)) };
             out.time.push(t);
-            out.bit_depth.push(if gap { f64::NAN } else { bit_depth });
+            exact_depth.push(bit_depth);
             out.hole_depth.push(hole_depth);
-            let (u1, u2) = (uniform(), uniform());
-            out.hookload.push(noisy(hookload, u1));
-            out.torque.push(noisy(torque, u2));
             out.rpm.push(rpm);
             out.flow.push(if pumping { o.flow } else { 0.0 });
             out.state.push(step.state);
@@ -171,5 +136,78 @@ pub fn generate(
             t += o.dt;
         }
     }
+    // The model, one bit-depth key at a time (its samples in time order).
+    let n = out.time.len();
+    let (mut hookload, mut torque) = (vec![0.0; n], vec![0.0; n]);
+    let mut by_key: std::collections::BTreeMap<i64, Vec<usize>> = Default::default();
+    for (k, &d) in exact_depth.iter().enumerate() {
+        if out.state[k] == RigState::InSlips {
+            hookload[k] = o.block_weight;
+        } else {
+            by_key.entry((d / DEPTH_GRID).round() as i64).or_default().push(k);
+        }
+    }
+    for (key, samples) in by_key {
+        let depth = (key as f64 * DEPTH_GRID).clamp(DEPTH_GRID, hole.depth());
+        let mesh = Mesh::build(traj, string, hole, fluid, depth, &MeshOptions::default())?;
+        let model = SoftStringModel::new(&mesh, options)?;
+        let mut steady: HashMap<u8, (f64, f64)> = HashMap::new();
+        for k in samples {
+            let state = out.state[k];
+            let drilling = matches!(state, RigState::RotaryDrilling | RigState::Sliding);
+            let code = state.code() as u8;
+            let v = match steady.get(&code) {
+                Some(&v) if !drilling => v,
+                _ => {
+                    let s = model.summary(&load(state, out.wob[k], o))?;
+                    let v = (s.hookload + o.block_weight, s.surface_torque);
+                    if !drilling {
+                        steady.insert(code, v);
+                    }
+                    v
+                }
+            };
+            (hookload[k], torque[k]) = v;
+        }
+    }
+    for k in 0..n {
+        let gap = uniform() < o.gaps;
+        let noisy = |v: f64, u: f64| if gap { f64::NAN } else { v * (1.0 + o.noise * (2.0 * u - 1.0)) };
+        out.bit_depth.push(if gap { f64::NAN } else { exact_depth[k] });
+        let (u1, u2) = (uniform(), uniform());
+        out.hookload.push(noisy(hookload[k], u1));
+        out.torque.push(noisy(torque[k], u2));
+    }
     Ok(out)
+}
+
+/// (axial speed m/s, rotating, pumping) of a state.
+fn motion(state: RigState, o: &SynthOptions) -> (f64, bool, bool) {
+    use RigState::*;
+    match state {
+        TrippingIn => (o.trip_speed, false, false),
+        TrippingOut => (-o.trip_speed, false, false),
+        Reaming => (o.trip_speed / 3.0, true, true),
+        BackReaming => (-o.trip_speed / 3.0, true, true),
+        RotaryDrilling => (o.rop, true, true),
+        Sliding => (o.rop, false, true),
+        RotatingOffBottom => (0.0, true, true),
+        Circulating => (0.0, false, true),
+        InSlips | Idle | Unknown => (0.0, false, false),
+    }
+}
+
+/// The model's operation for a sample in `state` with true WOB `wob` N.
+fn load(state: RigState, wob: f64, o: &SynthOptions) -> LoadCase {
+    use RigState::*;
+    match state {
+        TrippingIn => LoadCase::trip_in(o.trip_speed),
+        TrippingOut => LoadCase::trip_out(o.trip_speed),
+        Reaming => LoadCase::reaming(o.rpm, o.trip_speed / 3.0),
+        BackReaming => LoadCase::back_reaming(o.rpm, o.trip_speed / 3.0),
+        RotaryDrilling => LoadCase::rotary_drilling(wob, o.bit_torque, o.rpm, o.rop),
+        Sliding => LoadCase::slide_drilling(wob, o.bit_torque, o.rop),
+        RotatingOffBottom => LoadCase::rotate_off_bottom(o.rpm),
+        _ => LoadCase::static_case(),
+    }
 }
