@@ -25,6 +25,8 @@ pub enum Style {
     Dashed,
     /// Markers only.
     Points,
+    /// A thick horizontal band (a state held over time), broken at NaN.
+    Band,
 }
 
 /// One series (an empty label keeps it out of the legend).
@@ -162,7 +164,7 @@ where
         let finite = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite();
         let legend_style = color.stroke_width(2);
         match s.style {
-            Style::Line | Style::Dashed => {
+            Style::Line | Style::Dashed | Style::Band => {
                 // A line breaks where a value does not apply (NaN): one
                 // segment per run of finite points, thinned together.
                 let total = s.points.iter().filter(|p| finite(p)).count().max(1);
@@ -173,8 +175,12 @@ where
                     // Dense noisy lines are drawn 1 px wide: plotters' bitmap
                     // backend throws wide strokes of steep, closely spaced
                     // segments out of the chart (plotters issue #549).
-                    let width = if total > 500 { 1 } else { 2 };
-                    let a = if s.style == Style::Line {
+                    let width = match s.style {
+                        Style::Band => 10,
+                        _ if total > 500 => 1,
+                        _ => 2,
+                    };
+                    let a = if s.style != Style::Dashed {
                         ctx.draw_series(LineSeries::new(pts, color.stroke_width(width))).map_err(e)?
                     } else {
                         ctx.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(width))).map_err(e)?

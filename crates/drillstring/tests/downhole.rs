@@ -171,3 +171,32 @@ fn tabulated_inversion_agrees_with_the_exact_one() {
     grid.prepare([(2000.0, need, f64::NAN)], &|_, _| {}).unwrap();
     assert_eq!(grid.downhole(2000.0, need, off.hookload * 1.01, 0.0).unwrap().wob, 0.0);
 }
+
+#[test]
+fn a_downhole_sub_reading_corrected_to_the_wob() {
+    // The soft string at 2,500 m on the 60° well drilling with WOB 120 kN:
+    // the true axial force the model has at nodes 9–60 m above the bit is
+    // what a sub there would read. Corrected (hydrostatic pressure on the
+    // sub's areas, buoyed BHA weight below it), it gives the WOB back:
+    // without axial motion (no friction below the sub) to 10⁻⁹ of the WOB;
+    // drilling at 15 m/h (a little axial friction on the collars below)
+    // within 0.1 %. Mud heavier inside than out (1.3 vs 1.2 SG) so that
+    // both pressure terms count.
+    let setup = Setup::new(&[(2500.0, 0.28, 0.28)]);
+    let fluid = Fluid::new(1300.0, 1200.0);
+    let mesh = Mesh::build(&setup.traj, &setup.string, &setup.hole, &fluid, 2500.0, &MeshOptions::default()).unwrap();
+    let model = SoftStringModel::new(&mesh, &SoftStringOptions::default()).unwrap();
+    let wob = 120e3;
+    for (rop, tol) in [(0.0, 1e-9), (15.0 / 3600.0, 1e-3)] {
+        let r = model.solve(&LoadCase::rotary_drilling(wob, 5e3, 120.0, rop)).unwrap();
+        let bit = r.nodes.last().unwrap().md;
+        let mut checked = 0;
+        for n in r.nodes.iter().filter(|n| (9.0..=60.0).contains(&(bit - n.md))) {
+            let back = drillstring::interpret::downhole::sub_to_wob(&mesh, bit - n.md, n.true_tension).unwrap();
+            assert!((back - wob).abs() <= tol * wob, "rop {rop}: {} m above the bit: {back} N", bit - n.md);
+            checked += 1;
+        }
+        assert!(checked >= 10, "{checked} nodes");
+    }
+    assert!(drillstring::interpret::downhole::sub_to_wob(&mesh, 3000.0, 0.0).is_none());
+}

@@ -365,7 +365,7 @@ fn plots(dir: &std::path::Path, d: &Display, well: &Well, settings: &Settings, l
                 label: s.name().into(),
                 // A band: the state's code where it holds, broken elsewhere.
                 points: (0..n).map(|i| (hours(i), if r.state[i] == s { s.code() as f64 } else { f64::NAN })).collect(),
-                style: Style::Line,
+                style: Style::Band,
                 color: k,
             })
             .collect(),

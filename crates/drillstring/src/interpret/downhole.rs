@@ -77,3 +77,42 @@ pub fn estimate(model: &SoftStringModel, rpm: f64, rop: f64, hookload: f64, torq
     }
     Ok(DownholeEstimate { wob: best.wob, bit_torque: torque - best.surface_torque, hookload_residual: best.hookload - hookload, locked: best.locked })
 }
+
+/// Weight on bit from a downhole sub's measured true axial force (seed
+/// 003's correction, `docs/rig-data.md`): the sub sits `height` m above the
+/// bit on `mesh` (the string at its bit depth) and reads `true_tension` N
+/// (tension positive) in its body. Below the sub the effective force grows
+/// from −WOB at the bit by the buoyed weight's along-hole component (no
+/// friction over the short segment), and the true force is the effective
+/// one minus p_o A_o plus p_i A_i of the sub's body (its OD and ID) at
+/// its depth (hydrostatic pressures, no flow losses):
+/// WOB = Σ w_b Δz − F_true − p_o A_o + p_i A_i. None when the sub is not on
+/// the string.
+pub fn sub_to_wob(mesh: &crate::mesh::Mesh, height: f64, true_tension: f64) -> Option<f64> {
+    let bit = mesh.nodes.last()?.md;
+    let at = bit - height;
+    if !(height.is_finite() && height >= 0.0 && at >= mesh.nodes.first()?.md) {
+        return None;
+    }
+    let (mut weight, mut body) = (0.0, None);
+    for (i, e) in mesh.elements.iter().enumerate().rev() {
+        let (top, bottom) = (&mesh.nodes[i], &mesh.nodes[i + 1]);
+        if bottom.md <= at {
+            break;
+        }
+        // The part of the element below the sub.
+        let share = ((bottom.md - at.max(top.md)) / (bottom.md - top.md)).clamp(0.0, 1.0);
+        weight += e.w_buoyed * share * (bottom.position.tvd - top.position.tvd);
+        if top.md <= at {
+            let tvd = top.position.tvd + (1.0 - share) * (bottom.position.tvd - top.position.tvd);
+            let spec = &mesh.components[e.component].spec;
+            body = Some((spec.od, spec.id, tvd));
+        }
+    }
+    let (od, id, tvd) = body.unwrap_or_else(|| {
+        let spec = &mesh.components[mesh.elements[mesh.elements.len() - 1].component].spec;
+        (spec.od, spec.id, mesh.nodes[mesh.nodes.len() - 1].position.tvd)
+    });
+    let quarter_pi = std::f64::consts::FRAC_PI_4;
+    Some(weight - true_tension - quarter_pi * (mesh.fluid.annulus_pressure(tvd) * od * od - mesh.fluid.inside_pressure(tvd) * id * id))
+}
