@@ -43,26 +43,30 @@ pub enum Command {
     /// stick-slip; per-sample CSV and JSON, plots, and the results stored
     /// back; `--follow FILE` then interprets a growing log live.
     Interpret(InterpretArgs),
+    /// Fit friction factors (wellbore and by depth interval, axial and
+    /// rotational) to measured pickup, slackoff and rotating-off-bottom
+    /// points of a stand table, with the model beside the measured and any
+    /// reference (e.g. predicted) values: table, JSON, broomstick plots.
+    Calibrate(CalibrateArgs),
 }
 
-/// `interpret` arguments.
+/// The case of `interpret` and `calibrate`, with the rig's block weight.
 #[derive(Debug, Args)]
-pub struct InterpretArgs {
+pub struct RigCaseArgs {
     /// The case (well, string, hole, fluid, friction, block weight).
     #[arg(long, required_unless_present = "example")]
     pub case: Option<PathBuf>,
     /// Use the embedded example case instead of a file.
     #[arg(long, conflicts_with = "case")]
     pub example: bool,
-    /// The well's database (written by `ingest`).
-    #[arg(long)]
-    pub db: PathBuf,
-    /// The well's name in the database (default: the database's file stem).
-    #[arg(long)]
-    pub well: Option<String>,
     /// Weight of the travelling block and top drive, with its unit (default: the case's block_weight).
     #[arg(long)]
     pub block_weight: Option<String>,
+}
+
+/// How friction is calibrated.
+#[derive(Debug, Args)]
+pub struct FrictionArgs {
     /// Model grid along bit depth, m.
     #[arg(long, default_value_t = 10.0)]
     pub depth_step: f64,
@@ -72,6 +76,43 @@ pub struct InterpretArgs {
     /// Keep the casing's friction from the case (fit open hole only).
     #[arg(long)]
     pub hold_cased: bool,
+}
+
+/// `calibrate` arguments.
+#[derive(Debug, Args)]
+pub struct CalibrateArgs {
+    /// The case.
+    #[command(flatten)]
+    pub rig: RigCaseArgs,
+    /// Measured points (CSV: depth with its unit, hookload and/or torque
+    /// with units, operation: pickup | slackoff | rotating; any other
+    /// operation, e.g. "predicted pickup", is a reference drawn and tabled
+    /// beside the fit).
+    #[arg(long)]
+    pub points: PathBuf,
+    /// Calibration.
+    #[command(flatten)]
+    pub friction: FrictionArgs,
+    /// Output options.
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// `interpret` arguments.
+#[derive(Debug, Args)]
+pub struct InterpretArgs {
+    /// The case.
+    #[command(flatten)]
+    pub rig: RigCaseArgs,
+    /// The well's database (written by `ingest`).
+    #[arg(long)]
+    pub db: PathBuf,
+    /// The well's name in the database (default: the database's file stem).
+    #[arg(long)]
+    pub well: Option<String>,
+    /// Calibration.
+    #[command(flatten)]
+    pub friction: FrictionArgs,
     /// Use the case's friction as it is (no calibration).
     #[arg(long)]
     pub no_calibrate: bool,

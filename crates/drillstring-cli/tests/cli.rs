@@ -496,73 +496,70 @@ fn import_witsml_builds_a_case_that_check_accepts() {
 
 #[test]
 fn volve_cased_friction_from_real_pickups() {
-    // Volve 15/9-F-4: the per-stand pickup hookloads (TripConn HKLD_MAX
-    // against the bit's Depth) while 7-in tubing under 5.5-in pipe
-    // (tubular 15/9-F-4_16VIRG33) is pulled inside 9⅝-in casing in a 55°
-    // well, seawater, block and top drive 650 kN (the data's README). The
-    // string at each stand is the bottom `Depth` metres of it (stands come
-    // off at the top). One cased-hole factor is fitted; the model's pickup
-    // is compared with the measured one and with the service company's
-    // predicted hookload (TRIPEXPHKLD) logged beside it.
-    use drillstring::interpret::friction::{calibrate, CalibrationOptions, PointKind, TripPoint};
-    use drillstring::prelude::*;
-    use rigdata::witsml::{read_geometry, read_logs, read_trajectory, read_tubulars};
+    // Volve 15/9-F-4 through the CLI: `import-witsml` builds the case from
+    // the wellbore's trajectory, the tubular 15/9-F-4_16VIRG33 (7-in tubing
+    // under 5.5-in pipe) and the wbGeometry (pulled inside 9⅝-in casing in
+    // a 55° well, seawater); the per-stand pickup hookloads (TripConn
+    // HKLD_MAX against the bit's Depth) of the trip out — from the first
+    // row below 300 m to where the tubing goes back in (2,051 m), rows
+    // where both hookloads are logged and the predicted one is above the
+    // block's weight — and the service company's predicted hookload
+    // (TRIPEXPHKLD) go into a stand table; `calibrate` fits one cased-hole
+    // factor (block and top drive 650 kN, the data's README). Expected:
+    // a factor inside the search range and the model within 5 % RMS of the
+    // measured and of the predicted hookloads, with the table and the
+    // broomstick plot (measured and predicted points) written.
+    use rigdata::witsml::read_logs;
     use rigdata::{ChannelMap, Log};
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../rigdata/tests/data/volve/Norway-Statoil-NO 15_$47$_9-F-4/1");
-    let read = |p: &str| std::fs::read_to_string(root.join(p)).unwrap();
-    let stations = read_trajectory(&read("trajectory/1.xml"), "t").unwrap();
-    let survey =
-        wellpath::Survey::new(stations.iter().map(|s| wellpath::Station::from_degrees(s.md, s.inc.to_degrees(), s.azi.to_degrees())).collect()).unwrap();
-    let traj = wellpath::MinCurve::new(&survey);
-    let tubulars = read_tubulars(&read("tubular/1.xml"), "u").unwrap();
-    let (name, parts) = &tubulars[0];
-    assert_eq!(name, "15/9-F-4_16VIRG33");
-    let steel = |od: f64, id: f64| 7850.0 * 9.806_65 * std::f64::consts::PI / 4.0 * (od * od - id * id);
-    let specs = parts.iter().map(|c| ComponentSpec::pipe(ComponentKind::Other, &c.kind, c.od, c.id, c.length, steel(c.od, c.id))).collect();
-    let string = DrillString::new(specs).unwrap();
-    let geometry = read_geometry(&read("wbGeometry/1.xml"), "g").unwrap();
-    let hole = Hole::new(
-        geometry
-            .iter()
-            .map(|g| if g.kind.contains("open") { HoleSection::open(g.md_bottom, g.id, 0.3) } else { HoleSection::cased(g.md_bottom, g.id, 0.25) })
-            .collect(),
-    )
-    .unwrap();
-    let fluid = Fluid::uniform(1025.0);
+    let dir = tmp("volve-f4");
+    let wellbore = Path::new(env!("CARGO_MANIFEST_DIR")).join("../rigdata/tests/data/volve/Norway-Statoil-NO 15_$47$_9-F-4");
+    let case = dir.join("f4.toml");
+    let out = run(&["import-witsml", wellbore.to_str().unwrap(), "--out", case.to_str().unwrap(), "--tubular", "15/9-F-4_16VIRG33"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let map = ChannelMap::with_overrides("[channels]\nDepth = \"bit_depth\"\n", "map").unwrap();
-    let log = Log::from_witsml(&read_logs(&read("log/1/10/1/00001.xml"), "TripConn").unwrap()[0], &map, "TripConn").unwrap();
+    let log =
+        Log::from_witsml(&read_logs(&std::fs::read_to_string(wellbore.join("1/log/1/10/1/00001.xml")).unwrap(), "TripConn").unwrap()[0], &map, "TripConn")
+            .unwrap();
     let column = |m: &str| log.channels.iter().find(|c| c.mnemonic == m).unwrap().values.clone();
     let (depth, pickup, predicted) = (column("Depth"), column("HKLD_MAX"), column("TRIPEXPHKLD"));
-    let options = SoftStringOptions { block_weight: 650e3, ..SoftStringOptions::default() };
-    // The trip out: the stands while the bit depth falls, from the first
-    // row below 300 m to where the tubing goes back in (2,051 m); both hookloads logged
-    // and the predicted one above the block's weight (the first row's
-    // 652 kN is the block alone).
     let start = (0..depth.len()).find(|&k| depth[k] > 300.0).unwrap();
     let turn = (start + 1..depth.len()).find(|&k| depth[k] > depth[k - 1] + 1.0).unwrap_or(depth.len());
     let rows: Vec<usize> = (start..turn).filter(|&k| pickup[k].is_finite() && predicted[k].is_finite() && predicted[k] > 700e3).collect();
     assert!(rows.len() > 35, "{} stands", rows.len());
-    let well = drillstring::interpret::Well { trajectory: &traj, string: &string, hole: &hole, fluid: &fluid, mesh: MeshOptions::default(), options };
-    let points: Vec<TripPoint> =
-        rows.iter().map(|&k| TripPoint { depth: depth[k], kind: PointKind::Pickup, speed: 0.3, rpm: 0.0, value: pickup[k], time: k as f64 }).collect();
-    let c = calibrate(&well, &points, &CalibrationOptions { interval: None, hold_cased: false, depth_step: 10.0 }).unwrap();
-    let fit = c.wellbore.iter().find(|f| f.scope == "cased").unwrap();
-    let (mut vs_measured, mut vs_predicted, mut predicted_vs_measured) = (0.0, 0.0, 0.0);
-    let mut table = String::new();
-    // The points come back sorted by depth: match them to their rows by time.
-    for p in &c.points {
-        let k = p.point.time as usize;
-        let model = p.model;
-        vs_measured += ((model - pickup[k]) / pickup[k]).powi(2);
-        vs_predicted += ((model - predicted[k]) / predicted[k]).powi(2);
-        predicted_vs_measured += ((predicted[k] - pickup[k]) / pickup[k]).powi(2);
-        table.push_str(&format!("| {:.0} | {:.0} | {:.0} | {:.0} |\n", depth[k], pickup[k] / 1e3, predicted[k] / 1e3, model / 1e3));
+    let mut table = String::from("depth_m,hookload_kn,operation\n");
+    for &k in &rows {
+        table.push_str(&format!("{},{},pickup\n{},{},predicted pickup\n", depth[k], pickup[k] / 1e3, depth[k], predicted[k] / 1e3));
     }
-    let n = rows.len() as f64;
-    let (a, b, c) = ((vs_measured / n).sqrt(), (vs_predicted / n).sqrt(), (predicted_vs_measured / n).sqrt());
-    eprintln!("F-4 cased friction {:.3} (misfit {:.1} kN, sensitivity {:.1} kN, warnings {:?}); RMS model vs measured {:.2} %, vs Baker {:.2} %, Baker vs measured {:.2} %\n| bit depth m | HKLD_MAX kN | TRIPEXPHKLD kN | model kN |\n{table}", fit.factor, fit.rms / 1e3, fit.sensitivity / 1e3, fit.warnings, 100.0 * a, 100.0 * b, 100.0 * c);
-    assert!((0.0..0.8).contains(&fit.factor), "{}", fit.factor);
-    assert!(a < 0.05 && b < 0.05, "RMS {a} vs measured, {b} vs predicted");
+    let points = dir.join("f4-stands.csv");
+    std::fs::write(&points, table).unwrap();
+    let out_dir = dir.join("out");
+    let args =
+        ["calibrate", "--case", case.to_str().unwrap(), "--points", points.to_str().unwrap(), "--block-weight", "650 kN", "--interval", "0", "--units", "si"];
+    let out = run(&[&args[..], &["--out", out_dir.to_str().unwrap()]].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out_dir.join("calibrate.json")).unwrap()).unwrap();
+    let cased = json["wellbore"].as_array().unwrap().iter().find(|f| f["scope"] == "cased").unwrap();
+    let mu = cased["factor"].as_f64().unwrap();
+    let vs_measured = json["model_rms_relative"].as_f64().unwrap();
+    let baker = json["references"][0]["rms_relative_to_measured"].as_f64().unwrap();
+    let vs_predicted = (json["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| ((p["model"].as_f64().unwrap() - p["references"][0].as_f64().unwrap()) / p["references"][0].as_f64().unwrap()).powi(2))
+        .sum::<f64>()
+        / rows.len() as f64)
+        .sqrt();
+    eprintln!(
+        "F-4 cased friction {mu:.3}; RMS model vs measured {:.2} %, model vs predicted {:.2} %, predicted vs measured {:.2} %\n{stdout}",
+        100.0 * vs_measured,
+        100.0 * vs_predicted,
+        100.0 * baker
+    );
+    assert!((0.0..0.8).contains(&mu), "{mu}");
+    assert!(vs_measured < 0.05 && vs_predicted < 0.05, "RMS {vs_measured} vs measured, {vs_predicted} vs predicted");
+    assert!(stdout.contains("predicted pickup") && out_dir.join("calibrate_broomstick_hookload.png").exists());
 }
 
 /// The 60° test well of the generated-data checks: cased to 1,000 m at

@@ -6,12 +6,12 @@
 //! growing log live.
 
 use super::{load_case, out_dir, write_file, write_streamed};
-use crate::cli::{CaseSource, InterpretArgs};
+use crate::cli::{CaseSource, FrictionArgs, InterpretArgs, RigCaseArgs};
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use anyhow::{Context, Result};
-use drillstring::interpret::friction::{CalibrationOptions, PointKind};
-use drillstring::interpret::model_grid::Need;
+use drillstring::interpret::friction::{Calibration, CalibrationOptions, PointKind};
+use drillstring::interpret::model_grid::{ModelGrid, Need};
 use drillstring::interpret::pipeline::{interpret, Interpretation, Samples, Settings};
 use drillstring::interpret::rig_state::RigState;
 use drillstring::interpret::Well;
@@ -108,7 +108,7 @@ fn read_log(store: &Store, well: &str, db: &str) -> Result<Aligned> {
 }
 
 /// The case's well, with its block weight (or the given one).
-fn well_of<'c>(case: &'c crate::case::Case, block_weight: Option<f64>) -> Result<Well<'c>> {
+pub fn well_of<'c>(case: &'c crate::case::Case, block_weight: Option<f64>) -> Result<Well<'c>> {
     let mut options = case.soft;
     if let Some(b) = block_weight {
         options.block_weight = b;
@@ -122,18 +122,36 @@ fn well_of<'c>(case: &'c crate::case::Case, block_weight: Option<f64>) -> Result
     Ok(Well { trajectory: case.trajectory.as_dyn(), string: &case.string, hole: &case.hole, fluid: &case.fluid, mesh: case.mesh, options })
 }
 
-/// The interpretation settings from the arguments.
-fn settings(a: &InterpretArgs, block_weight: f64) -> Result<Settings> {
-    let mut s = Settings::for_block_weight(block_weight);
+/// The calibration options from the arguments.
+pub fn calibration_options(a: &FrictionArgs) -> Result<CalibrationOptions> {
     let positive = |v: f64, what: &str| if v.is_finite() && v > 0.0 { Ok(v) } else { Err(anyhow::anyhow!("--{what} must be a positive number, got {v}")) };
-    s.calibration = CalibrationOptions {
+    Ok(CalibrationOptions {
         interval: if a.interval == 0.0 { None } else { Some(positive(a.interval, "interval")?) },
         hold_cased: a.hold_cased,
         depth_step: positive(a.depth_step, "depth-step")?,
-    };
+    })
+}
+
+/// The interpretation settings from the arguments.
+fn settings(a: &InterpretArgs, block_weight: f64) -> Result<Settings> {
+    let mut s = Settings::for_block_weight(block_weight);
+    s.calibration = calibration_options(&a.friction)?;
     s.calibrate = !a.no_calibrate;
-    s.stick_slip_window = positive(a.stick_slip_window, "stick-slip-window")?;
+    if !(a.stick_slip_window.is_finite() && a.stick_slip_window > 0.0) {
+        anyhow::bail!("--stick-slip-window must be a positive number, got {}", a.stick_slip_window);
+    }
+    s.stick_slip_window = a.stick_slip_window;
     Ok(s)
+}
+
+/// The case and its well model from the arguments.
+pub fn load_rig_case(a: &RigCaseArgs) -> Result<(crate::case::Case, Option<f64>)> {
+    let case = load_case(&CaseSource { case: a.case.clone(), example: a.example })?;
+    let block = match &a.block_weight {
+        Some(t) => Some(crate::units::parse(t, crate::units::Quantity::Force).map_err(|m| anyhow::anyhow!("--block-weight: {m}"))?),
+        None => None,
+    };
+    Ok((case, block))
 }
 
 /// A progress bar on a terminal's stderr for long logs.
@@ -147,11 +165,7 @@ fn progress_bar(samples: usize, quiet: bool) -> Option<ProgressBar> {
 }
 
 pub fn run(a: &InterpretArgs) -> Result<()> {
-    let case = load_case(&CaseSource { case: a.case.clone(), example: a.example })?;
-    let block = match &a.block_weight {
-        Some(t) => Some(crate::units::parse(t, crate::units::Quantity::Force).map_err(|m| anyhow::anyhow!("--block-weight: {m}"))?),
-        None => None,
-    };
+    let (case, block) = load_rig_case(&a.rig)?;
     let well = well_of(&case, block)?;
     let settings = settings(a, well.options.block_weight)?;
     let db = a.db.display().to_string();
@@ -406,56 +420,85 @@ fn plots(dir: &std::path::Path, d: &Display, well: &Well, settings: &Settings, l
         &Chart::depth("Friction factor vs depth".into(), "friction factor".into(), format!("bit depth, {}", d.length.0), friction),
     )
     .map_err(|e| anyhow::anyhow!(e))?;
-    // Broomstick: the calibrated model's pickup, slackoff and rotating lines over the points' depths.
+    broomstick_plots(dir, "interpret", d, well, &r.calibration, settings.calibration.depth_step, &[])
+}
+
+/// A labelled reference series beside the measured points (e.g. a service
+/// company's predicted hookload): (label, bit depth m, value N or N·m, is a torque).
+pub struct Reference<'a> {
+    pub label: &'a str,
+    pub torque: bool,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// Hookload and torque broomsticks over the calibration points' depths:
+/// the calibrated model's pickup, slackoff and rotating-off-bottom lines,
+/// the case's own friction dashed, the measured points and `references`;
+/// `<prefix>_broomstick_hookload` and `_torque` (PNG and SVG).
+pub fn broomstick_plots(
+    dir: &std::path::Path,
+    prefix: &str,
+    d: &Display,
+    well: &Well,
+    calibration: &Calibration,
+    step: f64,
+    references: &[Reference],
+) -> Result<()> {
+    let points = &calibration.points;
     let (lo, hi) = points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| (a.0.min(p.point.depth), a.1.max(p.point.depth)));
-    if lo.is_finite() {
-        let mut grid = drillstring::interpret::model_grid::ModelGrid::new(well, r.calibration.profile.clone(), settings.calibration.depth_step)?;
-        let step = ((hi - lo) / 100.0).max(settings.calibration.depth_step);
-        let depths: Vec<f64> = (0..=((hi - lo) / step).ceil() as usize).map(|k| (lo + k as f64 * step).min(hi)).collect();
-        let needs = [Need::Pickup, Need::Slackoff, Need::RotatingOffBottom];
+    if !lo.is_finite() {
+        return Ok(());
+    }
+    let spacing = ((hi - lo) / 100.0).max(step);
+    let depths: Vec<f64> = (0..=((hi - lo) / spacing).ceil() as usize).map(|k| (lo + k as f64 * spacing).min(hi)).collect();
+    let needs = [Need::Pickup, Need::Slackoff, Need::RotatingOffBottom];
+    let mut grids = Vec::new();
+    for profile in [calibration.profile.clone(), Default::default()] {
+        let mut grid = ModelGrid::new(well, profile, step)?;
         grid.prepare(depths.iter().flat_map(|&z| needs.iter().map(move |&nd| (z, nd, f64::NAN))), &|_, _| {})?;
-        let model_line = |need: Need, torque: bool, scale: f64, color: usize, label: &str| Series {
-            label: label.into(),
-            points: depths.iter().filter_map(|&z| grid.operation(z, need).map(|(h, t)| (if torque { t } else { h } * scale, d.len(z)))).collect(),
-            style: Style::Line,
-            color,
+        grids.push(grid);
+    }
+    let scale = |torque: bool, v: f64| if torque { d.torque(v) } else { d.force(v) };
+    let model_line = |grid: &ModelGrid, need: Need, torque: bool, color: usize, label: String, style: Style| Series {
+        label,
+        points: depths.iter().filter_map(|&z| grid.operation(z, need).map(|(h, t)| (scale(torque, if torque { t } else { h }), d.len(z)))).collect(),
+        style,
+        color,
+    };
+    let measured = |kind: PointKind, torque: bool, color: usize| Series {
+        label: format!("{} measured", kind.name()),
+        points: points.iter().filter(|p| p.point.kind == kind).map(|p| (scale(torque, p.point.value), d.len(p.point.depth))).collect(),
+        style: Style::Points,
+        color,
+    };
+    for (torque, name, title, axis) in [
+        (false, "hookload", "Hookload broomstick: calibrated model and measured", format!("hookload, {}", d.force.0)),
+        (true, "torque", "Torque broomstick: calibrated model and measured", format!("surface torque, {}", d.torque.0)),
+    ] {
+        let kinds: &[(Need, PointKind, usize)] = if torque {
+            &[(Need::RotatingOffBottom, PointKind::RotatingOffBottom, 2)]
+        } else {
+            &[(Need::Pickup, PointKind::Pickup, 0), (Need::Slackoff, PointKind::Slackoff, 1)]
         };
-        let measured = |kind: PointKind, scale: f64, color: usize| Series {
-            label: format!("{} measured", kind.name()),
-            points: points.iter().filter(|p| p.point.kind == kind).map(|p| (p.point.value * scale, depth_of(p))).collect(),
-            style: Style::Points,
-            color,
-        };
-        let hook = vec![
-            model_line(Need::Pickup, false, 1.0 / d.force.1, 0, "pickup model"),
-            model_line(Need::Slackoff, false, 1.0 / d.force.1, 1, "slackoff model"),
-            measured(PointKind::Pickup, 1.0 / d.force.1, 0),
-            measured(PointKind::Slackoff, 1.0 / d.force.1, 1),
-        ];
-        plot::write(
-            &dir.join("interpret_broomstick_hookload"),
-            &Chart::depth(
-                "Hookload broomstick: calibrated model and measured".into(),
-                format!("hookload, {}", d.force.0),
-                format!("bit depth, {}", d.length.0),
-                hook,
-            ),
-        )
-        .map_err(|e| anyhow::anyhow!(e))?;
-        let torque = vec![
-            model_line(Need::RotatingOffBottom, true, 1.0 / d.torque.1, 2, "rotating off bottom model"),
-            measured(PointKind::RotatingOffBottom, 1.0 / d.torque.1, 2),
-        ];
-        plot::write(
-            &dir.join("interpret_broomstick_torque"),
-            &Chart::depth(
-                "Torque broomstick: calibrated model and measured".into(),
-                format!("surface torque, {}", d.torque.0),
-                format!("bit depth, {}", d.length.0),
-                torque,
-            ),
-        )
-        .map_err(|e| anyhow::anyhow!(e))?;
+        if torque && !points.iter().any(|p| p.point.kind == PointKind::RotatingOffBottom) && !references.iter().any(|r| r.torque) {
+            continue;
+        }
+        let mut series = Vec::new();
+        for &(need, kind, color) in kinds {
+            series.push(model_line(&grids[0], need, torque, color, format!("{} model (calibrated)", kind.name()), Style::Line));
+            series.push(model_line(&grids[1], need, torque, color, format!("{} model (case friction)", kind.name()), Style::Dashed));
+            series.push(measured(kind, torque, color));
+        }
+        for (k, r) in references.iter().filter(|r| r.torque == torque).enumerate() {
+            series.push(Series {
+                label: r.label.into(),
+                points: r.points.iter().map(|&(z, v)| (scale(torque, v), d.len(z))).collect(),
+                style: Style::Points,
+                color: 4 + k,
+            });
+        }
+        plot::write(&dir.join(format!("{prefix}_broomstick_{name}")), &Chart::depth(title.into(), axis, format!("bit depth, {}", d.length.0), series))
+            .map_err(|e| anyhow::anyhow!(e))?;
     }
     Ok(())
 }

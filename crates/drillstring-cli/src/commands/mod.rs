@@ -10,6 +10,7 @@ macro_rules! outln {
 }
 
 mod broomstick;
+mod calibrate;
 mod check;
 mod import_witsml;
 mod ingest;
@@ -37,6 +38,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::ImportWitsml(a) => import_witsml::run(&a),
         Command::Synth(a) => synth::run(&a),
         Command::Interpret(a) => interpret::run(&a),
+        Command::Calibrate(a) => calibrate::run(&a),
         Command::Example => {
             std::io::stdout().lock().write_all(case::EXAMPLE_CASE.as_bytes()).map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?;
             Ok(())
