@@ -29,7 +29,7 @@ pub fn run(a: &CalibrateArgs) -> Result<()> {
     let text = std::fs::read_to_string(&a.points).map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
     let rows = measured_points(&text, &name)?;
     let mut points = Vec::new();
-    let mut references: Vec<(String, bool, Vec<(f64, f64)>)> = Vec::new();
+    let mut references: Vec<Reference> = Vec::new();
     for (k, r) in rows.iter().enumerate() {
         let label = r.operation.clone().unwrap_or_default();
         let kind = kind_of(&label);
@@ -49,9 +49,9 @@ pub fn run(a: &CalibrateArgs) -> Result<()> {
             Some(kind) => points.push(TripPoint { depth: r.bit_depth, kind, speed: 0.3, rpm: 60.0, value, time: k as f64 }),
             None => {
                 let torque = r.hookload.is_none();
-                match references.iter_mut().find(|x| x.0 == label && x.1 == torque) {
-                    Some(x) => x.2.push((r.bit_depth, value)),
-                    None => references.push((label, torque, vec![(r.bit_depth, value)])),
+                match references.iter_mut().find(|x| x.label == label && x.torque == torque) {
+                    Some(x) => x.points.push((r.bit_depth, value)),
+                    None => references.push(Reference { label, torque, points: vec![(r.bit_depth, value)] }),
                 }
             }
         }
@@ -83,7 +83,7 @@ pub fn run(a: &CalibrateArgs) -> Result<()> {
         "wellbore": c.wellbore.iter().map(fit_json).collect::<Vec<_>>(),
         "intervals": c.intervals.iter().map(fit_json).collect::<Vec<_>>(),
         "model_rms_relative": model_rms,
-        "references": references.iter().zip(&reference_rms).map(|(r, e)| json!({"label": r.0, "rms_relative_to_measured": e})).collect::<Vec<_>>(),
+        "references": references.iter().zip(&reference_rms).map(|(r, e)| json!({"label": r.label, "rms_relative_to_measured": e})).collect::<Vec<_>>(),
         "points": c.points.iter().map(|p| json!({
             "bit_depth_m": p.point.depth, "kind": p.point.kind.name(), "measured": p.point.value, "model": p.model,
             "apparent_factor": p.apparent, "references": reference_at(&p.point),
@@ -92,8 +92,7 @@ pub fn run(a: &CalibrateArgs) -> Result<()> {
     out_dir(&a.output.out)?;
     write_file(&a.output.out.join("calibrate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
     if !a.output.no_plots {
-        let refs: Vec<Reference> = references.iter().map(|r| Reference { label: &r.0, torque: r.1, points: r.2.clone() }).collect();
-        broomstick_plots(&a.output.out, "calibrate", &d, &well, &c, options.depth_step, &refs)?;
+        broomstick_plots(&a.output.out, "calibrate", &d, &well, &c, options.depth_step, &references)?;
     }
     if a.output.json {
         outln!("{}", serde_json::to_string_pretty(&without_nulls(summary))?);
@@ -115,7 +114,7 @@ pub fn run(a: &CalibrateArgs) -> Result<()> {
             outln!("  warning: {w}");
         }
     }
-    let refs_header: String = references.iter().map(|r| format!(" {:>16}", r.0)).collect();
+    let refs_header: String = references.iter().map(|r| format!(" {:>16}", r.label)).collect();
     outln!("{:>10} {:<20} {:>10} {:>10} {:>9}{refs_header}", format!("depth {}", d.length.0), "kind", "measured", "model", "apparent");
     for p in &c.points {
         let torque = p.point.kind == PointKind::RotatingOffBottom;
@@ -134,7 +133,7 @@ pub fn run(a: &CalibrateArgs) -> Result<()> {
     outln!(
         "RMS vs measured: model {}{}",
         pct(model_rms),
-        references.iter().zip(&reference_rms).map(|(r, e)| format!(", {} {}", r.0, pct(*e))).collect::<String>()
+        references.iter().zip(&reference_rms).map(|(r, e)| format!(", {} {}", r.label, pct(*e))).collect::<String>()
     );
     Ok(())
 }

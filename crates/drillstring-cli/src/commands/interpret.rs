@@ -425,8 +425,8 @@ fn plots(dir: &std::path::Path, d: &Display, well: &Well, settings: &Settings, l
 
 /// A labelled reference series beside the measured points (e.g. a service
 /// company's predicted hookload): (label, bit depth m, value N or N·m, is a torque).
-pub struct Reference<'a> {
-    pub label: &'a str,
+pub struct Reference {
+    pub label: String,
     pub torque: bool,
     pub points: Vec<(f64, f64)>,
 }
