@@ -65,7 +65,7 @@ pub fn run(a: &CalibrateArgs) -> Result<()> {
     let reference_at = |p: &TripPoint| -> Vec<Option<f64>> {
         references
             .iter()
-            .map(|r| r.2.iter().find(|(z, _)| (z - p.depth).abs() <= 0.5).map(|v| v.1).filter(|_| r.1 == (p.kind == PointKind::RotatingOffBottom)))
+            .map(|r| r.points.iter().find(|(z, _)| (z - p.depth).abs() <= 0.5).map(|v| v.1).filter(|_| r.torque == (p.kind == PointKind::RotatingOffBottom)))
             .collect()
     };
     let fit_json = |f: &Fit| {

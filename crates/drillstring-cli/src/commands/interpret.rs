@@ -491,7 +491,7 @@ pub fn broomstick_plots(
         }
         for (k, r) in references.iter().filter(|r| r.torque == torque).enumerate() {
             series.push(Series {
-                label: r.label.into(),
+                label: r.label.clone(),
                 points: r.points.iter().map(|&(z, v)| (scale(torque, v), d.len(z))).collect(),
                 style: Style::Points,
                 color: 4 + k,
