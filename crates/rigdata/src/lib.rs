@@ -1,8 +1,9 @@
-//! Rig data ingest (issue 8, in progress): LAS 2.0, WITSML 1.4.1.1 and CSV logs,
-//! the drilling channels their mnemonics stand for, units to SI, ISO-8601
-//! times to UTC, and the embedded database they are stored in. Parsing and
-//! storage only, no physics. Not there yet: WITSML trajectory, tubular and
-//! wbGeometry objects, and the interpretation built on the logs.
+//! Rig data ingest: LAS 2.0, WITSML 1.4.1.1 logs (with the wellbore's
+//! trajectory, tubular and wbGeometry objects) and CSV logs, the drilling
+//! channels their mnemonics stand for, units to SI, ISO-8601 times to UTC,
+//! time alignment of two sources, and the embedded database they (and the
+//! interpretation's derived channels) are stored in. Parsing and storage
+//! only, no physics: the interpretation is `drillstring::interpret`.
 
 #![deny(missing_docs)]
 
