@@ -119,6 +119,14 @@ pub struct InterpretArgs {
     /// Trailing window of the surface stick-slip index, s.
     #[arg(long, default_value_t = 10.0)]
     pub stick_slip_window: f64,
+    /// Height of a downhole sub above the bit, m: its logged true tension
+    /// (channel downhole_tension) is corrected to WOB beside the estimate.
+    #[arg(long)]
+    pub sub_height: Option<f64>,
+    /// Rig-state thresholds (TOML, SI, the unit in every key, e.g.
+    /// slips_enter_n, rotating_enter_rpm, min_duration_s; see docs/rig-data.md).
+    #[arg(long)]
+    pub thresholds: Option<PathBuf>,
     /// After the database's log, interpret this growing LAS or CSV file
     /// live, printing each new sample as it becomes final.
     #[arg(long)]

@@ -598,11 +598,12 @@ fn generated_rig_data_end_to_end() {
     // drilling within 5 % RMS of the truth; the stick-slip index above 0.3
     // inside the stretch and below 0.1 elsewhere in drilling (away from
     // its ends by the 10 s window), one stretch reported, its frequency
-    // within 10 % of 0.2 Hz; the results stored back in the database.
+    // within 10 % of 0.2 Hz; the synthetic downhole sub's reading corrected
+    // to the WOB; the results stored back in the database.
     let dir = tmp("end-to-end");
     let (case, db) = synthetic_well_db(&dir);
     let out_dir = dir.join("out");
-    let out = run(&["interpret", "--case", case.to_str().unwrap(), "--db", db.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+    let out = run(&["interpret", "--case", case.to_str().unwrap(), "--db", db.to_str().unwrap(), "--out", out_dir.to_str().unwrap(), "--sub-height", "15"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     let truth: Vec<(String, f64, bool)> = std::fs::read_to_string(dir.join("truth.csv"))
@@ -636,6 +637,18 @@ fn generated_rig_data_end_to_end() {
     assert!(drilling.len() > 1000, "{} drilling samples", drilling.len());
     let rms = (drilling.iter().map(|(e, t)| ((e - t) / t).powi(2)).sum::<f64>() / drilling.len() as f64).sqrt();
     assert!(rms <= 0.05, "WOB {:.1} % RMS", 100.0 * rms);
+    // The synthetic sub 15 m above the bit logs the soft string's own true
+    // force there; corrected, it gives the true WOB within 0.5 % RMS.
+    let sub = col("sub_wob_n");
+    let sub_err: Vec<f64> = rows
+        .iter()
+        .zip(&truth)
+        .filter(|(r, t)| t.0 == "rotary_drilling" && r[state] == "rotary_drilling" && num(r, sub).is_finite())
+        .map(|(r, t)| ((num(r, sub) - t.1) / t.1).powi(2))
+        .collect();
+    assert!(sub_err.len() > 1000, "{} sub samples", sub_err.len());
+    let sub_rms = (sub_err.iter().sum::<f64>() / sub_err.len() as f64).sqrt();
+    assert!(sub_rms <= 0.005, "sub WOB {:.2} % RMS", 100.0 * sub_rms);
     let ends: Vec<f64> = (1..truth.len()).filter(|&k| truth[k].2 != truth[k - 1].2).map(|k| num(&rows[k], time)).collect();
     for (r, t) in rows.iter().zip(&truth).filter(|(r, t)| t.0 == "rotary_drilling" && num(r, index).is_finite()) {
         if ends.iter().any(|e| (num(r, time) - e).abs() < 12.0) {
@@ -656,10 +669,11 @@ fn generated_rig_data_end_to_end() {
         assert!(out_dir.join(format!("{plot}.png")).exists() && out_dir.join(format!("{plot}.svg")).exists(), "{plot}");
     }
     eprintln!(
-        "end to end: rig state {:.1} %, μ {mu:.4}, WOB {:.2} % RMS ({} samples), stick-slip {f:.3} Hz\n{stdout}",
+        "end to end: rig state {:.1} %, μ {mu:.4}, WOB {:.2} % RMS ({} samples), sub WOB {:.3} % RMS, stick-slip {f:.3} Hz\n{stdout}",
         100.0 * right,
         100.0 * rms,
-        drilling.len()
+        drilling.len(),
+        100.0 * sub_rms
     );
 }
 
@@ -739,4 +753,48 @@ fn synth_writes_las_and_truth_that_ingest_reads() {
     let ingest = run(&["ingest", "--db", db.to_str().unwrap(), dir.join("synthetic.las").to_str().unwrap()]);
     assert!(ingest.status.success() && String::from_utf8_lossy(&ingest.stdout).contains(&format!("{} samples", file.data[0].len())));
     assert!(!run(&["synth", data("small.toml").to_str().unwrap(), "--out", dir.to_str().unwrap(), "--noise", "2"]).status.success());
+}
+
+#[test]
+fn interpret_takes_rig_state_thresholds_from_a_file() {
+    // A thresholds file (SI, unit in every key): slips below 0 N never
+    // happen, so no sample is in slips; an unknown key or a negative value
+    // is refused naming it.
+    let dir = tmp("thresholds");
+    let (case, db) = synthetic_well_db(&dir);
+    let file = dir.join("thresholds.toml");
+    std::fs::write(&file, "slips_enter_n = 0\nslips_leave_n = 0\nmin_duration_s = 5\n").unwrap();
+    let out_dir = dir.join("out");
+    let out = run(&[
+        "interpret",
+        "--case",
+        case.to_str().unwrap(),
+        "--db",
+        db.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--no-plots",
+        "--json",
+        "--thresholds",
+        file.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(json["states"].get("in_slips").is_none() && json["states"]["idle"].as_u64().unwrap() > 0, "{}", json["states"]);
+    for (text, word) in [("slips_entre_n = 1\n", "slips_entre_n"), ("min_duration_s = -1\n", "min_duration_s")] {
+        std::fs::write(&file, text).unwrap();
+        let out = run(&[
+            "interpret",
+            "--case",
+            case.to_str().unwrap(),
+            "--db",
+            db.to_str().unwrap(),
+            "--out",
+            out_dir.to_str().unwrap(),
+            "--thresholds",
+            file.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&out.stderr).contains(word), "{}", String::from_utf8_lossy(&out.stderr));
+    }
 }

@@ -35,11 +35,15 @@ pub enum Channel {
     Heave,
     /// The rig's own activity code.
     RigActivity,
+    /// A downhole sub's true axial force (tension positive).
+    DownholeTension,
+    /// Bit (downhole) rotation speed.
+    BitRpm,
 }
 
 impl Channel {
     /// Every channel.
-    pub const ALL: [Channel; 13] = [
+    pub const ALL: [Channel; 15] = [
         Channel::Time,
         Channel::BitDepth,
         Channel::HoleDepth,
@@ -53,6 +57,8 @@ impl Channel {
         Channel::Rop,
         Channel::Heave,
         Channel::RigActivity,
+        Channel::DownholeTension,
+        Channel::BitRpm,
     ];
 
     /// What the channel measures.
@@ -60,9 +66,9 @@ impl Channel {
         match self {
             Channel::Time => Quantity::Time,
             Channel::BitDepth | Channel::HoleDepth | Channel::BlockPosition | Channel::Heave => Quantity::Length,
-            Channel::Hookload | Channel::SurfaceWob => Quantity::Force,
+            Channel::Hookload | Channel::SurfaceWob | Channel::DownholeTension => Quantity::Force,
             Channel::SurfaceTorque => Quantity::Torque,
-            Channel::SurfaceRpm => Quantity::RotationSpeed,
+            Channel::SurfaceRpm | Channel::BitRpm => Quantity::RotationSpeed,
             Channel::StandpipePressure => Quantity::Pressure,
             Channel::FlowIn => Quantity::FlowRate,
             Channel::Rop => Quantity::Speed,
@@ -86,6 +92,8 @@ impl Channel {
             Channel::Rop => "rop",
             Channel::Heave => "heave",
             Channel::RigActivity => "rig_activity",
+            Channel::DownholeTension => "downhole_tension",
+            Channel::BitRpm => "bit_rpm",
         }
     }
 
@@ -105,6 +113,8 @@ impl Channel {
             Channel::Rop => &["ropa", "rop", "rop avg", "rate of penetration", "rop_avg"],
             Channel::Heave => &["heave", "rig heave", "righeave", "hve"],
             Channel::RigActivity => &["actc", "rigactivitycode", "rig activity code", "rig mode", "rigmode", "activity"],
+            Channel::DownholeTension => &["dhtens", "dh tension", "downhole tension", "sub tension", "dtens", "tens dh"],
+            Channel::BitRpm => &["bit rpm", "bitrpm", "dhrpm", "dh rpm", "downhole rpm", "brpm", "rpm dh"],
         }
     }
 }

@@ -34,6 +34,8 @@ pub struct Aligned {
     pub rpm: Vec<f64>,
     pub flow: Vec<f64>,
     pub rop: Vec<f64>,
+    pub downhole_tension: Vec<f64>,
+    pub bit_rpm: Vec<f64>,
 }
 
 impl Aligned {
@@ -47,6 +49,8 @@ impl Aligned {
             rpm: &self.rpm,
             flow: &self.flow,
             rop: &self.rop,
+            downhole_tension: &self.downhole_tension,
+            bit_rpm: &self.bit_rpm,
         }
     }
 }
@@ -102,6 +106,8 @@ fn read_log(store: &Store, well: &str, db: &str) -> Result<Aligned> {
         rpm: need(Channel::SurfaceRpm, "needed for the rig state and stick-slip")?,
         flow: optional(Channel::FlowIn)?,
         rop: optional(Channel::Rop)?,
+        downhole_tension: optional(Channel::DownholeTension)?,
+        bit_rpm: optional(Channel::BitRpm)?,
         hookload: master.iter().map(|p| p.1).collect(),
         time,
     })
@@ -141,7 +147,63 @@ fn settings(a: &InterpretArgs, block_weight: f64) -> Result<Settings> {
         anyhow::bail!("--stick-slip-window must be a positive number, got {}", a.stick_slip_window);
     }
     s.stick_slip_window = a.stick_slip_window;
+    s.sub_height = match a.sub_height {
+        Some(h) if h.is_finite() && h >= 0.0 => Some(h),
+        Some(h) => anyhow::bail!("--sub-height must be a non-negative number of metres, got {h}"),
+        None => None,
+    };
+    if let Some(path) = &a.thresholds {
+        s.thresholds = thresholds_file(path, s.thresholds)?;
+    }
     Ok(s)
+}
+
+/// Rig-state thresholds read from a TOML file (SI, the unit in every key;
+/// a key left out keeps its default).
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ThresholdsFile {
+    slips_enter_n: Option<f64>,
+    slips_leave_n: Option<f64>,
+    on_bottom_enter_m: Option<f64>,
+    on_bottom_leave_m: Option<f64>,
+    rotating_enter_rpm: Option<f64>,
+    rotating_leave_rpm: Option<f64>,
+    pumping_enter_m3_per_s: Option<f64>,
+    pumping_leave_m3_per_s: Option<f64>,
+    moving_enter_m_per_s: Option<f64>,
+    moving_leave_m_per_s: Option<f64>,
+    velocity_window_s: Option<f64>,
+    min_duration_s: Option<f64>,
+}
+
+fn thresholds_file(path: &std::path::Path, mut t: drillstring::interpret::rig_state::Thresholds) -> Result<drillstring::interpret::rig_state::Thresholds> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).with_context(|| format!("{name}: cannot read"))?;
+    let f: ThresholdsFile = toml::from_str(&text).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+    let set = |slot: &mut f64, v: Option<f64>, key: &str, scale: f64| -> Result<()> {
+        match v {
+            Some(x) if x.is_finite() && x >= 0.0 => {
+                *slot = x * scale;
+                Ok(())
+            }
+            Some(x) => anyhow::bail!("{name}: {key} = {x}: expected a non-negative number"),
+            None => Ok(()),
+        }
+    };
+    set(&mut t.slips_hookload.0, f.slips_enter_n, "slips_enter_n", 1.0)?;
+    set(&mut t.slips_hookload.1, f.slips_leave_n, "slips_leave_n", 1.0)?;
+    set(&mut t.on_bottom.0, f.on_bottom_enter_m, "on_bottom_enter_m", 1.0)?;
+    set(&mut t.on_bottom.1, f.on_bottom_leave_m, "on_bottom_leave_m", 1.0)?;
+    set(&mut t.rotating.0, f.rotating_enter_rpm, "rotating_enter_rpm", 1.0 / 60.0)?;
+    set(&mut t.rotating.1, f.rotating_leave_rpm, "rotating_leave_rpm", 1.0 / 60.0)?;
+    set(&mut t.pumping.0, f.pumping_enter_m3_per_s, "pumping_enter_m3_per_s", 1.0)?;
+    set(&mut t.pumping.1, f.pumping_leave_m3_per_s, "pumping_leave_m3_per_s", 1.0)?;
+    set(&mut t.moving.0, f.moving_enter_m_per_s, "moving_enter_m_per_s", 1.0)?;
+    set(&mut t.moving.1, f.moving_leave_m_per_s, "moving_leave_m_per_s", 1.0)?;
+    set(&mut t.velocity_window, f.velocity_window_s, "velocity_window_s", 1.0)?;
+    set(&mut t.min_duration, f.min_duration_s, "min_duration_s", 1.0)?;
+    Ok(t)
 }
 
 /// The case and its well model from the arguments.
@@ -215,12 +277,12 @@ fn write_csv(path: &std::path::Path, log: &Aligned, r: &Interpretation) -> Resul
     write_streamed(path, |w| {
         writeln!(
             w,
-            "time_s,bit_depth_m,state,hookload_n,model_hookload_n,surface_wob_n,downhole_wob_n,torque_n_m,bit_torque_n_m,friction_axial,friction_rotational,stick_slip_index,locked"
+            "time_s,bit_depth_m,state,hookload_n,model_hookload_n,surface_wob_n,downhole_wob_n,sub_wob_n,torque_n_m,bit_torque_n_m,friction_axial,friction_rotational,stick_slip_index,downhole_stick_slip_index,locked"
         )?;
         for i in 0..log.time.len() {
             writeln!(
                 w,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 cell(log.time[i], 3),
                 cell(log.bit_depth[i], 3),
                 r.state[i].name(),
@@ -228,11 +290,13 @@ fn write_csv(path: &std::path::Path, log: &Aligned, r: &Interpretation) -> Resul
                 cell(r.model_hookload[i], 1),
                 cell(r.surface_wob[i], 1),
                 cell(r.downhole_wob[i], 1),
+                cell(r.sub_wob[i], 1),
                 cell(log.torque[i], 1),
                 cell(r.bit_torque[i], 1),
                 cell(r.friction_axial[i], 4),
                 cell(r.friction_rotational[i], 4),
                 cell(r.stick_slip_index[i], 4),
+                cell(r.downhole_index.get(i).copied().unwrap_or(f64::NAN), 4),
                 r.locked[i]
             )?;
         }
@@ -247,7 +311,7 @@ fn samples_json(log: &Aligned, r: &Interpretation) -> serde_json::Value {
         "hookload_n": log.hookload, "model_hookload_n": r.model_hookload, "surface_wob_n": r.surface_wob,
         "downhole_wob_n": r.downhole_wob, "torque_n_m": log.torque, "bit_torque_n_m": r.bit_torque,
         "friction_axial": r.friction_axial, "friction_rotational": r.friction_rotational,
-        "stick_slip_index": r.stick_slip_index, "locked": r.locked,
+        "stick_slip_index": r.stick_slip_index, "downhole_stick_slip_index": r.downhole_index, "sub_wob_n": r.sub_wob, "locked": r.locked,
     })
 }
 
@@ -325,12 +389,13 @@ fn print_summary(d: &Display, well: &str, log: &Aligned, r: &Interpretation, sec
 /// Derived channels back into the database (replacing an earlier interpretation's).
 fn store_results(store: &mut Store, well: &str, log: &Aligned, r: &Interpretation) -> Result<()> {
     let code: Vec<f64> = r.state.iter().map(|s| s.code() as f64).collect();
-    let columns: [(&str, &str, &[f64]); 9] = [
+    let columns: [(&str, &str, &[f64]); 10] = [
         ("time", "s", &log.time),
         ("rig_state_code", "", &code),
         ("model_hookload", "N", &r.model_hookload),
         ("surface_wob", "N", &r.surface_wob),
         ("downhole_wob", "N", &r.downhole_wob),
+        ("sub_wob", "N", &r.sub_wob),
         ("bit_torque", "N.m", &r.bit_torque),
         ("friction_axial", "", &r.friction_axial),
         ("friction_rotational", "", &r.friction_rotational),
@@ -367,7 +432,11 @@ fn plots(dir: &std::path::Path, d: &Display, well: &Well, settings: &Settings, l
     let wob = time_chart(
         "WOB: surface and downhole (model)",
         format!("WOB, {}", d.force.0),
-        vec![line("surface", &r.surface_wob, 1.0 / d.force.1, 0, Style::Line), line("downhole", &r.downhole_wob, 1.0 / d.force.1, 1, Style::Line)],
+        vec![
+            line("surface", &r.surface_wob, 1.0 / d.force.1, 0, Style::Line),
+            line("downhole (model)", &r.downhole_wob, 1.0 / d.force.1, 1, Style::Line),
+            line("downhole sub (corrected)", &r.sub_wob, 1.0 / d.force.1, 2, Style::Line),
+        ],
     );
     let states = time_chart(
         "Rig state",

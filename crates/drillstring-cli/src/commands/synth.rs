@@ -34,6 +34,9 @@ fn plan() -> Vec<Step> {
     plan
 }
 
+/// Height of the synthetic downhole sub above the bit, m.
+const SUB_HEIGHT: f64 = 15.0;
+
 /// Stand length tripped at 0.3 m/s in 90 s, m.
 const STAND: f64 = 27.0;
 
@@ -94,6 +97,7 @@ pub fn run(a: &SynthArgs) -> Result<()> {
         gaps: 0.005,
         stick_slip: Some((2000.0, 2240.0, 0.2)),
         seed: a.seed,
+        sub_height: Some(SUB_HEIGHT),
     };
     let (start, reach, steps) = if a.runs > 0 {
         // Bit runs drilling the case's last 40 % to its bit depth.
@@ -120,6 +124,7 @@ pub fn run(a: &SynthArgs) -> Result<()> {
             curve("TQA", "kft.lbf", "surface torque"),
             curve("RPMA", "rpm", "surface rotary speed"),
             curve("MFIA", "gpm", "flow in"),
+            curve("DHTENS", "klbf", "downhole sub true tension, 15 m above the bit, while drilling"),
         ],
         parameters: Vec::new(),
         null: Some(-999.25),
@@ -131,6 +136,7 @@ pub fn run(a: &SynthArgs) -> Result<()> {
             s.torque.iter().map(|v| v / kftlbf).collect(),
             s.rpm.iter().map(|v| v * 60.0).collect(),
             s.flow.iter().map(|v| v / gpm).collect(),
+            s.sub_tension.iter().map(|v| v / klbf).collect(),
         ],
     };
     out_dir(&a.out)?;

@@ -181,6 +181,8 @@ struct NodeResults {
     operations: HashMap<Need, (f64, f64)>,
     /// WOB tables of the drilling needs.
     tables: HashMap<Need, Table>,
+    /// A downhole sub's WOB is this minus its true tension, N.
+    sub_offset: Option<f64>,
 }
 
 /// A downhole estimate for one drilling sample.
@@ -232,6 +234,7 @@ pub struct ModelGrid<'w> {
     profile: FrictionProfile,
     depths: DepthGrid,
     nodes: HashMap<i64, NodeResults>,
+    sub_height: Option<f64>,
 }
 
 impl<'w> ModelGrid<'w> {
@@ -240,7 +243,26 @@ impl<'w> ModelGrid<'w> {
         if !(step.is_finite() && step > 0.0) {
             return Err(ModelError::Invalid { item: "model grid".into(), message: format!("depth step must be positive, got {step} m") });
         }
-        Ok(ModelGrid { well, profile, depths: DepthGrid { step, bottom: well.hole.depth() }, nodes: HashMap::new() })
+        Ok(ModelGrid { well, profile, depths: DepthGrid { step, bottom: well.hole.depth() }, nodes: HashMap::new(), sub_height: None })
+    }
+
+    /// Also prepare the correction of a downhole sub `height` m above the
+    /// bit (see [`super::downhole::sub_to_wob`]) at every grid depth solved.
+    pub fn with_sub(mut self, height: Option<f64>) -> Self {
+        self.sub_height = height;
+        self
+    }
+
+    /// The WOB a downhole sub reading `true_tension` N gives at bit depth
+    /// `depth`; None without a sub or where not prepared.
+    pub fn sub_wob(&self, depth: f64, true_tension: f64) -> Option<f64> {
+        let mut out = 0.0;
+        for (g, s) in self.around(depth) {
+            if s > 0.0 {
+                out += s * self.nodes.get(&g)?.sub_offset?;
+            }
+        }
+        Some(out - true_tension)
     }
 
     fn around(&self, depth: f64) -> [(i64, f64); 2] {
@@ -280,6 +302,7 @@ impl<'w> ModelGrid<'w> {
             let node = self.nodes.entry(g).or_default();
             node.operations.extend(r.operations);
             node.tables.extend(r.tables);
+            node.sub_offset = node.sub_offset.or(r.sub_offset);
         }
         Ok(())
     }
@@ -290,7 +313,7 @@ impl<'w> ModelGrid<'w> {
         let own = own_factors(&mesh);
         let mut model = SoftStringModel::new(&mesh, &w.options)?;
         self.profile.apply(&mut model, &own);
-        let mut r = NodeResults::default();
+        let mut r = NodeResults { sub_offset: self.sub_height.and_then(|h| super::downhole::sub_to_wob(&mesh, h, 0.0)), ..NodeResults::default() };
         let plain: Vec<Need> = needs.keys().copied().filter(|n| !n.drilling()).collect();
         let cases: Vec<_> = plain.iter().map(|n| (n.load(0.0), None)).collect();
         for (n, s) in plain.iter().zip(model.summaries(&cases)?) {

@@ -31,6 +31,10 @@ pub struct Samples<'a> {
     pub flow: &'a [f64],
     /// Rate of penetration, m/s (empty: from the hole depth's rise).
     pub rop: &'a [f64],
+    /// A downhole sub's true axial force, N, tension positive (empty: none).
+    pub downhole_tension: &'a [f64],
+    /// Bit rotation, rev/s (empty: none).
+    pub bit_rpm: &'a [f64],
 }
 
 /// How the log is interpreted.
@@ -51,6 +55,8 @@ pub struct Settings {
     pub stick_slip_threshold: f64,
     /// Shortest stick-slip stretch reported, s.
     pub stick_slip_min: f64,
+    /// Height of the downhole sub above the bit, m (its reading corrected to WOB).
+    pub sub_height: Option<f64>,
 }
 
 impl Settings {
@@ -66,6 +72,7 @@ impl Settings {
             stick_slip_window: 10.0,
             stick_slip_threshold: 0.3,
             stick_slip_min: 30.0,
+            sub_height: None,
         }
     }
 }
@@ -110,6 +117,10 @@ pub struct Interpretation {
     pub friction_rotational: Vec<f64>,
     /// Surface stick-slip index (causal).
     pub stick_slip_index: Vec<f64>,
+    /// Downhole stick-slip index from the bit RPM (where logged).
+    pub downhole_index: Vec<f64>,
+    /// WOB from the downhole sub's reading, corrected (where logged), N.
+    pub sub_wob: Vec<f64>,
     /// The calibration.
     pub calibration: Calibration,
     /// Stick-slip stretches.
@@ -260,7 +271,8 @@ pub fn interpret(
         None if settings.calibrate => calibrate(well, &trip_points(s, &state, &speed, settings.min_segment), &settings.calibration)?,
         None => Calibration::default(),
     };
-    let mut grid = ModelGrid::new(well, calibration.profile.clone(), settings.calibration.depth_step)?;
+    let mut grid = ModelGrid::new(well, calibration.profile.clone(), settings.calibration.depth_step)?
+        .with_sub(settings.sub_height.filter(|_| !s.downhole_tension.is_empty()));
     let needs: Vec<Option<Need>> = (0..n).map(|i| need(state[i], speed[i], s.rpm[i], rop[i])).collect();
     grid.prepare((0..n).filter_map(|i| needs[i].map(|nd| (s.bit_depth[i], nd, s.hookload[i]))), &|d, t| progress("model", d, t))?;
     let mut out = Interpretation {
@@ -272,6 +284,7 @@ pub fn interpret(
         locked: vec![false; n],
         friction_axial: vec![f64::NAN; n],
         friction_rotational: vec![f64::NAN; n],
+        sub_wob: vec![f64::NAN; n],
         ..Default::default()
     };
     // The surface WOB's reference: the hookload of the last 30 s off bottom,
@@ -299,6 +312,9 @@ pub fn interpret(
                 out.surface_wob[i] = median(&mut reference) - s.hookload[i];
             }
             if s.hookload[i].is_finite() {
+                if let Some(&f) = s.downhole_tension.get(i) {
+                    out.sub_wob[i] = grid.sub_wob(d, f).unwrap_or(f64::NAN);
+                }
                 if let Some(e) = grid.downhole(d, nd, s.hookload[i], s.torque[i]) {
                     out.downhole_wob[i] = e.wob;
                     out.bit_torque[i] = e.bit_torque;
@@ -344,6 +360,15 @@ pub fn interpret(
         })
         .collect();
     out.stick_slip = stretches(well, s, &out.stick_slip_index, settings);
+    out.downhole_index = if s.bit_rpm.len() == n {
+        super::stick_slip::downhole_index(s.time, s.bit_rpm, settings.stick_slip_window)
+            .into_iter()
+            .zip(&state)
+            .map(|(v, &st)| if rotating(st) { v } else { f64::NAN })
+            .collect()
+    } else {
+        Vec::new()
+    };
     out.state = state;
     out.calibration = calibration;
     progress("done", 1, 1);

@@ -128,29 +128,33 @@ pub struct Channels<'a> {
     pub flow: &'a [f64],
 }
 
-/// A condition with hysteresis: on above `enter`, off below `leave` (or the
-/// reverse when `enter < leave`, for "below" conditions).
+/// A condition with hysteresis: for an "above" condition on above `enter`
+/// and off below `leave`; for a "below" one (in slips, on bottom) on below
+/// `enter` and off above `leave`. A missing value (NaN) keeps it as it was.
 #[derive(Clone, Copy)]
 struct Trigger {
     on: bool,
+    below: bool,
 }
 
 impl Trigger {
+    fn above() -> Self {
+        Trigger { on: false, below: false }
+    }
+
+    fn below() -> Self {
+        Trigger { on: false, below: true }
+    }
+
     fn update(&mut self, v: f64, (enter, leave): (f64, f64)) -> bool {
         if v.is_nan() {
             return self.on;
         }
-        let above = enter >= leave;
-        self.on = if self.on {
-            if above {
-                v >= leave
-            } else {
-                v <= leave
-            }
-        } else if above {
-            v > enter
-        } else {
-            v < enter
+        self.on = match (self.on, self.below) {
+            (true, false) => v >= leave,
+            (true, true) => v <= leave,
+            (false, false) => v > enter,
+            (false, true) => v < enter,
         };
         self.on
     }
@@ -185,13 +189,12 @@ pub fn classify(c: &Channels, t: &Thresholds) -> Vec<RigState> {
     let n = c.time.len();
     let speed = bit_speed(c.time, c.bit_depth, t.velocity_window);
     let (mut slips, mut bottom, mut rotating, mut pumping, mut moving) =
-        (Trigger { on: false }, Trigger { on: false }, Trigger { on: false }, Trigger { on: false }, Trigger { on: false });
+        (Trigger::below(), Trigger::below(), Trigger::above(), Trigger::above(), Trigger::above());
     let mut state = RigState::Unknown;
     let mut candidate = (RigState::Unknown, f64::NEG_INFINITY);
     let mut out = Vec::with_capacity(n);
     for (i, &v) in speed.iter().enumerate() {
         let in_slips = slips.update(c.hookload[i], (t.slips_hookload.0, t.slips_hookload.1));
-        // "Below" conditions: enter under the first value, leave over the second.
         let off = c.hole_depth[i] - c.bit_depth[i];
         let on_bottom = bottom.update(off, (t.on_bottom.0, t.on_bottom.1));
         let turning = rotating.update(c.rpm[i], t.rotating);

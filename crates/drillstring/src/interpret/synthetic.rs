@@ -49,6 +49,9 @@ pub struct SynthOptions {
     pub stick_slip: Option<(f64, f64, f64)>,
     /// Seed of the noise.
     pub seed: u64,
+    /// A downhole sub this far above the bit, m: its true tension while
+    /// drilling is logged (the soft string's own true force there).
+    pub sub_height: Option<f64>,
 }
 
 /// Channels (SI, NaN in gaps) and the truth, per sample.
@@ -74,6 +77,9 @@ pub struct Synthetic {
     pub wob: Vec<f64>,
     /// True stick-slip (the stretch's samples).
     pub stick_slip: Vec<bool>,
+    /// The downhole sub's true tension while drilling, N (NaN elsewhere;
+    /// empty without a sub).
+    pub sub_tension: Vec<f64>,
 }
 
 /// Bit depths are modelled on a grid of this step, m (one model per step).
@@ -139,6 +145,7 @@ pub fn generate(
     // The model, one bit-depth key at a time (its samples in time order).
     let n = out.time.len();
     let (mut hookload, mut torque) = (vec![0.0; n], vec![0.0; n]);
+    let mut sub = vec![f64::NAN; if o.sub_height.is_some() { n } else { 0 }];
     let mut by_key: std::collections::BTreeMap<i64, Vec<usize>> = Default::default();
     for (k, &d) in exact_depth.iter().enumerate() {
         if out.state[k] == RigState::InSlips {
@@ -152,6 +159,9 @@ pub fn generate(
         let mesh = Mesh::build(traj, string, hole, fluid, depth, &MeshOptions::default())?;
         let model = SoftStringModel::new(&mesh, options)?;
         let mut steady: HashMap<u8, (f64, f64)> = HashMap::new();
+        // The sub's true force is linear in WOB over the short segment
+        // below it: the model's own at two WOBs, per drilling state.
+        let mut sub_line: HashMap<u8, (f64, f64)> = HashMap::new();
         for k in samples {
             let state = out.state[k];
             let drilling = matches!(state, RigState::RotaryDrilling | RigState::Sliding);
@@ -168,8 +178,22 @@ pub fn generate(
                 }
             };
             (hookload[k], torque[k]) = v;
+            if let (Some(h), true) = (o.sub_height, drilling) {
+                let line = match sub_line.get(&code) {
+                    Some(&l) => l,
+                    None => {
+                        let at = |wob: f64| -> Result<f64, ModelError> { Ok(true_force_at(&model.solve(&load(state, wob, o))?, h)) };
+                        let (f0, f1) = (at(0.0)?, at(200e3)?);
+                        let l = (f0, (f1 - f0) / 200e3);
+                        sub_line.insert(code, l);
+                        l
+                    }
+                };
+                sub[k] = line.0 + line.1 * out.wob[k];
+            }
         }
     }
+    out.sub_tension = sub;
     for k in 0..n {
         let gap = uniform() < o.gaps;
         let noisy = |v: f64, u: f64| if gap { f64::NAN } else { v * (1.0 + o.noise * (2.0 * u - 1.0)) };
@@ -210,4 +234,15 @@ fn load(state: RigState, wob: f64, o: &SynthOptions) -> LoadCase {
         RotatingOffBottom => LoadCase::rotate_off_bottom(o.rpm),
         _ => LoadCase::static_case(),
     }
+}
+
+/// The true axial force `height` m above the bit in a solved string,
+/// interpolated between the nodes around it.
+fn true_force_at(r: &crate::soft_string::SoftStringResult, height: f64) -> f64 {
+    let bit = r.nodes.last().map_or(0.0, |n| n.md);
+    let at = bit - height;
+    let k = r.nodes.partition_point(|n| n.md < at).clamp(1, r.nodes.len().max(2) - 1);
+    let (a, b) = (&r.nodes[k - 1], &r.nodes[k]);
+    let s = if b.md > a.md { ((at - a.md) / (b.md - a.md)).clamp(0.0, 1.0) } else { 0.0 };
+    a.true_tension + s * (b.true_tension - a.true_tension)
 }

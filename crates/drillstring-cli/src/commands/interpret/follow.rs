@@ -58,6 +58,8 @@ fn aligned(log: &Log, name: &str) -> Result<Aligned> {
         rpm: need(Channel::SurfaceRpm)?,
         flow: get(Channel::FlowIn).unwrap_or_default(),
         rop: get(Channel::Rop).unwrap_or_default(),
+        downhole_tension: get(Channel::DownholeTension).unwrap_or_default(),
+        bit_rpm: get(Channel::BitRpm).unwrap_or_default(),
     })
 }
 
@@ -73,6 +75,8 @@ fn tail(log: &Aligned, from: usize) -> Aligned {
         rpm: cut(&log.rpm),
         flow: cut(&log.flow),
         rop: cut(&log.rop),
+        downhole_tension: cut(&log.downhole_tension),
+        bit_rpm: cut(&log.bit_rpm),
     }
 }
 
