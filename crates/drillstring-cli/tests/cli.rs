@@ -765,35 +765,17 @@ fn interpret_takes_rig_state_thresholds_from_a_file() {
     let file = dir.join("thresholds.toml");
     std::fs::write(&file, "slips_enter_n = 0\nslips_leave_n = 0\nmin_duration_s = 5\n").unwrap();
     let out_dir = dir.join("out");
-    let out = run(&[
-        "interpret",
-        "--case",
-        case.to_str().unwrap(),
-        "--db",
-        db.to_str().unwrap(),
-        "--out",
-        out_dir.to_str().unwrap(),
-        "--no-plots",
-        "--json",
-        "--thresholds",
-        file.to_str().unwrap(),
-    ]);
+    let interpret = || {
+        let (case, db, out_dir, file) = (case.to_str().unwrap(), db.to_str().unwrap(), out_dir.to_str().unwrap(), file.to_str().unwrap());
+        run(&["interpret", "--case", case, "--db", db, "--out", out_dir, "--no-plots", "--json", "--thresholds", file])
+    };
+    let out = interpret();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(json["states"].get("in_slips").is_none() && json["states"]["idle"].as_u64().unwrap() > 0, "{}", json["states"]);
     for (text, word) in [("slips_entre_n = 1\n", "slips_entre_n"), ("min_duration_s = -1\n", "min_duration_s")] {
         std::fs::write(&file, text).unwrap();
-        let out = run(&[
-            "interpret",
-            "--case",
-            case.to_str().unwrap(),
-            "--db",
-            db.to_str().unwrap(),
-            "--out",
-            out_dir.to_str().unwrap(),
-            "--thresholds",
-            file.to_str().unwrap(),
-        ]);
+        let out = interpret();
         assert_eq!(out.status.code(), Some(2));
         assert!(String::from_utf8_lossy(&out.stderr).contains(word), "{}", String::from_utf8_lossy(&out.stderr));
     }
