@@ -192,6 +192,18 @@ pub struct IngestArgs {
     /// Channel overrides (TOML: [channels] MNEMONIC = "hookload" | "ignore").
     #[arg(long)]
     pub channels: Option<PathBuf>,
+    /// Seconds added to the files' time index (a source whose clock is off
+    /// by a known amount).
+    #[arg(long, conflicts_with = "align_to", allow_negative_numbers = true)]
+    pub time_shift: Option<f64>,
+    /// Estimate each file's clock offset against this channel already in
+    /// the well's database (e.g. hookload) by cross-correlation (seed 003)
+    /// and remove it before storing.
+    #[arg(long)]
+    pub align_to: Option<String>,
+    /// Largest offset searched by --align-to, s.
+    #[arg(long, default_value_t = 600.0)]
+    pub max_shift: f64,
 }
 
 /// Output options shared by the commands.

@@ -780,3 +780,33 @@ fn interpret_takes_rig_state_thresholds_from_a_file() {
         assert!(String::from_utf8_lossy(&out.stderr).contains(word), "{}", String::from_utf8_lossy(&out.stderr));
     }
 }
+
+#[test]
+fn ingest_aligns_a_second_source_by_cross_correlation() {
+    // The synthetic log in the database; a second vendor's CSV of the same
+    // hookload on a clock 37 s late (every other sample). `ingest
+    // --align-to hookload` finds the offset within 0.5 s and stores the
+    // second source on the first's clock; `--time-shift` applies a given one.
+    let dir = tmp("align");
+    let (_, db) = synthetic_well_db(&dir);
+    let las = rigdata::las::read(&std::fs::read_to_string(dir.join("synthetic.las")).unwrap(), "synthetic.las").unwrap();
+    let hook = las.curves.iter().position(|c| c.mnemonic == "HKLD").unwrap();
+    let mut csv = String::from("Time [s],Hookload [klbf]\n");
+    for k in (0..las.data[0].len()).step_by(2) {
+        let v = las.data[hook][k];
+        csv.push_str(&format!("{},{}\n", las.data[0][k] + 37.0, if v.is_finite() { v.to_string() } else { String::new() }));
+    }
+    let second = dir.join("vendor2.csv");
+    std::fs::write(&second, csv).unwrap();
+    let out = run(&["ingest", "--db", db.to_str().unwrap(), "--align-to", "hookload", second.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    let offset: f64 = text.split("clock offset ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert!((offset - 37.0).abs() < 0.5, "{text}");
+    let given = dir.join("vendor3.csv");
+    std::fs::write(&given, "Time [s],Hookload [klbf]\n100,500\n101,501\n").unwrap();
+    let out = run(&["ingest", "--db", db.to_str().unwrap(), "--well", "other", "--time-shift", "-50", given.to_str().unwrap()]);
+    assert!(out.status.success() && String::from_utf8_lossy(&out.stdout).contains("shifted by -50.00 s"));
+    let store = rigdata::store::Store::open(&db).unwrap();
+    assert_eq!(store.time_samples("other", "hookload", 0.0, 1e9).unwrap().iter().map(|p| p.0).collect::<Vec<_>>(), vec![50.0, 51.0]);
+}

@@ -15,7 +15,7 @@ fn at(time: &[f64], x: &[f64], t: f64) -> f64 {
 }
 
 /// The shift `s` (s) such that source B's channel at `t + s` best matches
-/// source A's at `t` — add `s` to B's times to put them on A's clock —
+/// source A's at `t` — subtract `s` from B's times to put them on A's clock —
 /// searched over [−max_shift, max_shift] in steps of `step`, then on a grid
 /// of step/50 about the best step. Both series are
 /// sampled on A's times; a shift needs at least 10 overlapping samples.
