@@ -24,6 +24,7 @@
 
 pub mod beam;
 pub mod component;
+pub mod dynamics;
 pub mod error;
 pub mod fluid;
 pub mod hole;

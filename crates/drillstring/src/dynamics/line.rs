@@ -1,0 +1,347 @@
+//! A one-dimensional lumped chain along the string: the axial or the
+//! torsional degree of freedom of each node (seed 003's spring–mass
+//! string). Node 0 is the top, driven (a prescribed angle or position:
+//! the top drive's or the block's); nodes 1..=n are free, each with its
+//! lumped mass (or rotary inertia) and springs EA/L (or GJ/L) between
+//! neighbours; the last node carries the BHA's lumped mass (or inertia).
+//! Natural frequencies by Sturm-sequence bisection of the (tridiagonal)
+//! eigenproblem; time integration explicit (semi-implicit Euler, which is
+//! symplectic) or implicit (generalised-α on the tridiagonal system), with
+//! Coulomb friction at nodes, static above kinetic, held by a stick rule.
+
+use crate::error::ModelError;
+
+/// One uniform section of the chain, top to bottom.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LineSection {
+    /// Length, m.
+    pub length: f64,
+    /// Stiffness per unit strain: EA (N) axially, GJ (N·m²) in torsion.
+    pub stiffness: f64,
+    /// Inertia per length: ρA (kg/m) axially, ρJ (kg·m) in torsion.
+    pub inertia: f64,
+    /// Elements in it (at least 1).
+    pub elements: usize,
+}
+
+/// Coulomb friction at a node: static and kinetic limits (N or N·m), the
+/// kinetic one acting against the node's velocity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Friction {
+    /// The node (1..=n).
+    pub node: usize,
+    /// Largest force the friction holds at rest.
+    pub static_limit: f64,
+    /// Force against sliding.
+    pub kinetic: f64,
+}
+
+/// The chain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line {
+    /// Lumped mass (or rotary inertia) of nodes 1..=n (index 0 is node 1).
+    pub mass: Vec<f64>,
+    /// Spring of element e between nodes e and e + 1 (element 0 ties the top to node 1).
+    pub spring: Vec<f64>,
+    /// Length of each element, m.
+    pub length: Vec<f64>,
+}
+
+impl Line {
+    /// A chain of `sections` (top to bottom) with `bottom_mass` added at the
+    /// last node (the BHA's lumped mass or inertia; 0 for none).
+    pub fn new(sections: &[LineSection], bottom_mass: f64) -> Result<Line, ModelError> {
+        let bad = |m: String| Err(ModelError::Invalid { item: "dynamics chain".into(), message: m });
+        if sections.is_empty() {
+            return bad("needs at least one section".into());
+        }
+        let (mut spring, mut length) = (Vec::new(), Vec::new());
+        for (k, s) in sections.iter().enumerate() {
+            if !(s.length > 0.0 && s.stiffness > 0.0 && s.inertia >= 0.0 && s.elements > 0 && s.length.is_finite() && s.stiffness.is_finite() && s.inertia.is_finite()) {
+                return bad(format!("section {}: length, stiffness and elements must be positive, inertia non-negative", k + 1));
+            }
+            let h = s.length / s.elements as f64;
+            spring.extend(std::iter::repeat_n(s.stiffness / h, s.elements));
+            length.extend(std::iter::repeat_n(h, s.elements));
+        }
+        // Node i (below element i) has half of element i and half of element i + 1.
+        let half = |e: usize| 0.5 * inertia_of(sections, e) * length[e];
+        let mut mass: Vec<f64> = (0..length.len()).map(|e| half(e) + if e + 1 < length.len() { half(e + 1) } else { 0.0 }).collect();
+        let last = mass.len() - 1;
+        mass[last] += bottom_mass.max(0.0);
+        if mass.iter().any(|&m| m <= 0.0) {
+            return bad("every node needs a positive mass (give the pipe inertia or a bottom mass)".into());
+        }
+        Ok(Line { mass, spring, length })
+    }
+
+    /// Number of free nodes.
+    pub fn len(&self) -> usize {
+        self.mass.len()
+    }
+
+    /// True without nodes (never, once built).
+    pub fn is_empty(&self) -> bool {
+        self.mass.is_empty()
+    }
+
+    /// The first `count` natural frequencies (Hz) with the top held: the
+    /// eigenvalues of M^-½ K M^-½ (tridiagonal) by Sturm-sequence bisection
+    /// to 10⁻¹² relative.
+    pub fn natural_frequencies(&self, count: usize) -> Vec<f64> {
+        let n = self.len();
+        let k = &self.spring;
+        let diag: Vec<f64> = (0..n).map(|i| (k[i] + if i + 1 < n { k[i + 1] } else { 0.0 }) / self.mass[i]).collect();
+        let off: Vec<f64> = (0..n.saturating_sub(1)).map(|i| -k[i + 1] / (self.mass[i] * self.mass[i + 1]).sqrt()).collect();
+        // Number of eigenvalues below x (Sturm count of the LDLᵀ pivots).
+        let below = |x: f64| -> usize {
+            let mut count = 0;
+            let mut d = 1.0;
+            for i in 0..n {
+                let o2 = if i > 0 { off[i - 1] * off[i - 1] } else { 0.0 };
+                d = diag[i] - x - if i > 0 { o2 / d } else { 0.0 };
+                if d == 0.0 {
+                    d = -1e-300;
+                }
+                if d < 0.0 {
+                    count += 1;
+                }
+            }
+            count
+        };
+        // Gershgorin: every eigenvalue below max(d_i + |e_{i−1}| + |e_i|).
+        let upper = (0..n).map(|i| diag[i] + off.get(i).map_or(0.0, |o| o.abs()) + if i > 0 { off[i - 1].abs() } else { 0.0 }).fold(0.0, f64::max);
+        (0..count.min(n))
+            .map(|j| {
+                let (mut lo, mut hi) = (0.0, upper);
+                while hi - lo > 1e-12 * hi {
+                    let mid = 0.5 * (lo + hi);
+                    if below(mid) > j {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                (0.5 * (lo + hi)).sqrt() / std::f64::consts::TAU
+            })
+            .collect()
+    }
+
+    /// The largest stable step of the explicit integrator, s: 2/ω_max with
+    /// ω_max bounded by Gershgorin (each node's springs over its mass),
+    /// times 0.9.
+    pub fn stable_step(&self) -> f64 {
+        let n = self.len();
+        let omega2 = (0..n).map(|i| 2.0 * (self.spring[i] + if i + 1 < n { self.spring[i + 1] } else { 0.0 }) / self.mass[i]).fold(0.0, f64::max);
+        0.9 * 2.0 / omega2.sqrt()
+    }
+
+    /// Spring forces on every node for positions `u` with the top at `top`,
+    /// into `f` (N or N·m).
+    fn spring_forces(&self, u: &[f64], top: f64, f: &mut [f64]) {
+        let n = self.len();
+        for i in 0..n {
+            let above = if i == 0 { top } else { u[i - 1] };
+            let mut fi = self.spring[i] * (above - u[i]);
+            if i + 1 < n {
+                fi += self.spring[i + 1] * (u[i + 1] - u[i]);
+            }
+            f[i] = fi;
+        }
+    }
+
+    /// The elastic and kinetic energy (J) of state (u, v) with the top at `top`.
+    pub fn energy(&self, u: &[f64], v: &[f64], top: f64) -> f64 {
+        let n = self.len();
+        let mut e = 0.0;
+        for i in 0..n {
+            let above = if i == 0 { top } else { u[i - 1] };
+            e += 0.5 * self.spring[i] * (u[i] - above).powi(2) + 0.5 * self.mass[i] * v[i] * v[i];
+        }
+        e
+    }
+
+    /// The force (N or N·m) in element `e` (tension positive: the node below
+    /// pulled towards the one above) for positions `u`, top at `top`.
+    pub fn element_force(&self, u: &[f64], top: f64, e: usize) -> f64 {
+        let above = if e == 0 { top } else { u[e - 1] };
+        self.spring[e] * (above - u[e])
+    }
+}
+
+fn inertia_of(sections: &[LineSection], element: usize) -> f64 {
+    let mut k = element;
+    for s in sections {
+        if k < s.elements {
+            return s.inertia;
+        }
+        k -= s.elements;
+    }
+    sections.last().map_or(0.0, |s| s.inertia)
+}
+
+/// The state of a chain: positions and velocities of nodes 1..=n.
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    /// Time, s.
+    pub time: f64,
+    /// Top position (angle rad, or axial m; positive down-hole / clockwise).
+    pub top: f64,
+    /// Node positions.
+    pub u: Vec<f64>,
+    /// Node velocities.
+    pub v: Vec<f64>,
+    /// Nodes stuck by their friction.
+    pub stuck: Vec<bool>,
+}
+
+impl State {
+    /// At rest with every spring slack, at time 0.
+    pub fn at_rest(line: &Line) -> State {
+        let n = line.len();
+        State { time: 0.0, top: 0.0, u: vec![0.0; n], v: vec![0.0; n], stuck: vec![false; n] }
+    }
+}
+
+/// Explicit step (semi-implicit Euler: velocities from the forces at the
+/// old positions, then positions from the new velocities; symplectic, so
+/// the energy of the undamped chain oscillates without drift) of `dt` s,
+/// the top moving to `top_next`, extra nodal forces `external` (N),
+/// linear viscous damping `damping` per node (N·s/m), friction `friction`;
+/// `work` is scratch storage.
+pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, external: &[f64], damping: &[f64], friction: &[Friction], work: &mut Vec<f64>) {
+    let n = line.len();
+    work.resize(n, 0.0);
+    line.spring_forces(&s.u, s.top, work);
+    for i in 0..n {
+        work[i] += external.get(i).copied().unwrap_or(0.0) - damping.get(i).copied().unwrap_or(0.0) * s.v[i];
+    }
+    // Coulomb friction (Karnopp): a node at rest stays stuck while the other
+    // forces on it are within the static limit, else slides against them;
+    // a sliding node feels the kinetic force against its motion and stops
+    // (exactly, at rest) in the step where that would reverse it.
+    for f in friction {
+        let i = f.node - 1;
+        let (m, others) = (line.mass[i], work[i]);
+        s.stuck[i] = false;
+        if s.v[i] == 0.0 {
+            if others.abs() <= f.static_limit {
+                work[i] = 0.0;
+                s.stuck[i] = true;
+            } else {
+                work[i] = others - f.kinetic * others.signum();
+            }
+        } else {
+            let net = others - f.kinetic * s.v[i].signum();
+            let v_new = s.v[i] + dt * net / m;
+            work[i] = if v_new.signum() != s.v[i].signum() { -m * s.v[i] / dt } else { net };
+        }
+    }
+    for i in 0..n {
+        s.v[i] += dt * work[i] / line.mass[i];
+        s.u[i] += dt * s.v[i];
+    }
+    s.top = top_next;
+    s.time += dt;
+}
+
+/// Generalised-α (Chung–Hulbert) for the linear chain with spectral radius
+/// `rho_inf` at infinite frequency (1: the trapezoidal rule, energy
+/// conserving; below 1: high modes damped), its tridiagonal system solved
+/// by the Thomas algorithm each step. Nodal forces (external, damping and
+/// friction lagged from the last step's velocity, kinetic only) enter at
+/// the α-point.
+pub struct GeneralisedAlpha {
+    alpha_m: f64,
+    alpha_f: f64,
+    beta: f64,
+    gamma: f64,
+    /// Accelerations of the last step.
+    a: Vec<f64>,
+}
+
+impl GeneralisedAlpha {
+    /// The scheme for `rho_inf` in [0, 1], started from the state's
+    /// equilibrium of forces (accelerations from the springs at rest).
+    pub fn new(line: &Line, s: &State, rho_inf: f64) -> GeneralisedAlpha {
+        let r = rho_inf.clamp(0.0, 1.0);
+        let alpha_m = (2.0 * r - 1.0) / (r + 1.0);
+        let alpha_f = r / (r + 1.0);
+        let gamma = 0.5 - alpha_m + alpha_f;
+        let beta = 0.25 * (1.0 - alpha_m + alpha_f).powi(2);
+        let n = line.len();
+        let mut f = vec![0.0; n];
+        line.spring_forces(&s.u, s.top, &mut f);
+        let a = (0..n).map(|i| f[i] / line.mass[i]).collect();
+        GeneralisedAlpha { alpha_m, alpha_f, beta, gamma, a }
+    }
+
+    /// One step of `dt` s with the top moving to `top_next`; `external`
+    /// nodal forces (N), viscous `damping` per node, kinetic `friction`
+    /// against the last velocity.
+    pub fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, external: &[f64], damping: &[f64], friction: &[Friction]) {
+        let n = line.len();
+        let (am, af, b, g) = (self.alpha_m, self.alpha_f, self.beta, self.gamma);
+        // Unknown a_{n+1}; u_{n+1} = ũ + β dt² a, v_{n+1} = ṽ + γ dt a.
+        let ut: Vec<f64> = (0..n).map(|i| s.u[i] + dt * s.v[i] + dt * dt * (0.5 - b) * self.a[i]).collect();
+        let vt: Vec<f64> = (0..n).map(|i| s.v[i] + dt * (1.0 - g) * self.a[i]).collect();
+        let top_af = (1.0 - af) * top_next + af * s.top;
+        // Residual at a = 0: M α_m a_n + C(...) + K((1−α_f) ũ + α_f u_n) − f = −rhs.
+        let mixed: Vec<f64> = (0..n).map(|i| (1.0 - af) * ut[i] + af * s.u[i]).collect();
+        let mut spring = vec![0.0; n];
+        line.spring_forces(&mixed, top_af, &mut spring);
+        let mut rhs: Vec<f64> = (0..n)
+            .map(|i| {
+                let c = damping.get(i).copied().unwrap_or(0.0);
+                let mut f = spring[i] + external.get(i).copied().unwrap_or(0.0) - am * line.mass[i] * self.a[i] - c * ((1.0 - af) * vt[i] + af * s.v[i]);
+                if let Some(fr) = friction.iter().find(|fr| fr.node == i + 1) {
+                    if s.v[i].abs() > 0.0 {
+                        f -= fr.kinetic * s.v[i].signum();
+                    }
+                }
+                f
+            })
+            .collect();
+        // Matrix: M(1−α_m) + C(1−α_f)γ dt + K(1−α_f)β dt².
+        let kf = (1.0 - af) * b * dt * dt;
+        let diag: Vec<f64> = (0..n)
+            .map(|i| {
+                let c = damping.get(i).copied().unwrap_or(0.0);
+                (1.0 - am) * line.mass[i] + (1.0 - af) * g * dt * c + kf * (line.spring[i] + if i + 1 < n { line.spring[i + 1] } else { 0.0 })
+            })
+            .collect();
+        let off: Vec<f64> = (0..n.saturating_sub(1)).map(|i| -kf * line.spring[i + 1]).collect();
+        thomas(&diag, &off, &mut rhs);
+        for i in 0..n {
+            let a = rhs[i];
+            s.u[i] = ut[i] + b * dt * dt * a;
+            s.v[i] = vt[i] + g * dt * a;
+            self.a[i] = a;
+        }
+        s.top = top_next;
+        s.time += dt;
+    }
+}
+
+/// Solves the symmetric tridiagonal system (diagonal `d`, off-diagonal
+/// `e`) in place of `b`.
+fn thomas(d: &[f64], e: &[f64], b: &mut [f64]) {
+    let n = d.len();
+    if n == 0 {
+        return;
+    }
+    let mut c = vec![0.0; n];
+    let mut piv = d[0];
+    c[0] = if n > 1 { e[0] / piv } else { 0.0 };
+    b[0] /= piv;
+    for i in 1..n {
+        piv = d[i] - e[i - 1] * c[i - 1];
+        if i + 1 < n {
+            c[i] = e[i] / piv;
+        }
+        b[i] = (b[i] - e[i - 1] * b[i - 1]) / piv;
+    }
+    for i in (0..n - 1).rev() {
+        b[i] -= c[i] * b[i + 1];
+    }
+}

@@ -1,0 +1,226 @@
+//! Transient dynamics, reduced axial–torsional chain: natural frequencies,
+//! wave travel, stick-slip of a torsional pendulum and energy, against
+//! closed forms derived in docs/dynamics.md.
+
+use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, State};
+use std::f64::consts::{PI, TAU};
+
+/// Steel, 5-in 19.5 lb/ft drill pipe body and 6¾ × 2¹³⁄₁₆-in collars.
+const G: f64 = 79.3e9;
+const E: f64 = 206.8e9;
+const RHO: f64 = 7850.0;
+
+fn polar(od: f64, id: f64) -> f64 {
+    PI / 32.0 * (od.powi(4) - id.powi(4))
+}
+
+fn area(od: f64, id: f64) -> f64 {
+    PI / 4.0 * (od * od - id * id)
+}
+
+/// Roots of f on (0, hi) by a fine scan and bisection.
+fn roots(f: impl Fn(f64) -> f64, hi: f64, count: usize) -> Vec<f64> {
+    let mut out = Vec::new();
+    let steps = 200_000;
+    let mut x0 = hi / steps as f64;
+    let mut f0 = f(x0);
+    for k in 2..=steps {
+        let x1 = hi * k as f64 / steps as f64;
+        let f1 = f(x1);
+        // A sign change without a pole (|f| small on both sides of a root).
+        if f0.signum() != f1.signum() && (f0 - f1).abs() < 1e3 {
+            let (mut a, mut b) = (x0, x1);
+            for _ in 0..100 {
+                let m = 0.5 * (a + b);
+                if f(m).signum() == f0.signum() {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            out.push(0.5 * (a + b));
+            if out.len() == count {
+                break;
+            }
+        }
+        (x0, f0) = (x1, f1);
+    }
+    out
+}
+
+#[test]
+fn natural_frequencies_meet_the_closed_forms() {
+    // 4,000 m of 5-in pipe, 100 elements (40 m), top held, bottom free:
+    // torsional and axial, the first three within 1 % of (2n − 1) c/(4L)
+    // (c = √(G/ρ), √(E/ρ)). With a BHA inertia twice the pipe's: the roots
+    // of βL tan βL = ρJL/J_b. 3,700 m of pipe over 300 m of collars
+    // (60 + 15 elements): tan(ωL_p/c) tan(ωL_c/c) = Z_p/Z_c, Z = ρcJ.
+    let (od, id, l) = (0.127, 0.108_61, 4000.0);
+    let (j, a) = (polar(od, id), area(od, id));
+    for (stiffness, inertia, c) in [(G * j, RHO * j, (G / RHO).sqrt()), (E * a, RHO * a, (E / RHO).sqrt())] {
+        let line = Line::new(&[LineSection { length: l, stiffness, inertia, elements: 100 }], 0.0).unwrap();
+        for (n, f) in line.natural_frequencies(3).iter().enumerate() {
+            let exact = (2 * n + 1) as f64 * c / (4.0 * l);
+            eprintln!("uniform mode {}: {f:.6} Hz vs {exact:.6} ({:+.2e})", n + 1, f / exact - 1.0);
+            assert!((f / exact - 1.0).abs() < 0.01, "mode {}: {f} vs {exact}", n + 1);
+        }
+    }
+    let c = (G / RHO).sqrt();
+    let bha = 2.0 * RHO * j * l;
+    let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: 100 }], bha).unwrap();
+    let mu = RHO * j * l / bha;
+    let exact = roots(|b| b * b.tan() - mu, 3.0 * PI, 3);
+    for (f, beta) in line.natural_frequencies(3).iter().zip(&exact) {
+        let fe = beta * c / (TAU * l);
+        eprintln!("BHA: {f:.6} vs {fe:.6} ({:+.2e})", f / fe - 1.0);
+        assert!((f / fe - 1.0).abs() < 0.01, "BHA: {f} vs {fe}");
+    }
+    let jc = polar(0.1715, 0.0714);
+    let (lp, lc) = (3700.0, 300.0);
+    let line = Line::new(
+        &[LineSection { length: lp, stiffness: G * j, inertia: RHO * j, elements: 60 }, LineSection { length: lc, stiffness: G * jc, inertia: RHO * jc, elements: 15 }],
+        0.0,
+    )
+    .unwrap();
+    let exact = roots(|w| (w * lp / c).tan() * (w * lc / c).tan() - j / jc, 3.0 * PI * c / (lp + lc), 3);
+    for (f, w) in line.natural_frequencies(3).iter().zip(&exact) {
+        let fe = w / TAU;
+        eprintln!("two sections: {f:.6} vs {fe:.6} ({:+.2e})", f / fe - 1.0);
+        assert!((f / fe - 1.0).abs() < 0.01, "two sections: {f} vs {fe}");
+    }
+}
+
+#[test]
+fn a_step_at_the_top_reaches_the_bit_after_l_over_c() {
+    // 4,000 m of pipe, 800 elements (5 m). The top starts turning (or
+    // moving) at a constant speed at t = 0; the free bottom end doubles the
+    // incident wave, so the bit's speed crosses the top's at the front's
+    // middle: at L/c within 1 %, torsional and axial, explicit and implicit
+    // (generalised-α, ρ∞ = 1, at the explicit step).
+    let (od, id, l) = (0.127, 0.108_61, 4000.0);
+    let (j, a) = (polar(od, id), area(od, id));
+    for (stiffness, inertia, c) in [(G * j, RHO * j, (G / RHO).sqrt()), (E * a, RHO * a, (E / RHO).sqrt())] {
+        let line = Line::new(&[LineSection { length: l, stiffness, inertia, elements: 800 }], 0.0).unwrap();
+        let dt = line.stable_step();
+        let speed = 1.0;
+        let arrival = l / c;
+        for implicit in [false, true] {
+            let mut s = State::at_rest(&line);
+            let mut work = Vec::new();
+            let mut gen = GeneralisedAlpha::new(&line, &s, 1.0);
+            let mut crossed = None;
+            while s.time < 1.5 * arrival {
+                let top = speed * (s.time + dt);
+                if implicit {
+                    gen.step(&line, &mut s, dt, top, &[], &[], &[]);
+                } else {
+                    explicit_step(&line, &mut s, dt, top, &[], &[], &[], &mut work);
+                }
+                if crossed.is_none() && *s.v.last().unwrap() >= speed {
+                    crossed = Some(s.time);
+                }
+            }
+            let t = crossed.expect("the wave arrives");
+            eprintln!("arrival (implicit {implicit}): {t:.4} s vs L/c {arrival:.4} s ({:+.2e})", t / arrival - 1.0);
+            assert!((t / arrival - 1.0).abs() < 0.01, "implicit {implicit}: {t} s vs L/c = {arrival} s");
+        }
+    }
+}
+
+/// Closed form of the torsional pendulum's stick-slip limit cycle
+/// (docs/dynamics.md): spring k, bit inertia I, static and kinetic torques,
+/// top speed Ω. Returns (period s, peak bit speed rad/s, min and max torque N·m).
+fn pendulum_cycle(k: f64, inertia: f64, t_s: f64, t_k: f64, omega: f64) -> (f64, f64, f64, f64) {
+    let wn = (k / inertia).sqrt();
+    let x0 = (t_s - t_k) / k;
+    let amp = (x0 * x0 + (omega / wn).powi(2)).sqrt();
+    let alpha = (omega / wn).atan2(x0);
+    let period = 2.0 * (t_s - t_k) / (k * omega) + (PI + 2.0 * alpha) / wn;
+    (period, omega + amp * wn, t_k - k * amp, t_k + k * amp)
+}
+
+#[test]
+fn a_torsional_pendulum_sticks_and_slips_as_the_closed_form_says() {
+    // A massless spring GJ/L (1,000 m of 5-in pipe, its own inertia 10⁻⁶
+    // of the bit's), bit inertia 500 kg·m², static 12 kN·m and kinetic
+    // 9 kN·m at the bit, the top at 60 rpm. After the first cycle: the
+    // period and peak bit speed within 1 %, the spring torque's extremes
+    // within 2 % of the closed form (explicit integrator, dt = period/10⁵).
+    let j = polar(0.127, 0.108_61);
+    let (l, inertia, t_s, t_k, omega) = (1000.0, 500.0, 12e3, 9e3, TAU);
+    let k = G * j / l;
+    let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: 1e-6 * inertia / l, elements: 1 }], inertia).unwrap();
+    let (period, peak, t_min, t_max) = pendulum_cycle(k, inertia, t_s, t_k, omega);
+    let dt = period / 1e5;
+    let friction = [Friction { node: 1, static_limit: t_s, kinetic: t_k }];
+    let mut s = State::at_rest(&line);
+    let mut work = Vec::new();
+    let (mut starts, mut was_stuck) = (Vec::new(), false);
+    let (mut v_max, mut tq_min, mut tq_max) = (0.0f64, f64::INFINITY, f64::NEG_INFINITY);
+    while s.time < 6.0 * period {
+        let top = omega * (s.time + dt);
+        explicit_step(&line, &mut s, dt, top, &[], &[], &friction, &mut work);
+        if was_stuck && !s.stuck[0] {
+            starts.push(s.time);
+        }
+        was_stuck = s.stuck[0];
+        if starts.len() >= 2 {
+            v_max = v_max.max(s.v[0]);
+            let tq = line.element_force(&s.u, s.top, 0);
+            tq_min = tq_min.min(tq);
+            tq_max = tq_max.max(tq);
+        }
+    }
+    assert!(starts.len() >= 4, "{starts:?}");
+    let measured = (starts[starts.len() - 1] - starts[1]) / (starts.len() - 2) as f64;
+    eprintln!("pendulum: period {measured:.5} vs {period:.5}, peak {v_max:.4} vs {peak:.4} rad/s, torque {tq_min:.1}..{tq_max:.1} vs {t_min:.1}..{t_max:.1}");
+    assert!((measured / period - 1.0).abs() < 0.01, "period {measured} vs {period}");
+    assert!((v_max / peak - 1.0).abs() < 0.01, "peak {v_max} vs {peak}");
+    assert!((tq_min - t_min).abs() < 0.02 * t_min.abs().max(t_max), "min torque {tq_min} vs {t_min}");
+    assert!((tq_max / t_max - 1.0).abs() < 0.02, "max torque {tq_max} vs {t_max}");
+}
+
+#[test]
+fn undamped_energy_over_a_hundred_periods() {
+    // 4,000 m of pipe in torsion, 200 elements, top held, started in its
+    // first mode's shape, no friction or damping, 100 periods of mode 1.
+    // Stated (docs/dynamics.md): the explicit (symplectic) scheme's energy
+    // oscillates without drift, within 0.5 % at its stable step; the
+    // implicit one (ρ∞ = 1) at 50 steps a period conserves it to 0.1 %; at
+    // ρ∞ = 0.9 it loses the high modes' share only (< 1 % from a first-mode start).
+    let j = polar(0.127, 0.108_61);
+    let l = 4000.0;
+    let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: 200 }], 0.0).unwrap();
+    let period = 1.0 / line.natural_frequencies(1)[0];
+    let start = || {
+        let mut s = State::at_rest(&line);
+        let mut x = 0.0;
+        for (i, u) in s.u.iter_mut().enumerate() {
+            x += line.length[i];
+            *u = (PI / 2.0 * x / l).sin();
+        }
+        s
+    };
+    let e0 = line.energy(&start().u, &start().v, 0.0);
+    let run = |implicit: Option<f64>, dt: f64| -> f64 {
+        let mut s = start();
+        let mut gen = GeneralisedAlpha::new(&line, &s, implicit.unwrap_or(1.0));
+        let mut work = Vec::new();
+        let mut worst = 0.0f64;
+        while s.time < 100.0 * period {
+            match implicit {
+                Some(_) => gen.step(&line, &mut s, dt, 0.0, &[], &[], &[]),
+                None => explicit_step(&line, &mut s, dt, 0.0, &[], &[], &[], &mut work),
+            }
+            worst = worst.max((line.energy(&s.u, &s.v, 0.0) / e0 - 1.0).abs());
+        }
+        worst
+    };
+    let explicit = run(None, line.stable_step());
+    let implicit = run(Some(1.0), period / 50.0);
+    let damped = run(Some(0.9), period / 50.0);
+    eprintln!("energy over 100 periods: explicit {explicit:.2e}, implicit ρ∞ = 1 {implicit:.2e}, ρ∞ = 0.9 {damped:.2e}");
+    assert!(explicit < 0.005, "explicit {explicit}");
+    assert!(implicit < 0.001, "implicit {implicit}");
+    assert!(damped < 0.01, "ρ∞ 0.9: {damped}");
+}
