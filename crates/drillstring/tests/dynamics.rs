@@ -78,7 +78,10 @@ fn natural_frequencies_meet_the_closed_forms() {
     let jc = polar(0.1715, 0.0714);
     let (lp, lc) = (3700.0, 300.0);
     let line = Line::new(
-        &[LineSection { length: lp, stiffness: G * j, inertia: RHO * j, elements: 60 }, LineSection { length: lc, stiffness: G * jc, inertia: RHO * jc, elements: 15 }],
+        &[
+            LineSection { length: lp, stiffness: G * j, inertia: RHO * j, elements: 60 },
+            LineSection { length: lc, stiffness: G * jc, inertia: RHO * jc, elements: 15 },
+        ],
         0.0,
     )
     .unwrap();
@@ -152,7 +155,7 @@ fn a_torsional_pendulum_sticks_and_slips_as_the_closed_form_says() {
     let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: 1e-6 * inertia / l, elements: 1 }], inertia).unwrap();
     let (period, peak, t_min, t_max) = pendulum_cycle(k, inertia, t_s, t_k, omega);
     let dt = period / 1e5;
-    let friction = [Friction { node: 1, static_limit: t_s, kinetic: t_k }];
+    let friction = [Friction { node: 1, static_limit: t_s, kinetic: t_k, threshold: 0.0 }];
     let mut s = State::at_rest(&line);
     let mut work = Vec::new();
     let (mut starts, mut was_stuck) = (Vec::new(), false);
@@ -223,4 +226,78 @@ fn undamped_energy_over_a_hundred_periods() {
     assert!(explicit < 0.005, "explicit {explicit}");
     assert!(implicit < 0.001, "implicit {implicit}");
     assert!(damped < 0.01, "ρ∞ 0.9: {damped}");
+}
+
+#[test]
+fn off_bottom_stick_slip_meets_the_aarsnes_shor_bounds() {
+    // 4,000 m of 5-in pipe lying on the low side of a horizontal hole
+    // (w_c = 240 N/m buoyed, contact radius 63.5 mm), 400 elements, static
+    // friction μ_s = 0.3 and kinetic μ_k = 0.21 (f_rat = 0.7) at every node,
+    // the static limit holding up to 24 rpm (the velocity threshold above
+    // the top's speed, so that the build-up creeps in the static regime as
+    // the bound's derivation assumes), the bit off bottom, the top drive
+    // stiff at 20 rpm from rest. Aarsnes
+    // and Shor (reference/osdc/aarsnes.txt, eqs. 27 and 30): the break-off
+    // torque τ_max = Σ μ_s w_c r_c Δx within 10 %; the surface torque at
+    // stick onset (its minima once the cycle has formed) within 15 % of
+    // τ_min = τ_max (1 − 2 (1 − f_rat)) within 15 % of τ_min, every cycle.
+    // Without damping the stick-slip does not die out: cycles to the end
+    // of the 240 s run.
+    let j = polar(0.127, 0.108_61);
+    let (l, n) = (4000.0, 400);
+    let (wc, rc, mu_s, mu_k) = (240.0, 0.0635, 0.3, 0.21);
+    let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: n }], 0.0).unwrap();
+    let omega = 20.0 / 60.0 * TAU;
+    // Node i carries the contact of the half elements on either side.
+    let friction: Vec<Friction> = (0..n)
+        .map(|i| {
+            let dx = 0.5 * line.length[i] + if i + 1 < n { 0.5 * line.length[i + 1] } else { 0.0 };
+            Friction { node: i + 1, static_limit: mu_s * wc * rc * dx, kinetic: mu_k * wc * rc * dx, threshold: 1.2 * omega }
+        })
+        .collect();
+    let tau_max: f64 = friction.iter().map(|f| f.static_limit).sum();
+    let tau_min = tau_max * (1.0 - 2.0 * (1.0 - mu_k / mu_s));
+    let dt = line.stable_step();
+    let mut s = State::at_rest(&line);
+    s.stuck.iter_mut().for_each(|x| *x = true);
+    let mut work = Vec::new();
+    let (mut torque, mut times) = (Vec::new(), Vec::new());
+    while s.time < 240.0 {
+        let top = omega * (s.time + dt);
+        explicit_step(&line, &mut s, dt, top, &[], &[], &friction, &mut work);
+        torque.push(line.element_force(&s.u, s.top, 0));
+        times.push(s.time);
+    }
+    let peak = torque.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    // The cycles: from one break-off (the torque up within 5 % of τ_max)
+    // to the next; the torque's minimum in each is its stick onset.
+    // (A break-off counts once the torque has fallen below 60 % since the last.)
+    let mut high = Vec::new();
+    let mut armed = true;
+    for (k, &t) in torque.iter().enumerate() {
+        if armed && t >= 0.95 * tau_max {
+            high.push(k);
+            armed = false;
+        } else if t < 0.6 * tau_max {
+            armed = true;
+        }
+    }
+    let minima: Vec<(f64, f64)> = high
+        .windows(2)
+        .map(|w| {
+            let k = (w[0]..w[1]).min_by(|&a, &b| torque[a].total_cmp(&torque[b])).unwrap();
+            (times[k], torque[k])
+        })
+        .collect();
+    eprintln!(
+        "Aarsnes–Shor: break-off {peak:.0} vs τ_max {tau_max:.0} N·m; per-cycle minima {:?} vs τ_min {tau_min:.0}",
+        minima.iter().map(|m| (m.0.round(), m.1.round())).collect::<Vec<_>>()
+    );
+    assert!((peak / tau_max - 1.0).abs() < 0.10, "break-off {peak} vs {tau_max}");
+    assert!(minima.len() >= 5, "stick-slip cycles: {minima:?}");
+    for m in &minima {
+        assert!((m.1 - tau_min).abs() < 0.15 * tau_min, "minimum {m:?} vs τ_min {tau_min}");
+    }
+    let last = minima.last().unwrap();
+    assert!(last.0 > 180.0, "without damping the cycle persists: {minima:?}");
 }

@@ -24,8 +24,11 @@ pub struct LineSection {
     pub elements: usize,
 }
 
-/// Coulomb friction at a node: static and kinetic limits (N or N·m), the
-/// kinetic one acting against the node's velocity.
+/// Coulomb friction at a node: static and kinetic limits (N or N·m). At
+/// speeds up to `threshold` the friction is "static": it holds the node up
+/// to `static_limit` and slides it against that limit beyond; faster, the
+/// kinetic force acts against the motion (Aarsnes and Shor's inclusion
+/// with a velocity threshold; 0 gives Karnopp's stick at rest only).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Friction {
     /// The node (1..=n).
@@ -34,6 +37,8 @@ pub struct Friction {
     pub static_limit: f64,
     /// Force against sliding.
     pub kinetic: f64,
+    /// Speed (m/s or rad/s) up to which the static limit applies.
+    pub threshold: f64,
 }
 
 /// The chain.
@@ -57,7 +62,14 @@ impl Line {
         }
         let (mut spring, mut length) = (Vec::new(), Vec::new());
         for (k, s) in sections.iter().enumerate() {
-            if !(s.length > 0.0 && s.stiffness > 0.0 && s.inertia >= 0.0 && s.elements > 0 && s.length.is_finite() && s.stiffness.is_finite() && s.inertia.is_finite()) {
+            if !(s.length > 0.0
+                && s.stiffness > 0.0
+                && s.inertia >= 0.0
+                && s.elements > 0
+                && s.length.is_finite()
+                && s.stiffness.is_finite()
+                && s.inertia.is_finite())
+            {
                 return bad(format!("section {}: length, stiffness and elements must be positive, inertia non-negative", k + 1));
             }
             let h = s.length / s.elements as f64;
@@ -216,25 +228,20 @@ pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, externa
     for i in 0..n {
         work[i] += external.get(i).copied().unwrap_or(0.0) - damping.get(i).copied().unwrap_or(0.0) * s.v[i];
     }
-    // Coulomb friction (Karnopp): a node at rest stays stuck while the other
-    // forces on it are within the static limit, else slides against them;
-    // a sliding node feels the kinetic force against its motion and stops
-    // (exactly, at rest) in the step where that would reverse it.
+    // Coulomb friction: the force that would bring the node to rest in
+    // this step, limited by the static limit (at or below the threshold
+    // speed) or the kinetic force (above it); a node whose needed force is
+    // within the limit stops, exactly, and stays stuck (Aarsnes and Shor's
+    // eq. 22 in lumped form).
     for f in friction {
         let i = f.node - 1;
-        let (m, others) = (line.mass[i], work[i]);
-        s.stuck[i] = false;
-        if s.v[i] == 0.0 {
-            if others.abs() <= f.static_limit {
-                work[i] = 0.0;
-                s.stuck[i] = true;
-            } else {
-                work[i] = others - f.kinetic * others.signum();
-            }
-        } else {
-            let net = others - f.kinetic * s.v[i].signum();
-            let v_new = s.v[i] + dt * net / m;
-            work[i] = if v_new.signum() != s.v[i].signum() { -m * s.v[i] / dt } else { net };
+        let needed = work[i] + line.mass[i] * s.v[i] / dt;
+        let limit = if s.v[i].abs() <= f.threshold { f.static_limit } else { f.kinetic };
+        s.stuck[i] = needed.abs() <= limit;
+        work[i] -= needed.clamp(-limit, limit);
+        if s.stuck[i] {
+            // Exactly at rest after the update (v + dt·(others − needed)/m = 0).
+            work[i] = -line.mass[i] * s.v[i] / dt;
         }
     }
     for i in 0..n {
