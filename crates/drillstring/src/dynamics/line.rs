@@ -152,13 +152,15 @@ impl Line {
     /// into `f` (N or N·m).
     fn spring_forces(&self, u: &[f64], top: f64, f: &mut [f64]) {
         let n = self.len();
-        for i in 0..n {
-            let above = if i == 0 { top } else { u[i - 1] };
-            let mut fi = self.spring[i] * (above - u[i]);
-            if i + 1 < n {
-                fi += self.spring[i + 1] * (u[i + 1] - u[i]);
+        // Element e's tension k_e (u_{e−1} − u_e) pulls node e−1 down and node e up.
+        let mut above = top;
+        for e in 0..n {
+            let t = self.spring[e] * (above - u[e]);
+            f[e] = t;
+            if e > 0 {
+                f[e - 1] -= t;
             }
-            f[i] = fi;
+            above = u[e];
         }
     }
 
@@ -225,8 +227,11 @@ pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, externa
     let n = line.len();
     work.resize(n, 0.0);
     line.spring_forces(&s.u, s.top, work);
-    for i in 0..n {
-        work[i] += external.get(i).copied().unwrap_or(0.0) - damping.get(i).copied().unwrap_or(0.0) * s.v[i];
+    for (w, e) in work.iter_mut().zip(external) {
+        *w += e;
+    }
+    for ((w, c), v) in work.iter_mut().zip(damping).zip(&s.v) {
+        *w -= c * v;
     }
     // Coulomb friction: the force that would bring the node to rest in
     // this step, limited by the static limit (at or below the threshold
@@ -244,9 +249,9 @@ pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, externa
             work[i] = -line.mass[i] * s.v[i] / dt;
         }
     }
-    for i in 0..n {
-        s.v[i] += dt * work[i] / line.mass[i];
-        s.u[i] += dt * s.v[i];
+    for (((u, v), w), m) in s.u.iter_mut().zip(s.v.iter_mut()).zip(work.iter()).zip(&line.mass) {
+        *v += dt * w / m;
+        *u += dt * *v;
     }
     s.top = top_next;
     s.time += dt;
