@@ -7,7 +7,7 @@
 #![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, State};
+use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State};
 use std::f64::consts::PI;
 
 fn chains() -> (Line, Line) {
@@ -31,8 +31,8 @@ fn bench(c: &mut Criterion) {
             let mut work = Vec::new();
             while st.time < 10.0 {
                 let t = st.time + dt;
-                explicit_step(&torsion, &mut st, dt, 2.0 * t, &[], &[], &friction, &mut work);
-                explicit_step(&axial, &mut sa, dt, 0.0, &[], &[], &[], &mut work);
+                explicit_step(&torsion, &mut st, dt, 2.0 * t, &NodeLoads { friction: &friction, ..NodeLoads::default() }, &mut work);
+                explicit_step(&axial, &mut sa, dt, 0.0, &NodeLoads::default(), &mut work);
             }
             (st.u[799], sa.u[799])
         })
@@ -44,8 +44,8 @@ fn bench(c: &mut Criterion) {
             let (mut gt, mut ga) = (GeneralisedAlpha::new(&torsion, &st, 0.9), GeneralisedAlpha::new(&axial, &sa, 0.9));
             while st.time < 10.0 {
                 let t = st.time + dt;
-                gt.step(&torsion, &mut st, dt, 2.0 * t, &[], &[], &[]);
-                ga.step(&axial, &mut sa, dt, 0.0, &[], &[], &[]);
+                gt.step(&torsion, &mut st, dt, 2.0 * t, &NodeLoads::default());
+                ga.step(&axial, &mut sa, dt, 0.0, &NodeLoads::default());
             }
             (st.u[799], sa.u[799])
         })

@@ -2,7 +2,7 @@
 //! wave travel, stick-slip of a torsional pendulum and energy, against
 //! closed forms derived in docs/dynamics.md.
 
-use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, State};
+use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State};
 use std::f64::consts::{PI, TAU};
 
 /// Steel, 5-in 19.5 lb/ft drill pipe body and 6¾ × 2¹³⁄₁₆-in collars.
@@ -115,9 +115,9 @@ fn a_step_at_the_top_reaches_the_bit_after_l_over_c() {
             while s.time < 1.5 * arrival {
                 let top = speed * (s.time + dt);
                 if implicit {
-                    gen.step(&line, &mut s, dt, top, &[], &[], &[]);
+                    gen.step(&line, &mut s, dt, top, &NodeLoads::default());
                 } else {
-                    explicit_step(&line, &mut s, dt, top, &[], &[], &[], &mut work);
+                    explicit_step(&line, &mut s, dt, top, &NodeLoads::default(), &mut work);
                 }
                 if crossed.is_none() && *s.v.last().unwrap() >= speed {
                     crossed = Some(s.time);
@@ -162,7 +162,7 @@ fn a_torsional_pendulum_sticks_and_slips_as_the_closed_form_says() {
     let (mut v_max, mut tq_min, mut tq_max) = (0.0f64, f64::INFINITY, f64::NEG_INFINITY);
     while s.time < 6.0 * period {
         let top = omega * (s.time + dt);
-        explicit_step(&line, &mut s, dt, top, &[], &[], &friction, &mut work);
+        explicit_step(&line, &mut s, dt, top, &NodeLoads { friction: &friction, ..NodeLoads::default() }, &mut work);
         if was_stuck && !s.stuck[0] {
             starts.push(s.time);
         }
@@ -212,8 +212,8 @@ fn undamped_energy_over_a_hundred_periods() {
         let mut worst = 0.0f64;
         while s.time < 100.0 * period {
             match implicit {
-                Some(_) => gen.step(&line, &mut s, dt, 0.0, &[], &[], &[]),
-                None => explicit_step(&line, &mut s, dt, 0.0, &[], &[], &[], &mut work),
+                Some(_) => gen.step(&line, &mut s, dt, 0.0, &NodeLoads::default()),
+                None => explicit_step(&line, &mut s, dt, 0.0, &NodeLoads::default(), &mut work),
             }
             worst = worst.max((line.energy(&s.u, &s.v, 0.0) / e0 - 1.0).abs());
         }
@@ -264,7 +264,7 @@ fn off_bottom_stick_slip_meets_the_aarsnes_shor_bounds() {
     let (mut torque, mut times) = (Vec::new(), Vec::new());
     while s.time < 240.0 {
         let top = omega * (s.time + dt);
-        explicit_step(&line, &mut s, dt, top, &[], &[], &friction, &mut work);
+        explicit_step(&line, &mut s, dt, top, &NodeLoads { friction: &friction, ..NodeLoads::default() }, &mut work);
         torque.push(line.element_force(&s.u, s.top, 0));
         times.push(s.time);
     }

@@ -194,6 +194,19 @@ fn inertia_of(sections: &[LineSection], element: usize) -> f64 {
     sections.last().map_or(0.0, |s| s.inertia)
 }
 
+/// What acts on the nodes besides the springs: extra forces (N or N·m),
+/// linear viscous damping per node (N·s/m or N·m·s), Coulomb friction.
+/// Empty slices for none.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NodeLoads<'a> {
+    /// Extra force on each node.
+    pub external: &'a [f64],
+    /// Viscous damping coefficient of each node.
+    pub damping: &'a [f64],
+    /// Friction at nodes.
+    pub friction: &'a [Friction],
+}
+
 /// The state of a chain: positions and velocities of nodes 1..=n.
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
@@ -220,10 +233,9 @@ impl State {
 /// Explicit step (semi-implicit Euler: velocities from the forces at the
 /// old positions, then positions from the new velocities; symplectic, so
 /// the energy of the undamped chain oscillates without drift) of `dt` s,
-/// the top moving to `top_next`, extra nodal forces `external` (N),
-/// linear viscous damping `damping` per node (N·s/m), friction `friction`;
-/// `work` is scratch storage.
-pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, external: &[f64], damping: &[f64], friction: &[Friction], work: &mut Vec<f64>) {
+/// the top moving to `top_next`, under `loads`; `work` is scratch storage.
+pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads, work: &mut Vec<f64>) {
+    let NodeLoads { external, damping, friction } = *loads;
     let n = line.len();
     work.resize(n, 0.0);
     line.spring_forces(&s.u, s.top, work);
@@ -288,10 +300,10 @@ impl GeneralisedAlpha {
         GeneralisedAlpha { alpha_m, alpha_f, beta, gamma, a }
     }
 
-    /// One step of `dt` s with the top moving to `top_next`; `external`
-    /// nodal forces (N), viscous `damping` per node, kinetic `friction`
-    /// against the last velocity.
-    pub fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, external: &[f64], damping: &[f64], friction: &[Friction]) {
+    /// One step of `dt` s with the top moving to `top_next` under `loads`
+    /// (friction kinetic, against the last velocity).
+    pub fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads) {
+        let NodeLoads { external, damping, friction } = *loads;
         let n = line.len();
         let (am, af, b, g) = (self.alpha_m, self.alpha_f, self.beta, self.gamma);
         // Unknown a_{n+1}; u_{n+1} = ũ + β dt² a, v_{n+1} = ṽ + γ dt a.
