@@ -21,7 +21,7 @@ fn chains() -> (Line, Line) {
 
 fn bench(c: &mut Criterion) {
     let (torsion, axial) = chains();
-    let friction: Vec<Friction> = (1..=800).map(|i| Friction { node: i, static_limit: 23.0, kinetic: 16.0, threshold: 0.5 }).collect();
+    let friction: Vec<Friction> = (1..=800).map(|i| Friction { node: i, static_limit: 23.0, kinetic: 16.0, threshold: 0.5, decay: 0.0 }).collect();
     let mut g = c.benchmark_group("dynamics_4000m_5m_10s_simulated");
     g.sample_size(10);
     g.bench_function("explicit_axial_and_torsional_with_friction", |b| {

@@ -155,7 +155,7 @@ fn a_torsional_pendulum_sticks_and_slips_as_the_closed_form_says() {
     let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: 1e-6 * inertia / l, elements: 1 }], inertia).unwrap();
     let (period, peak, t_min, t_max) = pendulum_cycle(k, inertia, t_s, t_k, omega);
     let dt = period / 1e5;
-    let friction = [Friction { node: 1, static_limit: t_s, kinetic: t_k, threshold: 0.0 }];
+    let friction = [Friction { node: 1, static_limit: t_s, kinetic: t_k, threshold: 0.0, decay: 0.0 }];
     let mut s = State::at_rest(&line);
     let mut work = Vec::new();
     let (mut starts, mut was_stuck) = (Vec::new(), false);
@@ -252,7 +252,7 @@ fn off_bottom_stick_slip_meets_the_aarsnes_shor_bounds() {
     let friction: Vec<Friction> = (0..n)
         .map(|i| {
             let dx = 0.5 * line.length[i] + if i + 1 < n { 0.5 * line.length[i + 1] } else { 0.0 };
-            Friction { node: i + 1, static_limit: mu_s * wc * rc * dx, kinetic: mu_k * wc * rc * dx, threshold: 1.2 * omega }
+            Friction { node: i + 1, static_limit: mu_s * wc * rc * dx, kinetic: mu_k * wc * rc * dx, threshold: 1.2 * omega, decay: 0.0 }
         })
         .collect();
     let tau_max: f64 = friction.iter().map(|f| f.static_limit).sum();
@@ -300,4 +300,67 @@ fn off_bottom_stick_slip_meets_the_aarsnes_shor_bounds() {
     }
     let last = minima.last().unwrap();
     assert!(last.0 > 180.0, "without damping the cycle persists: {minima:?}");
+}
+
+#[test]
+fn stick_slip_stops_above_the_rpm_the_damping_and_friction_decay_predict() {
+    // 4,000 m of 5-in pipe on the low side of a horizontal hole (w_c 240
+    // N/m, r_c 63.5 mm), 400 elements; friction decaying from static μ_s 0.3
+    // to kinetic μ_k 0.21 with the sliding speed (Stribeck, decay speed
+    // ω_s = 1 rad/s: F(ω) = r w_c (μ_k + Δμ e^(−ω/ω_s)) a metre) and viscous
+    // fluid damping c = 0.2 N·m·s a metre. Steady rotation at Ω is stable
+    // where the net damping c + dF/dω is positive everywhere
+    // (docs/dynamics.md): Ω > Ω_c = ω_s ln(r w_c Δμ / (c ω_s)) = 1.92 rad/s
+    // (18.4 rpm). Started from the steady state with a 5 % velocity
+    // perturbation: at 0.9 Ω_c it grows into stick-slip (the bit stops);
+    // at 1.1 Ω_c it dies out (the bit's swing over the last 20 s below 1 %
+    // of Ω); at 1.3 Ω_c without the damping it grows into stick-slip.
+    let j = polar(0.127, 0.108_61);
+    let (l, n) = (4000.0, 400);
+    let (wc, rc, mu_s, mu_k, omega_s, c) = (240.0, 0.0635, 0.3, 0.21, 1.0, 0.2);
+    let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: n }], 0.0).unwrap();
+    let dx: Vec<f64> = (0..n).map(|i| 0.5 * line.length[i] + if i + 1 < n { 0.5 * line.length[i + 1] } else { 0.0 }).collect();
+    let friction: Vec<Friction> = (0..n)
+        .map(|i| Friction { node: i + 1, static_limit: mu_s * wc * rc * dx[i], kinetic: mu_k * wc * rc * dx[i], threshold: 0.0, decay: omega_s })
+        .collect();
+    let critical = omega_s * (rc * wc * (mu_s - mu_k) / (c * omega_s)).ln();
+    assert!((critical - 1.92).abs() < 0.01, "{critical}");
+    let run = |omega: f64, damped: bool| -> (f64, f64) {
+        let damping: Vec<f64> = dx.iter().map(|d| if damped { c * d } else { 0.0 }).collect();
+        // The steady state: every node at Ω, twisted so that each element
+        // carries the friction and damping of the nodes below it.
+        let mut s = State::at_rest(&line);
+        let per_node: Vec<f64> = (0..n).map(|i| friction[i].limit(omega) + damping[i] * omega).collect();
+        let mut below: f64 = per_node.iter().sum();
+        let mut angle = 0.0;
+        for i in 0..n {
+            angle -= below / line.spring[i];
+            below -= per_node[i];
+            let x: f64 = line.length[..=i].iter().sum();
+            s.u[i] = angle;
+            s.v[i] = omega * (1.0 + 0.05 * (PI / 2.0 * x / l).sin());
+        }
+        let dt = line.stable_step();
+        let mut work = Vec::new();
+        let (mut lo, mut hi, mut stopped) = (f64::INFINITY, f64::NEG_INFINITY, false);
+        let loads = NodeLoads { damping: &damping, friction: &friction, ..NodeLoads::default() };
+        while s.time < 80.0 {
+            let top = omega * (s.time + dt);
+            explicit_step(&line, &mut s, dt, top, &loads, &mut work);
+            let bit = s.v[n - 1];
+            stopped |= bit <= 0.0;
+            if s.time > 60.0 {
+                lo = lo.min(bit);
+                hi = hi.max(bit);
+            }
+        }
+        (if stopped { 0.0 } else { lo }, (hi - lo) / (2.0 * omega))
+    };
+    let (slow_min, _) = run(0.9 * critical, true);
+    let (fast_min, fast_swing) = run(1.1 * critical, true);
+    let (free_min, _) = run(1.3 * critical, false);
+    eprintln!("Ω_c {critical:.3} rad/s: below, the bit's lowest speed {slow_min:.3}; above, {fast_min:.3} with swing {fast_swing:.2e} of Ω; undamped above, {free_min:.3}");
+    assert!(slow_min <= 0.0, "below Ω_c the bit should stop: {slow_min}");
+    assert!(fast_min > 0.0 && fast_swing < 0.01, "above Ω_c the perturbation should die out: swing {fast_swing}");
+    assert!(free_min <= 0.0, "without damping the bit should stop: {free_min}");
 }

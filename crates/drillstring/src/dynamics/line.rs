@@ -39,6 +39,24 @@ pub struct Friction {
     pub kinetic: f64,
     /// Speed (m/s or rad/s) up to which the static limit applies.
     pub threshold: f64,
+    /// Decay speed v_s of a Stribeck law (0: none): sliding at speed v the
+    /// friction is F_k + (F_s − F_k) e^(−v/v_s), falling from the static
+    /// to the kinetic force as the node speeds up.
+    pub decay: f64,
+}
+
+impl Friction {
+    /// The limit of the friction force at speed `v`.
+    pub fn limit(&self, v: f64) -> f64 {
+        let v = v.abs();
+        if v <= self.threshold {
+            self.static_limit
+        } else if self.decay > 0.0 {
+            self.kinetic + (self.static_limit - self.kinetic) * (-v / self.decay).exp()
+        } else {
+            self.kinetic
+        }
+    }
 }
 
 /// The chain.
@@ -253,7 +271,7 @@ pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, loads: 
     for f in friction {
         let i = f.node - 1;
         let needed = work[i] + line.mass[i] * s.v[i] / dt;
-        let limit = if s.v[i].abs() <= f.threshold { f.static_limit } else { f.kinetic };
+        let limit = f.limit(s.v[i]);
         s.stuck[i] = needed.abs() <= limit;
         work[i] -= needed.clamp(-limit, limit);
         if s.stuck[i] {
@@ -320,7 +338,7 @@ impl GeneralisedAlpha {
                 let mut f = spring[i] + external.get(i).copied().unwrap_or(0.0) - am * line.mass[i] * self.a[i] - c * ((1.0 - af) * vt[i] + af * s.v[i]);
                 if let Some(fr) = friction.iter().find(|fr| fr.node == i + 1) {
                     if s.v[i].abs() > 0.0 {
-                        f -= fr.kinetic * s.v[i].signum();
+                        f -= fr.limit(s.v[i]) * s.v[i].signum();
                     }
                 }
                 f
