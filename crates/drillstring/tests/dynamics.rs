@@ -332,11 +332,11 @@ fn stick_slip_stops_above_the_rpm_the_damping_and_friction_decay_predict() {
         let mut s = State::at_rest(&line);
         let per_node: Vec<f64> = (0..n).map(|i| friction[i].limit(omega) + damping[i] * omega).collect();
         let mut below: f64 = per_node.iter().sum();
-        let mut angle = 0.0;
-        for i in 0..n {
+        let (mut angle, mut x) = (0.0, 0.0);
+        for (i, load) in per_node.iter().enumerate() {
             angle -= below / line.spring[i];
-            below -= per_node[i];
-            let x: f64 = line.length[..=i].iter().sum();
+            below -= load;
+            x += line.length[i];
             s.u[i] = angle;
             s.v[i] = omega * (1.0 + 0.05 * (PI / 2.0 * x / l).sin());
         }
