@@ -2,8 +2,15 @@
 //! wave travel, stick-slip of a torsional pendulum and energy, against
 //! closed forms derived in docs/dynamics.md.
 
+#[path = "common/er.rs"]
+mod er;
+
 use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State};
+use drillstring::dynamics::string_chain::string_chains;
+use drillstring::prelude::*;
+use er::er_well;
 use std::f64::consts::{PI, TAU};
+use wellpath::units::FT;
 
 /// Steel, 5-in 19.5 lb/ft drill pipe body and 6¾ × 2¹³⁄₁₆-in collars.
 const G: f64 = 79.3e9;
@@ -363,4 +370,87 @@ fn stick_slip_stops_above_the_rpm_the_damping_and_friction_decay_predict() {
     assert!(slow_min <= 0.0, "below Ω_c the bit should stop: {slow_min}");
     assert!(fast_min > 0.0 && fast_swing < 0.01, "above Ω_c the perturbation should die out: swing {fast_swing}");
     assert!(free_min <= 0.0, "without damping the bit should stop: {free_min}");
+}
+
+#[test]
+fn slow_pickup_and_rotation_settle_to_the_soft_string() {
+    // The seed-001 extended-reach well (7,000 m, bit at 22,840 ft), meshed
+    // at 10 m (no tool-joint nodes), as axial and torsional chains, the
+    // wall forces at the nodes those of the soft string for the same
+    // operation, Coulomb friction μN (static = kinetic: no stick-slip).
+    // Rotating off bottom at 120 rpm from rest: the surface torque,
+    // averaged over the last 20 s of 60, within 2 % of the soft string's.
+    // Picking up at 0.3 m/s from the hanging equilibrium: the top tension,
+    // averaged likewise, within 2 % of the soft string's.
+    let (traj, string, hole, fluid) = er_well();
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, 22_840.0 * FT, &MeshOptions { step: 10.0, joint_nodes: false }).unwrap();
+    let chains = string_chains(&mesh).unwrap();
+    let model = SoftStringModel::new(&mesh, &SoftStringOptions::default()).unwrap();
+    let n = chains.torsion.len();
+    let mu = |i: usize, rotational: bool| {
+        let e = &mesh.elements[i];
+        if rotational {
+            e.mu_rotational
+        } else {
+            e.mu_axial
+        }
+    };
+    // Rotating off bottom.
+    let soft = model.solve(&LoadCase::rotate_off_bottom(120.0)).unwrap();
+    let friction: Vec<Friction> = (0..n)
+        .map(|i| {
+            let t = mu(i, true) * soft.nodes[i + 1].wall_force_node * chains.contact_radius[i];
+            Friction { node: i + 1, static_limit: t, kinetic: t, threshold: 0.0, decay: 0.0 }
+        })
+        .collect();
+    let omega = 120.0 / 60.0 * std::f64::consts::TAU;
+    let dt = chains.torsion.stable_step();
+    let mut s = State::at_rest(&chains.torsion);
+    let mut work = Vec::new();
+    let (mut sum, mut count) = (0.0, 0);
+    let loads = NodeLoads { friction: &friction, ..NodeLoads::default() };
+    while s.time < 60.0 {
+        let top = omega * (s.time + dt);
+        explicit_step(&chains.torsion, &mut s, dt, top, &loads, &mut work);
+        if s.time > 40.0 {
+            sum += chains.torsion.element_force(&s.u, s.top, 0);
+            count += 1;
+        }
+    }
+    let torque = sum / count as f64;
+    let expected = soft.nodes[0].torque;
+    eprintln!("rotating off bottom: chain {torque:.0} N·m vs soft string {expected:.0} ({:+.2} %)", 100.0 * (torque / expected - 1.0));
+    assert!((torque / expected - 1.0).abs() < 0.02, "{torque} vs {expected}");
+    // Pickup.
+    let soft = model.solve(&LoadCase::trip_out(0.3)).unwrap();
+    let friction: Vec<Friction> = (0..n)
+        .map(|i| {
+            let f = mu(i, false) * soft.nodes[i + 1].wall_force_node;
+            Friction { node: i + 1, static_limit: f, kinetic: f, threshold: 0.0, decay: 0.0 }
+        })
+        .collect();
+    let line = &chains.axial;
+    let mut s = State::at_rest(line);
+    // Hanging still: each element carries the weight below it.
+    let (mut below, mut u): (f64, f64) = (chains.gravity.iter().sum(), 0.0);
+    for i in 0..n {
+        u += below / line.spring[i];
+        s.u[i] = u;
+        below -= chains.gravity[i];
+    }
+    let dt = line.stable_step();
+    let (mut sum, mut count) = (0.0, 0);
+    let loads = NodeLoads { external: &chains.gravity, friction: &friction, ..NodeLoads::default() };
+    while s.time < 60.0 {
+        let top = -0.3 * (s.time + dt);
+        explicit_step(line, &mut s, dt, top, &loads, &mut work);
+        if s.time > 40.0 {
+            sum -= line.element_force(&s.u, s.top, 0);
+            count += 1;
+        }
+    }
+    let tension = sum / count as f64;
+    let expected = soft.top_tension_n;
+    eprintln!("pickup: chain {tension:.0} N vs soft string {expected:.0} ({:+.2} %)", 100.0 * (tension / expected - 1.0));
+    assert!((tension / expected - 1.0).abs() < 0.02, "{tension} vs {expected}");
 }
