@@ -2,12 +2,13 @@
 //! string of 5-in pipe at 5 m elements (800 nodes a degree of freedom),
 //! 10 s simulated, axial and torsional together, each integrator at its
 //! step: the explicit one at its stable step (0.9 × 2/ω_max, set by the
-//! axial wave), the implicit generalised-α (ρ∞ = 0.9) at 10 ms. Real-time
+//! axial wave), the implicit generalised-α (ρ∞ = 0.9) and Wilson-θ (θ = 1.4)
+//! at 10 ms. Real-time
 //! factor = 10 s / the time measured.
 #![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State};
+use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State, WilsonTheta};
 use std::f64::consts::PI;
 
 fn chains() -> (Line, Line) {
@@ -46,6 +47,19 @@ fn bench(c: &mut Criterion) {
                 let t = st.time + dt;
                 gt.step(&torsion, &mut st, dt, 2.0 * t, &NodeLoads::default());
                 ga.step(&axial, &mut sa, dt, 0.0, &NodeLoads::default());
+            }
+            (st.u[799], sa.u[799])
+        })
+    });
+    g.bench_function("implicit_wilson_theta_axial_and_torsional_10ms", |b| {
+        let dt = 0.01;
+        b.iter(|| {
+            let (mut st, mut sa) = (State::at_rest(&torsion), State::at_rest(&axial));
+            let (mut wt, mut wa) = (WilsonTheta::new(&torsion, &st, 1.4), WilsonTheta::new(&axial, &sa, 1.4));
+            while st.time < 10.0 {
+                let t = st.time + dt;
+                wt.step(&torsion, &mut st, dt, 2.0 * t, &NodeLoads::default());
+                wa.step(&axial, &mut sa, dt, 0.0, &NodeLoads::default());
             }
             (st.u[799], sa.u[799])
         })

@@ -5,7 +5,7 @@
 #[path = "common/er.rs"]
 mod er;
 
-use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State};
+use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State, WilsonTheta};
 use drillstring::dynamics::string_chain::string_chains;
 use drillstring::prelude::*;
 use er::er_well;
@@ -106,7 +106,7 @@ fn a_step_at_the_top_reaches_the_bit_after_l_over_c() {
     // moving) at a constant speed at t = 0; the free bottom end doubles the
     // incident wave, so the bit's speed crosses the top's at the front's
     // middle: at L/c within 1 %, torsional and axial, explicit and implicit
-    // (generalised-α, ρ∞ = 1, at the explicit step).
+    // (generalised-α, ρ∞ = 1, and Wilson-θ, θ = 1.4, at the explicit step).
     let (od, id, l) = (0.127, 0.108_61, 4000.0);
     let (j, a) = (polar(od, id), area(od, id));
     for (stiffness, inertia, c) in [(G * j, RHO * j, (G / RHO).sqrt()), (E * a, RHO * a, (E / RHO).sqrt())] {
@@ -114,25 +114,26 @@ fn a_step_at_the_top_reaches_the_bit_after_l_over_c() {
         let dt = line.stable_step();
         let speed = 1.0;
         let arrival = l / c;
-        for implicit in [false, true] {
+        for scheme in ["explicit", "generalised-α", "Wilson-θ"] {
             let mut s = State::at_rest(&line);
             let mut work = Vec::new();
             let mut gen = GeneralisedAlpha::new(&line, &s, 1.0);
+            let mut wilson = WilsonTheta::new(&line, &s, 1.4);
             let mut crossed = None;
             while s.time < 1.5 * arrival {
                 let top = speed * (s.time + dt);
-                if implicit {
-                    gen.step(&line, &mut s, dt, top, &NodeLoads::default());
-                } else {
-                    explicit_step(&line, &mut s, dt, top, &NodeLoads::default(), &mut work);
+                match scheme {
+                    "explicit" => explicit_step(&line, &mut s, dt, top, &NodeLoads::default(), &mut work),
+                    "generalised-α" => gen.step(&line, &mut s, dt, top, &NodeLoads::default()),
+                    _ => wilson.step(&line, &mut s, dt, top, &NodeLoads::default()),
                 }
                 if crossed.is_none() && *s.v.last().unwrap() >= speed {
                     crossed = Some(s.time);
                 }
             }
             let t = crossed.expect("the wave arrives");
-            eprintln!("arrival (implicit {implicit}): {t:.4} s vs L/c {arrival:.4} s ({:+.2e})", t / arrival - 1.0);
-            assert!((t / arrival - 1.0).abs() < 0.01, "implicit {implicit}: {t} s vs L/c = {arrival} s");
+            eprintln!("arrival ({scheme}): {t:.4} s vs L/c {arrival:.4} s ({:+.2e})", t / arrival - 1.0);
+            assert!((t / arrival - 1.0).abs() < 0.01, "{scheme}: {t} s vs L/c = {arrival} s");
         }
     }
 }
@@ -197,7 +198,8 @@ fn undamped_energy_over_a_hundred_periods() {
     // Stated (docs/dynamics.md): the explicit (symplectic) scheme's energy
     // oscillates without drift, within 0.5 % at its stable step; the
     // implicit one (ρ∞ = 1) at 50 steps a period conserves it to 0.1 %; at
-    // ρ∞ = 0.9 it loses the high modes' share only (< 1 % from a first-mode start).
+    // ρ∞ = 0.9 it loses the high modes' share only (< 1 % from a first-mode
+    // start); Wilson-θ (θ = 1.4) damps the first mode too.
     let j = polar(0.127, 0.108_61);
     let l = 4000.0;
     let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: 200 }], 0.0).unwrap();
@@ -212,13 +214,16 @@ fn undamped_energy_over_a_hundred_periods() {
         s
     };
     let e0 = line.energy(&start().u, &start().v, 0.0);
+    // scheme: None explicit, Some(ρ∞) generalised-α, Some(θ > 1) Wilson-θ.
     let run = |implicit: Option<f64>, dt: f64| -> f64 {
         let mut s = start();
         let mut gen = GeneralisedAlpha::new(&line, &s, implicit.unwrap_or(1.0));
+        let mut wilson = WilsonTheta::new(&line, &s, implicit.unwrap_or(1.4));
         let mut work = Vec::new();
         let mut worst = 0.0f64;
         while s.time < 100.0 * period {
             match implicit {
+                Some(t) if t > 1.0 => wilson.step(&line, &mut s, dt, 0.0, &NodeLoads::default()),
                 Some(_) => gen.step(&line, &mut s, dt, 0.0, &NodeLoads::default()),
                 None => explicit_step(&line, &mut s, dt, 0.0, &NodeLoads::default(), &mut work),
             }
@@ -229,10 +234,14 @@ fn undamped_energy_over_a_hundred_periods() {
     let explicit = run(None, line.stable_step());
     let implicit = run(Some(1.0), period / 50.0);
     let damped = run(Some(0.9), period / 50.0);
-    eprintln!("energy over 100 periods: explicit {explicit:.2e}, implicit ρ∞ = 1 {implicit:.2e}, ρ∞ = 0.9 {damped:.2e}");
+    let wilson = run(Some(1.4), period / 50.0);
+    eprintln!("energy over 100 periods: explicit {explicit:.2e}, implicit ρ∞ = 1 {implicit:.2e}, ρ∞ = 0.9 {damped:.2e}, Wilson-θ 1.4 {wilson:.2e}");
     assert!(explicit < 0.005, "explicit {explicit}");
     assert!(implicit < 0.001, "implicit {implicit}");
     assert!(damped < 0.01, "ρ∞ 0.9: {damped}");
+    // Wilson-θ damps even the first mode (its numerical damping at 50
+    // steps a period): stated, bounded at 20 %.
+    assert!(wilson > 1e-4 && wilson < 0.2, "Wilson-θ: {wilson}");
 }
 
 #[test]

@@ -345,20 +345,88 @@ impl GeneralisedAlpha {
             })
             .collect();
         // Matrix: M(1−α_m) + C(1−α_f)γ dt + K(1−α_f)β dt².
-        let kf = (1.0 - af) * b * dt * dt;
-        let diag: Vec<f64> = (0..n)
-            .map(|i| {
-                let c = damping.get(i).copied().unwrap_or(0.0);
-                (1.0 - am) * line.mass[i] + (1.0 - af) * g * dt * c + kf * (line.spring[i] + if i + 1 < n { line.spring[i + 1] } else { 0.0 })
-            })
-            .collect();
-        let off: Vec<f64> = (0..n.saturating_sub(1)).map(|i| -kf * line.spring[i + 1]).collect();
-        thomas(&diag, &off, &mut rhs);
+        line.solve_shifted(1.0 - am, (1.0 - af) * g * dt, (1.0 - af) * b * dt * dt, damping, &mut rhs);
         for i in 0..n {
             let a = rhs[i];
             s.u[i] = ut[i] + b * dt * dt * a;
             s.v[i] = vt[i] + g * dt * a;
             self.a[i] = a;
+        }
+        s.top = top_next;
+        s.time += dt;
+    }
+}
+
+impl Line {
+    /// Solves (m_c M + c_c C + k_c K) x = b in place of `b`, C the nodal
+    /// viscous `damping` (diagonal), K the springs with the top held: the
+    /// tridiagonal system of the implicit schemes.
+    fn solve_shifted(&self, m_c: f64, c_c: f64, k_c: f64, damping: &[f64], b: &mut [f64]) {
+        let n = self.len();
+        let diag: Vec<f64> = (0..n)
+            .map(|i| {
+                m_c * self.mass[i] + c_c * damping.get(i).copied().unwrap_or(0.0) + k_c * (self.spring[i] + if i + 1 < n { self.spring[i + 1] } else { 0.0 })
+            })
+            .collect();
+        let off: Vec<f64> = (0..n.saturating_sub(1)).map(|i| -k_c * self.spring[i + 1]).collect();
+        thomas(&diag, &off, b);
+    }
+}
+
+/// Wilson-θ (seed 004): the accelerations vary linearly over an extended
+/// step θΔt (θ = 1.4, unconditionally stable for θ ≥ 1.37, dissipating the
+/// high modes); the equation of motion is met at t + θΔt with the top and
+/// the loads extrapolated there, then the step is interpolated back to
+/// t + Δt. Friction enters lagged (kinetic, against the last velocity).
+pub struct WilsonTheta {
+    theta: f64,
+    a: Vec<f64>,
+}
+
+impl WilsonTheta {
+    /// The scheme with θ = `theta` (≥ 1.37 for unconditional stability),
+    /// started from the state's spring forces.
+    pub fn new(line: &Line, s: &State, theta: f64) -> WilsonTheta {
+        let n = line.len();
+        let mut f = vec![0.0; n];
+        line.spring_forces(&s.u, s.top, &mut f);
+        WilsonTheta { theta, a: (0..n).map(|i| f[i] / line.mass[i]).collect() }
+    }
+
+    /// One step of `dt` s with the top moving to `top_next` under `loads`.
+    pub fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads) {
+        let NodeLoads { external, damping, friction } = *loads;
+        let n = line.len();
+        let tau = self.theta * dt;
+        let (a0, a1) = (6.0 / (tau * tau), 3.0 / tau);
+        // (K + a0 M + a1 C) Δu = R_θ − K u + M(6/τ v + 2a) + C(2v + τ/2 a)
+        // for the increment Δu over τ (Bathe's form), the top extrapolated
+        // to t + τ inside the spring forces.
+        let top_theta = s.top + self.theta * (top_next - s.top);
+        let mut spring = vec![0.0; n];
+        line.spring_forces(&s.u, top_theta, &mut spring);
+        let mut rhs: Vec<f64> = (0..n)
+            .map(|i| {
+                let c = damping.get(i).copied().unwrap_or(0.0);
+                let mut f = spring[i]
+                    + external.get(i).copied().unwrap_or(0.0)
+                    + line.mass[i] * (6.0 / tau * s.v[i] + 2.0 * self.a[i])
+                    + c * (2.0 * s.v[i] + 0.5 * tau * self.a[i]);
+                if let Some(fr) = friction.iter().find(|fr| fr.node == i + 1) {
+                    if s.v[i] != 0.0 {
+                        f -= fr.limit(s.v[i]) * s.v[i].signum();
+                    }
+                }
+                f
+            })
+            .collect();
+        line.solve_shifted(a0, a1, 1.0, damping, &mut rhs);
+        for (i, &du) in rhs.iter().enumerate() {
+            let a_theta = a0 * du - 6.0 / tau * s.v[i] - 2.0 * self.a[i];
+            let a_new = self.a[i] + (a_theta - self.a[i]) / self.theta;
+            s.u[i] += dt * s.v[i] + dt * dt / 6.0 * (a_new + 2.0 * self.a[i]);
+            s.v[i] += 0.5 * dt * (a_new + self.a[i]);
+            self.a[i] = a_new;
         }
         s.top = top_next;
         s.time += dt;
