@@ -8,7 +8,7 @@
 #![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State, WilsonTheta};
+use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, Line, LineSection, NodeLoads, State, WilsonTheta};
 use std::f64::consts::PI;
 
 fn chains() -> (Line, Line) {
@@ -38,32 +38,20 @@ fn bench(c: &mut Criterion) {
             (st.u[799], sa.u[799])
         })
     });
-    g.bench_function("implicit_generalised_alpha_axial_and_torsional_10ms", |b| {
+    // The implicit schemes at 10 ms, built by `make` for each chain.
+    fn implicit<S: ImplicitScheme>(torsion: &Line, axial: &Line, make: impl Fn(&Line, &State) -> S) -> (f64, f64) {
         let dt = 0.01;
-        b.iter(|| {
-            let (mut st, mut sa) = (State::at_rest(&torsion), State::at_rest(&axial));
-            let (mut gt, mut ga) = (GeneralisedAlpha::new(&torsion, &st, 0.9), GeneralisedAlpha::new(&axial, &sa, 0.9));
-            while st.time < 10.0 {
-                let t = st.time + dt;
-                gt.step(&torsion, &mut st, dt, 2.0 * t, &NodeLoads::default());
-                ga.step(&axial, &mut sa, dt, 0.0, &NodeLoads::default());
-            }
-            (st.u[799], sa.u[799])
-        })
-    });
-    g.bench_function("implicit_wilson_theta_axial_and_torsional_10ms", |b| {
-        let dt = 0.01;
-        b.iter(|| {
-            let (mut st, mut sa) = (State::at_rest(&torsion), State::at_rest(&axial));
-            let (mut wt, mut wa) = (WilsonTheta::new(&torsion, &st, 1.4), WilsonTheta::new(&axial, &sa, 1.4));
-            while st.time < 10.0 {
-                let t = st.time + dt;
-                wt.step(&torsion, &mut st, dt, 2.0 * t, &NodeLoads::default());
-                wa.step(&axial, &mut sa, dt, 0.0, &NodeLoads::default());
-            }
-            (st.u[799], sa.u[799])
-        })
-    });
+        let (mut st, mut sa) = (State::at_rest(torsion), State::at_rest(axial));
+        let (mut it, mut ia) = (make(torsion, &st), make(axial, &sa));
+        while st.time < 10.0 {
+            let t = st.time + dt;
+            it.step(torsion, &mut st, dt, 2.0 * t, &NodeLoads::default());
+            ia.step(axial, &mut sa, dt, 0.0, &NodeLoads::default());
+        }
+        (st.u[799], sa.u[799])
+    }
+    g.bench_function("implicit_generalised_alpha_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| GeneralisedAlpha::new(l, s, 0.9))));
+    g.bench_function("implicit_wilson_theta_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| WilsonTheta::new(l, s, 1.4))));
     g.finish();
 }
 

@@ -5,7 +5,7 @@
 #[path = "common/er.rs"]
 mod er;
 
-use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, Line, LineSection, NodeLoads, State, WilsonTheta};
+use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, Line, LineSection, NodeLoads, State, WilsonTheta};
 use drillstring::dynamics::string_chain::string_chains;
 use drillstring::prelude::*;
 use er::er_well;

@@ -287,6 +287,12 @@ pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, loads: 
     s.time += dt;
 }
 
+/// An implicit scheme stepping a chain (generalised-α, Wilson-θ).
+pub trait ImplicitScheme {
+    /// One step of `dt` s with the top moving to `top_next` under `loads`.
+    fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads);
+}
+
 /// Generalised-α (Chung–Hulbert) for the linear chain with spectral radius
 /// `rho_inf` at infinite frequency (1: the trapezoidal rule, energy
 /// conserving; below 1: high modes damped), its tridiagonal system solved
@@ -317,10 +323,11 @@ impl GeneralisedAlpha {
         let a = (0..n).map(|i| f[i] / line.mass[i]).collect();
         GeneralisedAlpha { alpha_m, alpha_f, beta, gamma, a }
     }
+}
 
-    /// One step of `dt` s with the top moving to `top_next` under `loads`
-    /// (friction kinetic, against the last velocity).
-    pub fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads) {
+impl ImplicitScheme for GeneralisedAlpha {
+    /// One step (friction kinetic, against the last velocity).
+    fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads) {
         let NodeLoads { external, damping, friction } = *loads;
         let n = line.len();
         let (am, af, b, g) = (self.alpha_m, self.alpha_f, self.beta, self.gamma);
@@ -392,9 +399,11 @@ impl WilsonTheta {
         line.spring_forces(&s.u, s.top, &mut f);
         WilsonTheta { theta, a: (0..n).map(|i| f[i] / line.mass[i]).collect() }
     }
+}
 
-    /// One step of `dt` s with the top moving to `top_next` under `loads`.
-    pub fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads) {
+impl ImplicitScheme for WilsonTheta {
+    /// One step (friction kinetic, against the last velocity).
+    fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads) {
         let NodeLoads { external, damping, friction } = *loads;
         let n = line.len();
         let tau = self.theta * dt;
