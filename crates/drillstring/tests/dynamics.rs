@@ -463,3 +463,103 @@ fn slow_pickup_and_rotation_settle_to_the_soft_string() {
     eprintln!("pickup: chain {tension:.0} N vs soft string {expected:.0} ({:+.2} %)", 100.0 * (tension / expected - 1.0));
     assert!((tension / expected - 1.0).abs() < 0.02, "{tension} vs {expected}");
 }
+
+#[test]
+fn a_top_drive_holds_its_speed_and_bounds_stick_slip_as_predicted() {
+    // The 4,000 m string of the Stribeck test (400 elements, friction
+    // decaying from μ_s 0.3 to μ_k 0.21 with ω_s = 1 rad/s, damping 0.2
+    // N·m·s/m), now turned by a top drive of 1,000 kg·m² under a PI speed
+    // controller (60 kN·m limit) instead of a prescribed speed. (1) Stiff
+    // controller (bandwidth 5 rad/s), set to 1.3 Ω_c, from rest: after 60 s
+    // the top drive's speed within 0.5 % of the set point and the motor
+    // torque within 2 % of the string's steady torque (friction and damping
+    // at that speed). (2) The Stribeck test's prediction with the stiff top
+    // drive as the boundary: from the steady state with a 5 % perturbation,
+    // stick-slip at 0.9 Ω_c (the bit stops), none at 1.1 Ω_c; the mean speed
+    // held within 2 %. Soft torque (P gain = the pipe's torsional impedance
+    // ρcJ, integral rate 0.5 /s) is run beside it and only its mean speed
+    // checked: on this string (velocity weakening along all 4,000 m) it
+    // does not cure the stick-slip (docs/dynamics.md).
+    use drillstring::dynamics::top_drive::TopDrive;
+    let j = polar(0.127, 0.108_61);
+    let (l, n) = (4000.0, 400);
+    let (wc, rc, mu_s, mu_k, omega_s, c) = (240.0, 0.0635, 0.3, 0.21, 1.0, 0.2);
+    let string = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: n }], 0.0).unwrap();
+    let dx: Vec<f64> = (0..n).map(|i| 0.5 * string.length[i] + if i + 1 < n { 0.5 * string.length[i + 1] } else { 0.0 }).collect();
+    let line = string.clone().with_top_node(1000.0);
+    // Node 1 is the top drive; the string's nodes are 2..=n+1.
+    let friction: Vec<Friction> = (0..n)
+        .map(|i| Friction { node: i + 2, static_limit: mu_s * wc * rc * dx[i], kinetic: mu_k * wc * rc * dx[i], threshold: 0.0, decay: omega_s })
+        .collect();
+    let damping: Vec<f64> = std::iter::once(0.0).chain(dx.iter().map(|d| c * d)).collect();
+    let critical = omega_s * (rc * wc * (mu_s - mu_k) / (c * omega_s)).ln();
+    let steady_torque = |omega: f64| -> f64 { (0..n).map(|i| friction[i].limit(omega) + damping[i + 1] * omega).sum() };
+    let dt = line.stable_step();
+    // Returns the top drive's final speed and, over the last 20 s, its mean
+    // speed, the bit's lowest and highest speed and the mean motor torque.
+    let simulate = |td: &mut TopDrive, set: f64, s: &mut State, until: f64| -> (f64, f64, f64, f64, f64) {
+        let mut external = vec![0.0; n + 1];
+        let mut work = Vec::new();
+        let (mut bit_min, mut bit_max, mut torque_sum, mut speed_sum, mut count) = (f64::INFINITY, f64::NEG_INFINITY, 0.0, 0.0, 0);
+        while s.time < until {
+            external[0] = td.torque(set, s.v[0], dt);
+            let loads = NodeLoads { external: &external, damping: &damping, friction: &friction };
+            explicit_step(&line, s, dt, 0.0, &loads, &mut work);
+            if s.time > until - 20.0 {
+                bit_min = bit_min.min(s.v[n]);
+                bit_max = bit_max.max(s.v[n]);
+                torque_sum += external[0];
+                speed_sum += s.v[0];
+                count += 1;
+            }
+        }
+        (s.v[0], speed_sum / count as f64, bit_min, bit_max, torque_sum / count as f64)
+    };
+    // (1) From rest.
+    let set = 1.3 * critical;
+    let mut td = TopDrive::stiff(1000.0, 5.0, 60e3);
+    let mut s = State::at_rest(&line);
+    let (speed, _, _, _, torque) = simulate(&mut td, set, &mut s, 60.0);
+    eprintln!("top drive: {speed:.4} rad/s vs set {set:.4}; motor {torque:.0} vs steady {:.0} N·m", steady_torque(set));
+    assert!((speed / set - 1.0).abs() < 0.005, "{speed} vs {set}");
+    assert!((torque / steady_torque(set) - 1.0).abs() < 0.02, "{torque} vs {}", steady_torque(set));
+    // (2) The Stribeck prediction with the top drive as the boundary, from
+    // the steady state with a 5 % perturbation: stick-slip at 0.9 Ω_c, none
+    // at 1.1 Ω_c.
+    let impedance = RHO * (G / RHO).sqrt() * j;
+    for (factor, expect_stick) in [(0.9, true), (1.1, false)] {
+        let set = factor * critical;
+        let start = || {
+            let mut s = State::at_rest(&line);
+            let per_node: Vec<f64> = (0..n).map(|i| friction[i].limit(set) + damping[i + 1] * set).collect();
+            let (mut below, mut angle, mut x) = (per_node.iter().sum::<f64>(), 0.0, 0.0);
+            s.v[0] = set;
+            for (i, load) in per_node.iter().enumerate() {
+                angle -= below / line.spring[i + 1];
+                below -= load;
+                x += string.length[i];
+                s.u[i + 1] = angle;
+                s.v[i + 1] = set * (1.0 + 0.05 * (PI / 2.0 * x / l).sin());
+            }
+            s
+        };
+        let controllers = [("stiff", TopDrive::stiff(1000.0, 5.0, 60e3)), ("soft torque", TopDrive::soft_torque(1000.0, impedance, 0.5, 60e3))];
+        for (name, mut td) in controllers {
+            let mut s = start();
+            // The integral starts holding the steady torque.
+            td.integral = steady_torque(set) / td.ki;
+            let (_, mean, bit_min, bit_max, _) = simulate(&mut td, set, &mut s, 120.0);
+            eprintln!(
+                "{factor} Ω_c, {name}: over the last 20 s the top drive's mean speed {mean:.3} rad/s (set {set:.3}), the bit's {bit_min:.3}–{bit_max:.3}"
+            );
+            assert!((mean / set - 1.0).abs() < 0.02, "{name}: the mean speed {mean} should hold the set {set}");
+            if name == "stiff" {
+                if expect_stick {
+                    assert!(bit_min <= 0.0, "the bit should stop below Ω_c: {bit_min}");
+                } else {
+                    assert!(bit_min > 0.9 * set, "the bit should keep turning above Ω_c: {bit_min}");
+                }
+            }
+        }
+    }
+}

@@ -105,6 +105,17 @@ impl Line {
         Ok(Line { mass, spring, length })
     }
 
+    /// The same chain with a free node on top of rotary inertia (or mass)
+    /// `inertia` — the top drive, driven by a torque instead of a
+    /// prescribed angle: it becomes node 1, tied to the old node 1 by the
+    /// first element and to the (now unused) prescribed top by nothing.
+    pub fn with_top_node(mut self, inertia: f64) -> Line {
+        self.mass.insert(0, inertia.max(f64::MIN_POSITIVE));
+        self.spring.insert(0, 0.0);
+        self.length.insert(0, 0.0);
+        self
+    }
+
     /// Number of free nodes.
     pub fn len(&self) -> usize {
         self.mass.len()

@@ -2,10 +2,11 @@
 //! axial–torsional model — each degree of freedom a lumped chain along the
 //! string (`line`) with natural frequencies, explicit and implicit
 //! integrators and Coulomb friction with static above kinetic
-//! (`docs/dynamics.md`), and the chains of a meshed string
-//! (`string_chain`). Not built yet: the lateral model with wall
-//! contact, top-drive control, bit–rock laws, heave, surge/swab, fatigue,
+//! (`docs/dynamics.md`), the chains of a meshed string (`string_chain`)
+//! and the top drive with its PI speed controller (`top_drive`). Not built yet: the lateral model with wall
+//! contact, bit–rock laws, heave, surge/swab, fatigue,
 //! sweeps and the `simulate` / `sweep` commands.
 
 pub mod line;
 pub mod string_chain;
+pub mod top_drive;
