@@ -563,3 +563,76 @@ fn a_top_drive_holds_its_speed_and_bounds_stick_slip_as_predicted() {
         }
     }
 }
+
+#[test]
+fn steady_surge_and_swab_in_a_concentric_annulus() {
+    // 5-in pipe in 8.5-in hole, 1.2 SG mud of 30 mPa·s. (1) Laminar: the
+    // closed form (Couette + Lamb's annular Poiseuille flow) against a
+    // finite-difference solution of μ (1/r)(r u′)′ = −G with u(r₁) = wall,
+    // u(r₂) = 0 (4,000 cells), for a pressure gradient and a moving wall,
+    // the flow within 10⁻⁵. (2) The narrow-slot limit (gap 1 % of the
+    // radius): flow per gradient 2πr h³/(12μ) and clinging ½ within 1 %.
+    // (3) Closed-end pipe run in at 0.3 m/s: laminar (Re < 2,100), the
+    // surge gradient carries exactly the displaced flow, and swab at the
+    // same speed is its negative. (4) At 3 m/s the flow is turbulent and
+    // the gradient is the Blasius–Darcy–Weisbach closed form on the
+    // hydraulic diameter with the effective speed (mean minus clinging
+    // share of the wall's).
+    use drillstring::dynamics::surge::Annulus;
+    let ann = Annulus { inner: 0.127, outer: 0.2159, density: 1200.0, viscosity: 0.03 };
+    let (r1, r2) = (0.5 * ann.inner, 0.5 * ann.outer);
+    let numeric = |g: f64, wall: f64| -> f64 {
+        // u on r_k = r1 + k h; (r u')' = −G r/μ, central differences.
+        let m = 4000;
+        let h = (r2 - r1) / m as f64;
+        let r = |k: f64| r1 + k * h;
+        let (mut a, mut b, mut c, mut d) = (vec![0.0; m + 1], vec![0.0; m + 1], vec![0.0; m + 1], vec![0.0; m + 1]);
+        b[0] = 1.0;
+        d[0] = wall;
+        b[m] = 1.0;
+        for k in 1..m {
+            let (rm, rp) = (r(k as f64 - 0.5), r(k as f64 + 0.5));
+            a[k] = rm;
+            c[k] = rp;
+            b[k] = -(rm + rp);
+            d[k] = -g / ann.viscosity * r(k as f64) * h * h;
+        }
+        for k in 1..=m {
+            let w = a[k] / b[k - 1];
+            b[k] -= w * c[k - 1];
+            d[k] -= w * d[k - 1];
+        }
+        let mut u = vec![0.0; m + 1];
+        u[m] = d[m] / b[m];
+        for k in (0..m).rev() {
+            u[k] = (d[k] - c[k] * u[k + 1]) / b[k];
+        }
+        (0..m).map(|k| std::f64::consts::PI * (r(k as f64) * u[k] + r(k as f64 + 1.0) * u[k + 1]) * h).sum()
+    };
+    for (g, wall) in [(500.0, 0.0), (0.0, -0.5), (800.0, -0.3)] {
+        let exact = ann.couette(wall) + g * ann.poiseuille();
+        let fd = numeric(g, wall);
+        assert!((fd - exact).abs() < 1e-5 * exact.abs().max(1e-6), "G {g}, wall {wall}: {fd} vs {exact}");
+    }
+    let slot = Annulus { inner: 0.2, outer: 0.202, ..ann };
+    let gap: f64 = 0.001;
+    let per_gradient = std::f64::consts::TAU * 0.1005 * gap.powi(3) / (12.0 * ann.viscosity);
+    assert!((slot.poiseuille() / per_gradient - 1.0).abs() < 0.01, "{} vs {per_gradient}", slot.poiseuille());
+    assert!((slot.clinging() - 0.5).abs() < 0.01, "{}", slot.clinging());
+    let speed = 0.3;
+    let displaced = speed * std::f64::consts::FRAC_PI_4 * ann.inner * ann.inner;
+    let g = ann.closed_pipe_surge(speed, 1.0);
+    assert!(ann.reynolds(displaced, -speed) < 2100.0);
+    assert!((ann.couette(-speed) + g * ann.poiseuille() - displaced).abs() < 1e-12, "the gradient carries the displaced flow");
+    assert!((ann.closed_pipe_surge(-speed, 1.0) + g).abs() < 1e-9 * g);
+    let fast = 3.0;
+    let q = fast * std::f64::consts::FRAC_PI_4 * ann.inner * ann.inner;
+    let v = q / ann.area() + ann.clinging() * fast;
+    let dh = ann.outer - ann.inner;
+    let re = ann.density * v * dh / ann.viscosity;
+    assert!(re > 2100.0, "Re {re}");
+    let blasius = 0.316 * re.powf(-0.25) * ann.density * v * v / (2.0 * dh);
+    let gt = ann.closed_pipe_surge(fast, 1.0);
+    eprintln!("surge: 0.3 m/s {g:.1} Pa/m laminar; 3 m/s {gt:.1} Pa/m (Re {re:.0}, laminar would be {:.1})", ann.laminar_gradient(q, -fast));
+    assert!((gt - blasius.max(ann.laminar_gradient(q, -fast))).abs() < 1e-9 * gt);
+}

@@ -3,10 +3,13 @@
 //! string (`line`) with natural frequencies, explicit and implicit
 //! integrators and Coulomb friction with static above kinetic
 //! (`docs/dynamics.md`), the chains of a meshed string (`string_chain`)
-//! and the top drive with its PI speed controller (`top_drive`). Not built yet: the lateral model with wall
-//! contact, bit–rock laws, heave, surge/swab, fatigue,
+//! the top drive with its PI speed controller (`top_drive`), and steady
+//! surge and swab in a concentric annulus (`surge`). Not built yet: the lateral model with wall
+//! contact, bit–rock laws, heave, transient surge and bottom-hole pressure
+//! during a trip, fatigue,
 //! sweeps and the `simulate` / `sweep` commands.
 
 pub mod line;
 pub mod string_chain;
+pub mod surge;
 pub mod top_drive;
