@@ -636,3 +636,29 @@ fn steady_surge_and_swab_in_a_concentric_annulus() {
     eprintln!("surge: 0.3 m/s {g:.1} Pa/m laminar; 3 m/s {gt:.1} Pa/m (Re {re:.0}, laminar would be {:.1})", ann.laminar_gradient(q, -fast));
     assert!((gt - blasius.max(ann.laminar_gradient(q, -fast))).abs() < 1e-9 * gt);
 }
+
+#[test]
+fn rainflow_counts_the_astm_example_and_miner_sums_damage() {
+    // ASTM E1049-85, § 5.4.4 and its figure 6: the history −2, 1, −3, 5,
+    // −1, 3, −4, 4, −2 counts ranges 3 (½), 4 (1½), 6 (½), 8 (1) and 9 (½)
+    // — 4 cycles. A sine of stress range S repeated n times gives n cycles
+    // of S (½ + … + ½ at the ends), so Miner's damage is n S^m / C; below
+    // the endurance limit none.
+    use drillstring::dynamics::fatigue::{rainflow, SnCurve};
+    let cycles = rainflow(&[-2.0, 1.0, -3.0, 5.0, -1.0, 3.0, -4.0, 4.0, -2.0]);
+    let count = |range: f64| cycles.iter().filter(|c| (c.range - range).abs() < 1e-12).map(|c| c.count).sum::<f64>();
+    for (range, expected) in [(3.0, 0.5), (4.0, 1.5), (6.0, 0.5), (8.0, 1.0), (9.0, 0.5), (5.0, 0.0), (7.0, 0.0)] {
+        assert_eq!(count(range), expected, "range {range}: {cycles:?}");
+    }
+    assert_eq!(cycles.iter().map(|c| c.count).sum::<f64>(), 4.0);
+    let (s, n) = (200e6, 1000);
+    let history: Vec<f64> = (0..=n * 20).map(|k| 0.5 * s * (TAU * k as f64 / 20.0).sin() + 50e6).collect();
+    let cycles = rainflow(&history);
+    let total: f64 = cycles.iter().filter(|c| (c.range - s).abs() < 1e-6 * s).map(|c| c.count).sum();
+    assert!((total - n as f64).abs() <= 1.0, "{total} cycles of the full range");
+    let sn = SnCurve { m: 3.0, c: 2e12 * 1e18, endurance: 0.0 };
+    let d = sn.damage(&cycles);
+    let expected = n as f64 * s.powi(3) / sn.c;
+    assert!((d / expected - 1.0).abs() < 1e-3, "{d} vs {expected}");
+    assert_eq!(SnCurve { endurance: 2.5e8, ..sn }.damage(&cycles), 0.0);
+}

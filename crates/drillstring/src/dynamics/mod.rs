@@ -4,11 +4,14 @@
 //! integrators and Coulomb friction with static above kinetic
 //! (`docs/dynamics.md`), the chains of a meshed string (`string_chain`)
 //! the top drive with its PI speed controller (`top_drive`), and steady
-//! surge and swab in a concentric annulus (`surge`). Not built yet: the lateral model with wall
+//! surge and swab in a concentric annulus (`surge`), and rainflow
+//! fatigue with an S–N curve and Miner's rule (`fatigue`). Not built yet: the lateral model with wall
 //! contact, bit–rock laws, heave, transient surge and bottom-hole pressure
-//! during a trip, fatigue,
+//! during a trip, fatigue along the string from the lateral model's
+//! bending stress,
 //! sweeps and the `simulate` / `sweep` commands.
 
+pub mod fatigue;
 pub mod line;
 pub mod string_chain;
 pub mod surge;
