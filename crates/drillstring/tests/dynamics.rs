@@ -662,3 +662,36 @@ fn rainflow_counts_the_astm_example_and_miner_sums_damage() {
     assert!((d / expected - 1.0).abs() < 1e-3, "{d} vs {expected}");
     assert_eq!(SnCurve { endurance: 2.5e8, ..sn }.damage(&cycles), 0.0);
 }
+
+#[test]
+fn heave_in_slips_drives_the_bit_as_the_continuous_bar_says() {
+    // 3,000 m of 5-in pipe hanging in the slips of a heaving rig (seed 002):
+    // the top moves H sin ωt with H = 1 m and a 4 s period; the bit is free
+    // (off bottom). The continuous bar's steady response is
+    // u(x) = H cos(k(L − x))/cos(kL), so the bit moves H/|cos kL|
+    // (kL = ωL/c = 0.919: 1.65 m). The chain at 10 m elements with 2 %
+    // damping of the first mode (to let the start's transient die), after
+    // 200 s: the bit's amplitude within 2 %. Implicit generalised-α at 10 ms.
+    let a = area(0.127, 0.108_61);
+    let (l, h) = (3000.0, 1.0);
+    let line = Line::new(&[LineSection { length: l, stiffness: E * a, inertia: RHO * a, elements: 300 }], 0.0).unwrap();
+    let c = (E / RHO).sqrt();
+    let omega = TAU / 4.0;
+    let expected = h / (omega * l / c).cos().abs();
+    let w1 = TAU * line.natural_frequencies(1)[0];
+    let damping: Vec<f64> = line.mass.iter().map(|m| 2.0 * 0.02 * w1 * m).collect();
+    let dt = 0.01;
+    let mut s = State::at_rest(&line);
+    let mut gen = GeneralisedAlpha::new(&line, &s, 0.9);
+    let loads = NodeLoads { damping: &damping, ..NodeLoads::default() };
+    let mut amplitude = 0.0f64;
+    while s.time < 200.0 {
+        let top = h * (omega * (s.time + dt)).sin();
+        gen.step(&line, &mut s, dt, top, &loads);
+        if s.time > 180.0 {
+            amplitude = amplitude.max(s.u[line.len() - 1].abs());
+        }
+    }
+    eprintln!("heave: bit amplitude {amplitude:.4} m vs H/|cos kL| {expected:.4} m");
+    assert!((amplitude / expected - 1.0).abs() < 0.02, "{amplitude} vs {expected}");
+}

@@ -6,7 +6,7 @@
 //! the top drive with its PI speed controller (`top_drive`), and steady
 //! surge and swab in a concentric annulus (`surge`), and rainflow
 //! fatigue with an S–N curve and Miner's rule (`fatigue`). Not built yet: the lateral model with wall
-//! contact, bit–rock laws, heave, transient surge and bottom-hole pressure
+//! contact, bit–rock laws, transient surge and bottom-hole pressure
 //! during a trip, fatigue along the string from the lateral model's
 //! bending stress,
 //! sweeps and the `simulate` / `sweep` commands.
