@@ -48,6 +48,52 @@ pub enum Command {
     /// points of a stand table, with the model beside the measured and any
     /// reference (e.g. predicted) values: table, JSON, broomstick plots.
     Calibrate(CalibrateArgs),
+    /// Transient torsional dynamics of the case's string rotating off
+    /// bottom (in progress: the reduced model only): top drive with PI
+    /// speed control started from rest, wall friction static above
+    /// kinetic; time series, torque envelope, stick-slip index, plots.
+    Simulate(SimulateArgs),
+}
+
+/// `simulate` arguments.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// The case.
+    #[command(flatten)]
+    pub source: CaseSource,
+    /// Simulated time, s.
+    #[arg(long, default_value_t = 60.0)]
+    pub duration: f64,
+    /// Top-drive set speed, rev/min.
+    #[arg(long, default_value_t = 60.0)]
+    pub rpm: f64,
+    /// Static over kinetic friction.
+    #[arg(long, default_value_t = 1.0)]
+    pub static_ratio: f64,
+    /// Speed up to which the static friction holds, rev/min.
+    #[arg(long, default_value_t = 1.0)]
+    pub static_speed: f64,
+    /// Top-drive rotary inertia, kg·m².
+    #[arg(long, default_value_t = 1000.0)]
+    pub top_drive_inertia: f64,
+    /// Element length of the dynamics mesh, m (tool joints smeared).
+    #[arg(long, default_value_t = 5.0)]
+    pub element: f64,
+    /// Viscous fluid damping of the rotation, N·m·s per metre of string.
+    #[arg(long, default_value_t = 0.2)]
+    pub damping: f64,
+    /// Speed-controller bandwidth, rad/s.
+    #[arg(long, default_value_t = 5.0)]
+    pub bandwidth: f64,
+    /// Motor torque limit, N·m (default three times the soft-string torque).
+    #[arg(long)]
+    pub torque_limit: Option<f64>,
+    /// Interval of the written time series, s.
+    #[arg(long, default_value_t = 0.05)]
+    pub output_step: f64,
+    /// Output options.
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// The case of `interpret` and `calibrate`, with the rig's block weight.

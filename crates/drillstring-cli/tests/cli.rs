@@ -810,3 +810,40 @@ fn ingest_aligns_a_second_source_by_cross_correlation() {
     let store = rigdata::store::Store::open(&db).unwrap();
     assert_eq!(store.time_samples("other", "hookload", 0.0, 1e9).unwrap().iter().map(|p| p.0).collect::<Vec<_>>(), vec![50.0, 51.0]);
 }
+
+#[test]
+fn simulate_rotates_the_string_off_bottom() {
+    // `simulate` on the small J-well (2,000 m), 5 m elements, the top drive
+    // to 30 rpm from rest, 60 s. Static = kinetic friction: the start-up
+    // transient dies in the fluid damping (0.2 N·m·s/m), the bit turns at the
+    // set speed (stick-slip index < 0.05) and the surface torque settles to
+    // the soft string's plus the damping's c Ω L within 2 %. Static friction
+    // 1.5× the kinetic up to 35 rpm: the bit sticks and slips (index > 0.5,
+    // its speed down to 0). Files: time series, envelope, summary, plots.
+    let dir = tmp("simulate");
+    let case = data("small.toml");
+    let run_sim = |extra: &[&str]| -> serde_json::Value {
+        let out_dir = dir.join(extra.len().to_string());
+        let base = ["simulate", case.to_str().unwrap(), "--duration", "60", "--rpm", "30", "--json", "--out", out_dir.to_str().unwrap()];
+        let out = run(&[&base[..], extra].concat());
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        for f in ["simulate.csv", "simulate_envelope.csv", "simulate.json", "simulate_time.png", "simulate_envelope.svg"] {
+            assert!(out_dir.join(f).exists(), "{f}");
+        }
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let steady = run_sim(&[]);
+    let half = &steady["second_half"];
+    assert!(half["stick_slip_index"].as_f64().unwrap() < 0.05, "{half}");
+    assert!((half["bit_rpm_mean"].as_f64().unwrap() - 30.0).abs() < 0.3, "{half}");
+    let omega = 30.0 / 60.0 * std::f64::consts::TAU;
+    let expected = steady["soft_string_torque_n_m"].as_f64().unwrap() + 0.2 * omega * 2000.0;
+    let surface = 0.5 * (half["surface_torque_max_n_m"].as_f64().unwrap() + half["surface_torque_min_n_m"].as_f64().unwrap());
+    assert!((surface / expected - 1.0).abs() < 0.02, "{surface} vs {expected}");
+    assert!(steady["real_time_factor"].as_f64().unwrap() > 0.0);
+    let slipping = run_sim(&["--static-ratio", "1.5", "--static-speed", "35"]);
+    let half = &slipping["second_half"];
+    assert!(half["stick_slip_index"].as_f64().unwrap() > 0.5 && half["bit_rpm_min"].as_f64().unwrap() <= 0.01, "{half}");
+    let bad = run(&["simulate", case.to_str().unwrap(), "--static-ratio", "0.5"]);
+    assert_eq!(bad.status.code(), Some(2));
+}

@@ -15,6 +15,7 @@ mod check;
 mod import_witsml;
 mod ingest;
 mod interpret;
+mod simulate;
 mod spline_stiff;
 mod stiff;
 mod survey;
@@ -39,6 +40,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Synth(a) => synth::run(&a),
         Command::Interpret(a) => interpret::run(&a),
         Command::Calibrate(a) => calibrate::run(&a),
+        Command::Simulate(a) => simulate::run(&a),
         Command::Example => {
             std::io::stdout().lock().write_all(case::EXAMPLE_CASE.as_bytes()).map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?;
             Ok(())
