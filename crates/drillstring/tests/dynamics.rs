@@ -486,7 +486,7 @@ fn a_top_drive_holds_its_speed_and_bounds_stick_slip_as_predicted() {
     let (wc, rc, mu_s, mu_k, omega_s, c) = (240.0, 0.0635, 0.3, 0.21, 1.0, 0.2);
     let string = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: n }], 0.0).unwrap();
     let dx: Vec<f64> = (0..n).map(|i| 0.5 * string.length[i] + if i + 1 < n { 0.5 * string.length[i + 1] } else { 0.0 }).collect();
-    let line = string.clone().with_top_node(1000.0);
+    let line = string.clone().with_top_node(1000.0, 0.0);
     // Node 1 is the top drive; the string's nodes are 2..=n+1.
     let friction: Vec<Friction> = (0..n)
         .map(|i| Friction { node: i + 2, static_limit: mu_s * wc * rc * dx[i], kinetic: mu_k * wc * rc * dx[i], threshold: 0.0, decay: omega_s })
@@ -694,4 +694,57 @@ fn heave_in_slips_drives_the_bit_as_the_continuous_bar_says() {
     }
     eprintln!("heave: bit amplitude {amplitude:.4} m vs H/|cos kL| {expected:.4} m");
     assert!((amplitude / expected - 1.0).abs() < 0.02, "{amplitude} vs {expected}");
+}
+
+#[test]
+fn a_stand_pulled_on_a_hook_spring() {
+    // 2,000 m of 5-in pipe (buoyed 240 N/m, no wall friction) hanging from
+    // a hook and top drive of 30 t on a suspension of 5 MN/m below the
+    // block. (1) Hanging still, from slack springs with damping: the hook
+    // sinks W/k_h and the bit W/k_h + the string's stretch Σ T_e/k_e, W the
+    // whole weight (hook included), within 0.1 %. (2) A stand of 27 m pulled
+    // at 0.5 m/s with 0.25 m/s² ramps: the block travels 27 m exactly
+    // (Simpson per step, steps at the corners), and after it the bit has
+    // come up 27 m within 1 mm.
+    use drillstring::dynamics::block::BlockProfile;
+    let a = area(0.127, 0.108_61);
+    let (l, n, hook, k_h, w) = (2000.0, 200, 30e3, 5e6, 240.0);
+    let line = Line::new(&[LineSection { length: l, stiffness: E * a, inertia: RHO * a, elements: n }], 0.0).unwrap().with_top_node(hook, k_h);
+    let g = 9.80665;
+    let mut gravity: Vec<f64> =
+        (0..=n).map(|i| if i == 0 { hook * g } else { w * 0.5 * (line.length[i] + line.length.get(i + 1).copied().unwrap_or(0.0)) }).collect();
+    gravity[0] += w * 0.5 * line.length[1];
+    let total: f64 = gravity.iter().sum();
+    let stretch: f64 = {
+        let mut below = total - gravity[0];
+        let mut s = 0.0;
+        for i in 1..=n {
+            s += below / line.spring[i];
+            below -= gravity[i];
+        }
+        s
+    };
+    let w1 = TAU * line.natural_frequencies(1)[0];
+    let damping: Vec<f64> = line.mass.iter().map(|m| 2.0 * 0.2 * w1 * m).collect();
+    let dt = 0.005;
+    let mut s = State::at_rest(&line);
+    let mut gen = GeneralisedAlpha::new(&line, &s, 0.9);
+    let loads = NodeLoads { external: &gravity, damping: &damping, ..NodeLoads::default() };
+    while s.time < 120.0 {
+        gen.step(&line, &mut s, dt, 0.0, &loads);
+    }
+    let (hook_sink, bit_sink) = (s.u[0], s.u[n]);
+    eprintln!("hook {hook_sink:.5} m vs {:.5}; bit {bit_sink:.5} m vs {:.5}", total / k_h, total / k_h + stretch);
+    assert!((hook_sink / (total / k_h) - 1.0).abs() < 1e-3);
+    assert!((bit_sink / (total / k_h + stretch) - 1.0).abs() < 1e-3);
+    let stand = BlockProfile::Stand { length: 27.0, speed: -0.5, accel: 0.25, start: 1.0 };
+    let (mut block, t0, bit0) = (0.0, s.time, s.u[n]);
+    while s.time < t0 + 120.0 {
+        let next = stand.advance(block, s.time - t0, dt);
+        gen.step(&line, &mut s, dt, next, &loads);
+        block = next;
+    }
+    eprintln!("block {block:.9} m; bit came up {:.5} m", bit0 - s.u[n]);
+    assert!((block + 27.0).abs() < 1e-9, "{block}");
+    assert!((bit0 - s.u[n] - 27.0).abs() < 1e-3, "{}", bit0 - s.u[n]);
 }

@@ -43,7 +43,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let model = SoftStringModel::new(&mesh, &case.soft).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
     let soft = model.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
     let n = chains.torsion.len();
-    let line = chains.torsion.clone().with_top_node(a.top_drive_inertia);
+    let line = chains.torsion.clone().with_top_node(a.top_drive_inertia, 0.0);
     let static_speed = a.static_speed / 60.0 * std::f64::consts::TAU;
     let friction: Vec<Friction> = (0..n)
         .map(|i| {

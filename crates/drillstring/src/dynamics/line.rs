@@ -105,13 +105,15 @@ impl Line {
         Ok(Line { mass, spring, length })
     }
 
-    /// The same chain with a free node on top of rotary inertia (or mass)
-    /// `inertia` — the top drive, driven by a torque instead of a
-    /// prescribed angle: it becomes node 1, tied to the old node 1 by the
-    /// first element and to the (now unused) prescribed top by nothing.
-    pub fn with_top_node(mut self, inertia: f64) -> Line {
-        self.mass.insert(0, inertia.max(f64::MIN_POSITIVE));
-        self.spring.insert(0, 0.0);
+    /// The same chain with a free node on top of mass (or rotary inertia)
+    /// `mass`, tied to the prescribed top by a spring `stiffness` (N/m or
+    /// N·m/rad) and to the old node 1 by the first element: with stiffness
+    /// 0 the top drive, driven by a torque instead of a prescribed angle;
+    /// with the hook's suspension stiffness, the hook and top drive hanging
+    /// from a block that moves as prescribed.
+    pub fn with_top_node(mut self, mass: f64, stiffness: f64) -> Line {
+        self.mass.insert(0, mass.max(f64::MIN_POSITIVE));
+        self.spring.insert(0, stiffness.max(0.0));
         self.length.insert(0, 0.0);
         self
     }
