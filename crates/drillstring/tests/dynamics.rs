@@ -715,15 +715,8 @@ fn a_stand_pulled_on_a_hook_spring() {
         (0..=n).map(|i| if i == 0 { hook * g } else { w * 0.5 * (line.length[i] + line.length.get(i + 1).copied().unwrap_or(0.0)) }).collect();
     gravity[0] += w * 0.5 * line.length[1];
     let total: f64 = gravity.iter().sum();
-    let stretch: f64 = {
-        let mut below = total - gravity[0];
-        let mut s = 0.0;
-        for i in 1..=n {
-            s += below / line.spring[i];
-            below -= gravity[i];
-        }
-        s
-    };
+    // Element i (from node i − 1 to node i) carries the weight of nodes i.. below it.
+    let stretch: f64 = (1..=n).map(|i| gravity[i..].iter().sum::<f64>() / line.spring[i]).sum();
     let w1 = TAU * line.natural_frequencies(1)[0];
     let damping: Vec<f64> = line.mass.iter().map(|m| 2.0 * 0.2 * w1 * m).collect();
     let dt = 0.005;
