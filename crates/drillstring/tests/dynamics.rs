@@ -318,6 +318,33 @@ fn off_bottom_stick_slip_meets_the_aarsnes_shor_bounds() {
     assert!(last.0 > 180.0, "without damping the cycle persists: {minima:?}");
 }
 
+/// The string of the Stribeck tests: 4,000 m of 5-in pipe on the low side
+/// of a horizontal hole (w_c 240 N/m, r_c 63.5 mm), 400 elements, friction
+/// decaying from μ_s 0.3 to μ_k 0.21 with ω_s = 1 rad/s, fluid damping
+/// 0.2 N·m·s a metre: its chain, the string length each node stands for,
+/// the friction at its nodes (numbered from `first`), and Ω_c.
+struct StribeckString {
+    line: Line,
+    dx: Vec<f64>,
+    friction: Vec<Friction>,
+    critical: f64,
+}
+
+const STRIBECK_DAMPING: f64 = 0.2;
+
+fn stribeck_string(first: usize) -> StribeckString {
+    let j = polar(0.127, 0.108_61);
+    let n = 400;
+    let (wc, rc, mu_s, mu_k, omega_s) = (240.0, 0.0635, 0.3, 0.21, 1.0);
+    let line = Line::new(&[LineSection { length: 4000.0, stiffness: G * j, inertia: RHO * j, elements: n }], 0.0).unwrap();
+    let dx: Vec<f64> = (0..n).map(|i| 0.5 * line.length[i] + if i + 1 < n { 0.5 * line.length[i + 1] } else { 0.0 }).collect();
+    let friction = (0..n)
+        .map(|i| Friction { node: i + first, static_limit: mu_s * wc * rc * dx[i], kinetic: mu_k * wc * rc * dx[i], threshold: 0.0, decay: omega_s })
+        .collect();
+    let critical = omega_s * (rc * wc * (mu_s - mu_k) / (STRIBECK_DAMPING * omega_s)).ln();
+    StribeckString { line, dx, friction, critical }
+}
+
 #[test]
 fn stick_slip_stops_above_the_rpm_the_damping_and_friction_decay_predict() {
     // 4,000 m of 5-in pipe on the low side of a horizontal hole (w_c 240
@@ -331,15 +358,8 @@ fn stick_slip_stops_above_the_rpm_the_damping_and_friction_decay_predict() {
     // perturbation: at 0.9 Ω_c it grows into stick-slip (the bit stops);
     // at 1.1 Ω_c it dies out (the bit's swing over the last 20 s below 1 %
     // of Ω); at 1.3 Ω_c without the damping it grows into stick-slip.
-    let j = polar(0.127, 0.108_61);
-    let (l, n) = (4000.0, 400);
-    let (wc, rc, mu_s, mu_k, omega_s, c) = (240.0, 0.0635, 0.3, 0.21, 1.0, 0.2);
-    let line = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: n }], 0.0).unwrap();
-    let dx: Vec<f64> = (0..n).map(|i| 0.5 * line.length[i] + if i + 1 < n { 0.5 * line.length[i + 1] } else { 0.0 }).collect();
-    let friction: Vec<Friction> = (0..n)
-        .map(|i| Friction { node: i + 1, static_limit: mu_s * wc * rc * dx[i], kinetic: mu_k * wc * rc * dx[i], threshold: 0.0, decay: omega_s })
-        .collect();
-    let critical = omega_s * (rc * wc * (mu_s - mu_k) / (c * omega_s)).ln();
+    let StribeckString { line, dx, friction, critical } = stribeck_string(1);
+    let (l, n, c) = (4000.0, line.len(), STRIBECK_DAMPING);
     assert!((critical - 1.92).abs() < 0.01, "{critical}");
     let run = |omega: f64, damped: bool| -> (f64, f64) {
         let damping: Vec<f64> = dx.iter().map(|d| if damped { c * d } else { 0.0 }).collect();
@@ -481,18 +501,12 @@ fn a_top_drive_holds_its_speed_and_bounds_stick_slip_as_predicted() {
     // checked: on this string (velocity weakening along all 4,000 m) it
     // does not cure the stick-slip (docs/dynamics.md).
     use drillstring::dynamics::top_drive::TopDrive;
-    let j = polar(0.127, 0.108_61);
-    let (l, n) = (4000.0, 400);
-    let (wc, rc, mu_s, mu_k, omega_s, c) = (240.0, 0.0635, 0.3, 0.21, 1.0, 0.2);
-    let string = Line::new(&[LineSection { length: l, stiffness: G * j, inertia: RHO * j, elements: n }], 0.0).unwrap();
-    let dx: Vec<f64> = (0..n).map(|i| 0.5 * string.length[i] + if i + 1 < n { 0.5 * string.length[i + 1] } else { 0.0 }).collect();
-    let line = string.clone().with_top_node(1000.0, 0.0);
     // Node 1 is the top drive; the string's nodes are 2..=n+1.
-    let friction: Vec<Friction> = (0..n)
-        .map(|i| Friction { node: i + 2, static_limit: mu_s * wc * rc * dx[i], kinetic: mu_k * wc * rc * dx[i], threshold: 0.0, decay: omega_s })
-        .collect();
-    let damping: Vec<f64> = std::iter::once(0.0).chain(dx.iter().map(|d| c * d)).collect();
-    let critical = omega_s * (rc * wc * (mu_s - mu_k) / (c * omega_s)).ln();
+    let StribeckString { line: string, dx, friction, critical } = stribeck_string(2);
+    let (l, n) = (4000.0, string.len());
+    let j = polar(0.127, 0.108_61);
+    let line = string.clone().with_top_node(1000.0, 0.0);
+    let damping: Vec<f64> = std::iter::once(0.0).chain(dx.iter().map(|d| STRIBECK_DAMPING * d)).collect();
     let steady_torque = |omega: f64| -> f64 { (0..n).map(|i| friction[i].limit(omega) + damping[i + 1] * omega).sum() };
     let dt = line.stable_step();
     // Returns the top drive's final speed and, over the last 20 s, its mean
