@@ -170,6 +170,11 @@ fn element_system(e: &LateralElement, plane: usize) -> ([[f64; 4]; 4], [f64; 4])
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
 pub(super) const DOF: usize = 4;
 
+/// Half-bandwidth of the system: an element couples a plane's (u, θ) at
+/// its two nodes, DOF + 1 apart at most (u₁ at the first node to θ₁ at the
+/// second); the wall couples u₁ and u₂ of a node, 2 apart.
+const HALF_BANDWIDTH: usize = DOF + 1;
+
 /// Steps by which the wall is stiffened to its final penalty (×10 each).
 const STIFFENING_STAGES: usize = 4;
 
@@ -186,8 +191,9 @@ const WALL_ONSET: f64 = 1e-3;
 /// softer wall are solved (they only find which nodes touch).
 const STAGE_TOLERANCE: f64 = 1e-6;
 
-/// Stiffening steps from a given start (its contacts are nearly right).
-const WARM_STAGES: usize = 4;
+/// Newton steps tried with the final wall from a given start before the
+/// staged solve takes over.
+const WARM_ATTEMPT: usize = 30;
 
 /// Growth of the squared residual allowed to a step that lowers the energy.
 const RESIDUAL_GROWTH: f64 = 4.0;
@@ -221,7 +227,7 @@ impl LateralProblem {
     /// every node) and the load vector, without the wall or the supports.
     fn assemble(&self) -> (Banded, Vec<f64>) {
         let n = self.nodes() * DOF;
-        let mut k = Banded::zeros(n, 2 * DOF - 1, 2 * DOF - 1);
+        let mut k = Banded::zeros(n, HALF_BANDWIDTH, HALF_BANDWIDTH);
         let mut f = vec![0.0; n];
         for (e_idx, e) in self.elements.iter().enumerate() {
             for plane in 0..2 {
@@ -288,15 +294,27 @@ impl LateralProblem {
     /// Solves for the offsets, starting from `start` (m per node) or, when
     /// None, from [`LateralProblem::guess`]. The two end nodes are held on the
     /// hole's axis, moment-free. See [`LateralProblem::relax`] for the
-    /// method; a given start is taken to be near (its wall is stiffened in
-    /// fewer steps).
+    /// method; a given start is taken to be near: Newton with the final wall
+    /// from it first (a few steps when its contacts are right), the staged
+    /// solve from the same start if that does not converge.
     pub fn solve(&self, start: Option<&[[f64; 2]]>, options: &LateralOptions) -> LateralSolution {
         let mut sys = self.prepare(start, options);
-        let stages = if start.is_some() { WARM_STAGES } else { STIFFENING_STAGES };
         let held = self.centred_ends();
         let wall = Wall { penalty: &sys.penalty, width: &sys.width };
-        let (iterations, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, sys.tol, options.max_iterations);
-        self.finish(&sys, iterations, res)
+        let mut iterations = 0;
+        if start.is_some() {
+            // A start near the answer: the final wall at once, Newton's
+            // step first; the staged solve from the same start if it fails.
+            let x0 = sys.x.clone();
+            let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, 0, PSEUDO_TIME_NEWTON, sys.tol, options.max_iterations.min(WARM_ATTEMPT));
+            iterations += its;
+            if res <= sys.tol {
+                return self.finish(&sys, iterations, res);
+            }
+            sys.x = x0;
+        }
+        let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, STIFFENING_STAGES, PSEUDO_TIME_START, sys.tol, options.max_iterations);
+        self.finish(&sys, iterations + its, res)
     }
 
     /// The unknowns held at the ends: the offsets of the first and last nodes.
@@ -397,11 +415,15 @@ impl LateralProblem {
     /// energy of the conservative part, J: ½ xᵀK x − fᵀx plus the wall's
     /// stored energy (the rotating pipe's friction is left out).
     pub(super) fn residual(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64], held: &[usize]) -> (Vec<f64>, f64) {
-        let kx = k.mul(x);
+        self.residual_with(&k.mul(x), f, wall, x, held)
+    }
+
+    /// [`LateralProblem::residual`] with K x given.
+    fn residual_with(&self, kx: &[f64], f: &[f64], wall: &Wall, x: &[f64], held: &[usize]) -> (Vec<f64>, f64) {
         let mut energy = 0.0;
         let mut r: Vec<f64> = f
             .iter()
-            .zip(&kx)
+            .zip(kx)
             .zip(x)
             .map(|((fi, kxi), xi)| {
                 energy += 0.5 * xi * kxi - fi * xi;
@@ -446,12 +468,24 @@ impl LateralProblem {
     /// which nodes touch before the stiff one pins them). Globalised by
     /// pseudo-transient continuation: each step solves (J + D/Δt) Δx = r,
     /// an implicit step of the flow D ẋ = r with D the stiffness diagonal;
-    /// Δt grows tenfold after a full step and shrinks after a cut one, until
-    /// the step is Newton's. Where compression makes the tangent indefinite,
+    /// Δt starts at `dt_start`, grows tenfold after a full step and shrinks
+    /// after a cut one, until the step is Newton's; it carries over from one
+    /// stage to the next. Where compression makes the tangent indefinite,
     /// a small Δt keeps the step a descent of the energy. Returns the
     /// iterations and the final residual (N).
     #[allow(clippy::too_many_arguments)]
-    fn relax(&self, k: &Banded, f: &[f64], wall: &Wall, held: &[usize], x: &mut Vec<f64>, stages: usize, tol: f64, max_iterations: usize) -> (usize, f64) {
+    fn relax(
+        &self,
+        k: &Banded,
+        f: &[f64],
+        wall: &Wall,
+        held: &[usize],
+        x: &mut Vec<f64>,
+        stages: usize,
+        dt_start: f64,
+        tol: f64,
+        max_iterations: usize,
+    ) -> (usize, f64) {
         let n = x.len();
         let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
         let inertia: Vec<f64> = (0..n).map(|d| k.get(d, d).abs()).collect();
@@ -459,15 +493,16 @@ impl LateralProblem {
         let merit = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
         let mut iterations = 0;
         let mut res = f64::INFINITY;
+        let mut dt = dt_start;
         for stage in (0..=stages).rev() {
             let soft = 10f64.powi(-(stage as i32));
             let stage_penalty: Vec<f64> = wall.penalty.iter().map(|p| p * soft).collect();
             let stage_wall = Wall { penalty: &stage_penalty, width: wall.width };
             let stage_tol = if stage == 0 { tol } else { tol.max(STAGE_TOLERANCE * load_scale) };
-            let (mut r, mut e0) = self.residual(k, f, &stage_wall, x, held);
+            let mut kx = k.mul(x);
+            let (mut r, mut e0) = self.residual_with(&kx, f, &stage_wall, x, held);
             res = norm_inf(&r);
             let stage_start = iterations;
-            let mut dt = PSEUDO_TIME_START;
             while res > stage_tol && iterations - stage_start < max_iterations {
                 iterations += 1;
                 let mut jac = k.clone();
@@ -499,24 +534,27 @@ impl LateralProblem {
                 // within bounds (the energy leaves out the rotating pipe's
                 // friction, so it alone is no guide).
                 let m0 = merit(&r);
+                let kdx = k.mul(&dx);
                 let mut step = 1.0;
                 let mut accepted = None;
                 for _ in 0..LINE_SEARCH_HALVINGS {
                     let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
-                    let (r_trial, e1) = self.residual(k, f, &stage_wall, &trial, held);
+                    let kx_trial: Vec<f64> = kx.iter().zip(&kdx).map(|(a, d)| a + step * d).collect();
+                    let (r_trial, e1) = self.residual_with(&kx_trial, f, &stage_wall, &trial, held);
                     let m1 = merit(&r_trial);
                     if m1.is_finite() && (m1 < m0 || (m1 < RESIDUAL_GROWTH * m0 && e1 <= e0 - 1e-4 * step * descent)) {
-                        accepted = Some((trial, r_trial, e1));
+                        accepted = Some((trial, kx_trial, r_trial, e1));
                         break;
                     }
                     step *= 0.5;
                 }
-                let Some((trial, r_trial, e1)) = accepted else {
+                let Some((trial, kx_trial, r_trial, e1)) = accepted else {
                     dt *= 0.1;
                     continue;
                 };
                 dt = if step == 1.0 { (dt * 10.0).min(PSEUDO_TIME_NEWTON) } else { dt * step.max(0.1) };
                 *x = trial;
+                kx = kx_trial;
                 res = norm_inf(&r_trial);
                 r = r_trial;
                 e0 = e1;
