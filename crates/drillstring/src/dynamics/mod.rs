@@ -12,9 +12,12 @@
 //! bending stress,
 //! sweeps and the `simulate` / `sweep` commands.
 
+pub mod bit_rock;
 pub mod block;
+pub mod drilling;
 pub mod fatigue;
 pub mod line;
 pub mod string_chain;
 pub mod surge;
+pub mod sweep;
 pub mod top_drive;

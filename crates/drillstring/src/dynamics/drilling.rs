@@ -1,0 +1,311 @@
+//! Drilling on bottom with the reduced axial–torsional model
+//! (`docs/dynamics.md`, "On bottom"): the string's axial and torsional
+//! chains coupled at every node by the wall's Coulomb friction, split
+//! between sliding and rotation by the node's own velocity, and at the bit
+//! by a bit–rock law. The hook holds a constant tension (the string's
+//! buoyed weight less the set WOB: a driller on the brake, or an
+//! autodriller in WOB mode) and the top drive turns under its PI speed
+//! controller. The bit rests on the hole's bottom through a rock spring;
+//! the bottom deepens at the law's rate of penetration. Integrated
+//! explicitly (semi-implicit Euler) at the stable step of both chains.
+
+use super::bit_rock::BitLaw;
+use super::line::{explicit_step, Friction, Line, NodeLoads, State};
+use super::string_chain::StringChains;
+use super::top_drive::TopDrive;
+use crate::error::ModelError;
+use std::f64::consts::TAU;
+
+/// Sweeps of the steady WOB's fixed point (the drag's share is small).
+const STEADY_SWEEPS: usize = 20;
+
+/// The wall's contact at a string node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodeContact {
+    /// Normal force, N (the soft string's, for the operation).
+    pub normal: f64,
+    /// Axial and rotational friction factors.
+    pub mu_axial: f64,
+    /// Rotational friction factor.
+    pub mu_rotational: f64,
+    /// Contact radius, m.
+    pub radius: f64,
+}
+
+/// The string, its contacts, the bit and the damping of a drilling run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drilling {
+    /// The string's chains (node 0 below the surface, the bit last).
+    pub chains: StringChains,
+    /// The wall's contact at each chain node.
+    pub contacts: Vec<NodeContact>,
+    /// The bit–rock law.
+    pub bit: BitLaw,
+    /// Rock stiffness under the bit, N/m.
+    pub rock_stiffness: f64,
+    /// Viscous damping of axial motion per metre of string, N·s/m².
+    pub axial_damping: f64,
+    /// Viscous damping of rotation per metre of string, N·m·s/m.
+    pub torsional_damping: f64,
+    /// Static over kinetic friction at the wall.
+    pub static_ratio: f64,
+    /// Sliding speed up to which the wall's static friction holds, m/s.
+    pub static_speed: f64,
+}
+
+/// The rig's set points and actuators.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Controls {
+    /// Top-drive set speed, rev/min.
+    pub rpm: f64,
+    /// Set weight on bit, N: the hook holds the string's buoyed weight less this.
+    pub wob: f64,
+    /// The top drive (inertia, controller, torque limit).
+    pub top_drive: TopDrive,
+    /// Mass of the hook and top drive moving with the string, kg.
+    pub hook_mass: f64,
+    /// The bit's speed at the start, as a share of the set speed below it
+    /// (the perturbation of the steady state that shows whether it is
+    /// stable; 0 for none).
+    pub perturbation: f64,
+}
+
+/// One written sample of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sample {
+    /// Time, s.
+    pub time: f64,
+    /// Tension at the top of the string, N.
+    pub hookload: f64,
+    /// Torque at the top of the string, N·m.
+    pub surface_torque: f64,
+    /// Weight on bit, N.
+    pub wob: f64,
+    /// Torque on bit, N·m.
+    pub bit_torque: f64,
+    /// Top-drive speed, rev/min.
+    pub top_rpm: f64,
+    /// Bit speed, rev/min.
+    pub bit_rpm: f64,
+    /// Bit axial speed, m/s (down-hole positive).
+    pub bit_speed: f64,
+    /// Hole drilled since the start, m.
+    pub drilled: f64,
+}
+
+/// Statistics of the second half of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunStats {
+    /// Stick-slip index (max − min)/(2 mean) of the bit's speed.
+    pub stick_slip_index: f64,
+    /// Lowest and highest bit speed, rev/min.
+    pub bit_rpm_min: f64,
+    /// Highest bit speed, rev/min.
+    pub bit_rpm_max: f64,
+    /// Mean, standard deviation, lowest and highest WOB, N.
+    pub wob_mean: f64,
+    /// Standard deviation of WOB, N.
+    pub wob_std: f64,
+    /// Lowest WOB, N.
+    pub wob_min: f64,
+    /// Highest WOB, N.
+    pub wob_max: f64,
+    /// Share of the samples with the bit off the bottom (bit bounce).
+    pub off_bottom_share: f64,
+    /// Mean surface torque, N·m.
+    pub surface_torque_mean: f64,
+    /// Mean friction torque (surface less bit torque, seed 004's), N·m.
+    pub friction_torque_mean: f64,
+    /// Mean rate of penetration, m/s.
+    pub rop_mean: f64,
+}
+
+/// A run's samples, statistics and cost.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// Written samples.
+    pub samples: Vec<Sample>,
+    /// Statistics over the second half.
+    pub stats: RunStats,
+    /// Integration step, s.
+    pub step: f64,
+}
+
+impl Drilling {
+    /// Checks the model's parameters.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let bad = |m: String| Err(ModelError::Invalid { item: "drilling dynamics".into(), message: m });
+        self.bit.validate().or_else(bad)?;
+        if self.contacts.len() != self.chains.torsion.len() {
+            return bad(format!("{} contacts for {} nodes", self.contacts.len(), self.chains.torsion.len()));
+        }
+        let ok = |v: f64| v.is_finite() && v >= 0.0;
+        if !(ok(self.rock_stiffness) && self.rock_stiffness > 0.0 && ok(self.axial_damping) && ok(self.torsional_damping) && ok(self.static_speed)) {
+            return bad("rock stiffness must be positive; damping and static speed non-negative".into());
+        }
+        if !(self.static_ratio.is_finite() && self.static_ratio >= 1.0) {
+            return bad(format!("static over kinetic wall friction must be at least 1, got {}", self.static_ratio));
+        }
+        if self.contacts.iter().any(|c| !(ok(c.normal) && ok(c.mu_axial) && ok(c.mu_rotational) && ok(c.radius))) {
+            return bad("wall forces, friction factors and radii must be non-negative".into());
+        }
+        Ok(())
+    }
+
+    /// Integrates `duration` s from the steady state under `controls`,
+    /// writing a sample every `output_step` s; `progress` is told the
+    /// simulated time now and then.
+    pub fn run(&self, controls: &Controls, duration: f64, output_step: f64, progress: &mut dyn FnMut(f64)) -> Result<Run, ModelError> {
+        self.validate()?;
+        let bad = |m: String| Err(ModelError::Invalid { item: "drilling run".into(), message: m });
+        if !(duration.is_finite() && duration > 0.0 && output_step.is_finite() && output_step > 0.0) {
+            return bad("duration and output step must be positive".into());
+        }
+        if !(controls.rpm.is_finite() && controls.rpm > 0.0 && controls.wob.is_finite() && controls.wob > 0.0) {
+            return bad(format!("set speed and WOB must be positive, got {} rpm and {} N", controls.rpm, controls.wob));
+        }
+        let n = self.chains.torsion.len();
+        let axial = self.chains.axial.clone().with_top_node(controls.hook_mass, 0.0);
+        let torsion = self.chains.torsion.clone().with_top_node(controls.top_drive.inertia, 0.0);
+        let omega = controls.rpm / 60.0 * TAU;
+        let weight: f64 = self.chains.gravity.iter().sum();
+        let hook_tension = weight - controls.wob;
+        let mut a = State::at_rest(&axial);
+        let mut t = State::at_rest(&torsion);
+        let mut td = controls.top_drive;
+        let tributary = |i: usize, line: &Line| 0.5 * (line.length[i] + line.length.get(i + 1).copied().unwrap_or(0.0));
+        let axial_damping: Vec<f64> = (0..=n).map(|i| if i == 0 { 0.0 } else { self.axial_damping * tributary(i, &axial) }).collect();
+        let torsional_damping: Vec<f64> = (0..=n).map(|i| if i == 0 { 0.0 } else { self.torsional_damping * tributary(i, &torsion) }).collect();
+        // The steady state: every node turning at Ω and sinking at the ROP,
+        // the string twisted by the bit torque, the wall's and the fluid's
+        // below, and stretched by the weight below less the WOB and the
+        // fluid's drag; the WOB is the set one less the whole drag (a fixed
+        // point: the ROP depends on it).
+        let drag: f64 = axial_damping.iter().sum();
+        let mut wob = controls.wob;
+        for _ in 0..STEADY_SWEEPS {
+            wob = (controls.wob - drag * self.bit.rate_of_penetration(wob, omega)).max(0.0);
+        }
+        let rop = self.bit.rate_of_penetration(wob, omega);
+        let wall_torque = |i: usize| self.contacts[i].mu_rotational * self.contacts[i].normal * self.contacts[i].radius;
+        let surface_torque = self.bit.torque(wob, omega) + (0..n).map(|i| wall_torque(i) + torsional_damping[i + 1] * omega).sum::<f64>();
+        let (mut below_force, mut below_torque) = (weight - wob - drag * rop, surface_torque);
+        for e in 1..=n {
+            a.u[e] = a.u[e - 1] + below_force / axial.spring[e];
+            t.u[e] = t.u[e - 1] - below_torque / torsion.spring[e];
+            below_force -= self.chains.gravity[e - 1] - axial_damping[e] * rop;
+            below_torque -= wall_torque(e - 1) + torsional_damping[e] * omega;
+        }
+        t.v.iter_mut().for_each(|v| *v = omega);
+        t.v[n] = omega * (1.0 - controls.perturbation);
+        a.v.iter_mut().for_each(|v| *v = rop);
+        td.integral = surface_torque / td.ki.max(f64::MIN_POSITIVE);
+        let mut bottom = a.u[n] - wob / self.rock_stiffness;
+        let start_bottom = bottom;
+        // The rock spring on the bit's mass bounds the step too.
+        let bit_mass = axial.mass[n];
+        let rock_step = 0.9 * 2.0 / ((2.0 * axial.spring[n] + self.rock_stiffness) / bit_mass).sqrt();
+        let dt = axial.stable_step().min(torsion.stable_step()).min(rock_step);
+        let steps = (duration / dt).ceil() as u64;
+        let every = ((output_step / dt).round() as u64).max(1);
+        let mut axial_external: Vec<f64> = std::iter::once(-hook_tension).chain(self.chains.gravity.iter().copied()).collect();
+        let mut torsion_external = vec![0.0; n + 1];
+        let still = Friction { node: 0, static_limit: 0.0, kinetic: 0.0, threshold: 0.0, decay: 0.0 };
+        let mut axial_friction: Vec<Friction> = (1..=n).map(|i| Friction { node: i + 1, ..still }).collect();
+        let mut torsion_friction: Vec<Friction> = (1..=n).map(|i| Friction { node: i + 1, ..still }).collect();
+        let (mut work_a, mut work_t) = (Vec::new(), Vec::new());
+        let mut samples = Vec::with_capacity((steps / every + 2) as usize);
+        let gravity_bit = self.chains.gravity[n - 1];
+        for k in 0..steps {
+            let wob = (self.rock_stiffness * (a.u[n] - bottom)).max(0.0);
+            axial_external[n] = gravity_bit - wob;
+            // The wall's friction, split by each node's sliding velocity.
+            for (i, c) in self.contacts.iter().enumerate() {
+                let (va, vr) = (a.v[i + 1], t.v[i + 1] * c.radius);
+                let speed = va.hypot(vr);
+                let (fa, ft) = if speed <= self.static_speed {
+                    (self.static_ratio * c.mu_axial * c.normal, self.static_ratio * c.mu_rotational * c.normal * c.radius)
+                } else {
+                    (c.mu_axial * c.normal * va.abs() / speed, c.mu_rotational * c.normal * c.radius * vr.abs() / speed)
+                };
+                axial_friction[i].static_limit = fa;
+                axial_friction[i].kinetic = fa;
+                torsion_friction[i].static_limit = ft;
+                torsion_friction[i].kinetic = ft;
+            }
+            // The bit: its law's torque at the present weight, on top of the
+            // wall's at the bit node (static up to the static sliding speed
+            // at the bit's contact radius).
+            let bit = &mut torsion_friction[n - 1];
+            bit.static_limit += self.bit.torque(wob, 0.0);
+            bit.kinetic += self.bit.torque(wob, t.v[n]);
+            bit.threshold = self.static_speed / self.contacts[n - 1].radius.max(1e-3);
+            torsion_external[0] = td.torque(omega, t.v[0], dt);
+            let bit_speed = t.v[n];
+            explicit_step(&axial, &mut a, dt, 0.0, &NodeLoads { external: &axial_external, damping: &axial_damping, friction: &axial_friction }, &mut work_a);
+            explicit_step(
+                &torsion,
+                &mut t,
+                dt,
+                0.0,
+                &NodeLoads { external: &torsion_external, damping: &torsional_damping, friction: &torsion_friction },
+                &mut work_t,
+            );
+            if wob > 0.0 {
+                bottom += self.bit.rate_of_penetration(wob, bit_speed) * dt;
+            }
+            if k % every == 0 || k + 1 == steps {
+                let to_rpm = 60.0 / TAU;
+                samples.push(Sample {
+                    time: t.time,
+                    hookload: -axial.element_force(&a.u, 0.0, 1),
+                    surface_torque: torsion.element_force(&t.u, 0.0, 1),
+                    wob,
+                    bit_torque: if t.v[n] == 0.0 {
+                        torsion.element_force(&t.u, 0.0, n).clamp(0.0, self.bit.torque(wob, 0.0))
+                    } else {
+                        self.bit.torque(wob, t.v[n])
+                    },
+                    top_rpm: t.v[0] * to_rpm,
+                    bit_rpm: t.v[n] * to_rpm,
+                    bit_speed: a.v[n],
+                    drilled: bottom - start_bottom,
+                });
+                progress(t.time);
+            }
+            if !(a.u[n].is_finite() && t.u[n].is_finite()) {
+                return bad(format!("the integration blew up at {:.3} s (step {dt:.2e} s)", t.time));
+            }
+        }
+        let stats = RunStats::of(&samples, 0.5 * duration);
+        Ok(Run { samples, stats, step: dt })
+    }
+}
+
+impl RunStats {
+    /// The statistics of the samples from `from` s on.
+    pub fn of(samples: &[Sample], from: f64) -> RunStats {
+        let tail: Vec<&Sample> = samples.iter().filter(|s| s.time >= from).collect();
+        let count = tail.len().max(1) as f64;
+        let mean = |f: &dyn Fn(&Sample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / count;
+        let (bit_rpm_min, bit_rpm_max) = tail.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| (lo.min(s.bit_rpm), hi.max(s.bit_rpm)));
+        let bit_mean = mean(&|s| s.bit_rpm);
+        let wob_mean = mean(&|s| s.wob);
+        let wob_std = mean(&|s| (s.wob - wob_mean).powi(2)).sqrt();
+        let (wob_min, wob_max) = tail.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| (lo.min(s.wob), hi.max(s.wob)));
+        let span = tail.last().zip(tail.first()).map_or(0.0, |(l, f)| l.time - f.time);
+        RunStats {
+            stick_slip_index: if bit_mean > 0.0 { (bit_rpm_max - bit_rpm_min) / (2.0 * bit_mean) } else { f64::NAN },
+            bit_rpm_min,
+            bit_rpm_max,
+            wob_mean,
+            wob_std,
+            wob_min,
+            wob_max,
+            off_bottom_share: tail.iter().filter(|s| s.wob <= 0.0).count() as f64 / count,
+            surface_torque_mean: mean(&|s| s.surface_torque),
+            friction_torque_mean: mean(&|s| s.surface_torque - s.bit_torque),
+            rop_mean: if span > 0.0 { tail.last().zip(tail.first()).map_or(0.0, |(l, f)| (l.drilled - f.drilled) / span) } else { 0.0 },
+        }
+    }
+}

@@ -1,0 +1,139 @@
+//! On-bottom drilling with the reduced axial–torsional model (issue 9):
+//! steady drilling against the bit–rock law's closed forms, and the RPM
+//! above which a velocity-weakening bit stops stick-slip, from the modal
+//! energy balance derived in docs/dynamics.md ("On bottom").
+
+use drillstring::dynamics::bit_rock::BitLaw;
+use drillstring::dynamics::drilling::{Controls, Drilling, NodeContact};
+use drillstring::dynamics::line::{Line, LineSection};
+use drillstring::dynamics::string_chain::StringChains;
+use drillstring::dynamics::sweep::{sweep, SweepLimits};
+use drillstring::dynamics::top_drive::TopDrive;
+use std::f64::consts::{PI, TAU};
+
+const LENGTH: f64 = 2000.0;
+const ELEMENTS: usize = 400;
+/// Torsional damping of the stability map's runs, N·m·s per metre of string.
+const DAMPING: f64 = 0.04;
+/// Torsional damping of the steady drilling run, N·m·s per metre (enough
+/// to hold the depth-of-cut law's axial–torsional loop stable).
+const STEADY_DAMPING: f64 = 0.5;
+
+/// 2,000 m of 5-in pipe (0.127 × 0.1086 m, steel) hanging in a vertical
+/// hole (no wall contact) in 400 elements, with `bit` at its end and
+/// `damping` N·m·s per metre on the rotation.
+fn vertical_pipe(bit: BitLaw, damping: f64) -> Drilling {
+    let (od, id): (f64, f64) = (0.127, 0.1086);
+    let area = PI / 4.0 * (od * od - id * id);
+    let polar = PI / 32.0 * (od.powi(4) - id.powi(4));
+    let (e, g, rho) = (207e9, 79.3e9, 7850.0);
+    let section = |stiffness: f64, inertia: f64| LineSection { length: LENGTH, stiffness, inertia, elements: ELEMENTS };
+    let h = LENGTH / ELEMENTS as f64;
+    let w = rho * area * 9.80665;
+    let gravity = (0..ELEMENTS).map(|i| if i + 1 < ELEMENTS { w * h } else { 0.5 * w * h }).collect();
+    let chains = StringChains {
+        axial: Line::new(&[section(e * area, rho * area)], 0.0).unwrap(),
+        torsion: Line::new(&[section(g * polar, rho * polar)], 0.0).unwrap(),
+        gravity,
+        contact_radius: vec![od / 2.0; ELEMENTS],
+        md: (1..=ELEMENTS).map(|i| i as f64 * h).collect(),
+    };
+    Drilling {
+        contacts: vec![NodeContact { normal: 0.0, mu_axial: 0.25, mu_rotational: 0.25, radius: od / 2.0 }; ELEMENTS],
+        chains,
+        bit,
+        rock_stiffness: 1e8,
+        axial_damping: 5.0,
+        torsional_damping: damping,
+        static_ratio: 1.0,
+        static_speed: 0.01,
+    }
+}
+
+fn controls(rpm: f64, wob: f64) -> Controls {
+    Controls { rpm, wob, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1 }
+}
+
+#[test]
+fn steady_drilling_meets_the_depth_of_cut_law() {
+    // Detournay–Defourny law (ε 150 MPa, a 0.108 m, ζ 0.6, W_f 20 kN,
+    // μγ 0.5), 100 kN set at 120 rpm, the bit started 30 % slow (the
+    // disturbance runs through the axial–torsional loop of the law's
+    // ROP): over the second half of 30 s the mean
+    // WOB is the set weight less the axial damping's drag c_a L ROP, the
+    // ROP d Ω/2π with d = (W − W_f)/(ζ ε a), the surface torque the law's
+    // ½ a ((W − W_f)/ζ + μγ W_f) plus the fluid's c L Ω (tolerance 1 %).
+    let law = BitLaw::DepthOfCut { radius: 0.108, energy: 150e6, zeta: 0.6, contact_weight: 20e3, contact_friction: 0.5 };
+    let model = vertical_pipe(law, STEADY_DAMPING);
+    let run = model.run(&Controls { perturbation: 0.3, ..controls(120.0, 100e3) }, 30.0, 0.01, &mut |_| {}).unwrap();
+    let st = run.stats;
+    let omega = 4.0 * PI;
+    // The steady state's own WOB: set less the damping's drag at its ROP
+    // (a fixed point: the ROP depends on the WOB).
+    let mut wob = 100e3;
+    for _ in 0..20 {
+        wob = 100e3 - model.axial_damping * LENGTH * law.rate_of_penetration(wob, omega);
+    }
+    let rop = law.rate_of_penetration(wob, omega);
+    let torque = law.torque(wob, omega) + STEADY_DAMPING * LENGTH * omega;
+    eprintln!(
+        "WOB {:.0} N (expected {wob:.0}), ROP {:.3} m/h ({:.3}), surface torque {:.0} N·m ({torque:.0}), WOB std {:.1} N, SSI {:.2e}",
+        st.wob_mean,
+        st.rop_mean * 3600.0,
+        rop * 3600.0,
+        st.surface_torque_mean,
+        st.wob_std,
+        st.stick_slip_index
+    );
+    assert!((st.wob_mean / wob - 1.0).abs() < 0.01);
+    assert!((st.rop_mean / rop - 1.0).abs() < 0.01);
+    assert!((st.surface_torque_mean / torque - 1.0).abs() < 0.01);
+    assert!(st.stick_slip_index < 0.01 && st.off_bottom_share == 0.0);
+}
+
+/// Ω_c = ω_s ln(2 W r_e Δμ / (c L ω_s)), rad/s: above it the fluid's
+/// modal damping c L/2 exceeds the bit's negative damping −dT/dΩ.
+fn critical_speed(wob: f64, law: &BitLaw) -> f64 {
+    let BitLaw::Friction { effective_radius, mu_static, mu_kinetic, decay, .. } = *law else { unreachable!() };
+    decay * (2.0 * wob * effective_radius * (mu_static - mu_kinetic) / (DAMPING * LENGTH * decay)).ln()
+}
+
+#[test]
+fn the_stability_map_shows_stick_slip_below_the_critical_rpm() {
+    // A velocity-weakening bit (μ_s 0.7 → μ_k 0.5, ω_s 2 rad/s, r_e
+    // 0.072 m; no penetration, so the WOB holds) on a lightly damped string
+    // (c L/2 = 40 N·m·s, well below the pipe's impedance ρ c J ≈ 300, as
+    // the modal balance assumes): Ω_c is 55.2 rpm at 100 kN and 76.2 rpm
+    // at 300 kN. The sweep over 40, 75, 120 rpm × 100, 300 kN, 40 s each
+    // from the perturbed steady state: below 0.8 Ω_c the bit stops
+    // (stick-slip), above 1.25 Ω_c the perturbation dies out (stick-slip
+    // index < 0.05); 75 rpm at 300 kN (0.98 Ω_c) is not judged. The
+    // recommended window starts at 75 rpm for 100 kN and leaves out
+    // 40 rpm and takes in 120 rpm for 300 kN.
+    let law = BitLaw::Friction { effective_radius: 0.072, mu_static: 0.7, mu_kinetic: 0.5, decay: 2.0, drillability: 0.0 };
+    let model = vertical_pipe(law, DAMPING);
+    let rpms = [40.0, 75.0, 120.0];
+    let wobs = [100e3, 300e3];
+    let map = sweep(&[(wobs[0], model.clone()), (wobs[1], model)], &rpms, &controls(1.0, 1.0), 40.0, &SweepLimits::default()).unwrap();
+    for p in &map.points {
+        let critical = critical_speed(p.wob, &law) * 60.0 / TAU;
+        eprintln!(
+            "{:.0} rpm, {:.0} kN (Ω_c {critical:.1} rpm): SSI {:.3}, bit {:.1}–{:.1} rpm, {:?}",
+            p.rpm,
+            p.wob / 1e3,
+            p.stats.stick_slip_index,
+            p.stats.bit_rpm_min,
+            p.stats.bit_rpm_max,
+            p.class
+        );
+        if p.rpm < 0.8 * critical {
+            assert!(p.stats.bit_rpm_min <= 0.0, "below Ω_c the bit should stop: {p:?}");
+        } else if p.rpm > 1.25 * critical {
+            assert!(p.stats.stick_slip_index < 0.05, "above Ω_c the perturbation should die out: {p:?}");
+        }
+    }
+    let ranges = |w: usize| map.windows[w].ranges.clone();
+    assert_eq!(ranges(0).first().map(|r| r.0), Some(75.0), "{:?}", map.windows);
+    let safe = |w: usize, rpm: f64| ranges(w).iter().any(|r| r.0 <= rpm && rpm <= r.1);
+    assert!(!safe(1, 40.0) && safe(1, 120.0), "{:?}", map.windows);
+}
