@@ -48,11 +48,19 @@ pub enum Command {
     /// points of a stand table, with the model beside the measured and any
     /// reference (e.g. predicted) values: table, JSON, broomstick plots.
     Calibrate(CalibrateArgs),
-    /// Transient torsional dynamics of the case's string rotating off
-    /// bottom (in progress: the reduced model only): top drive with PI
-    /// speed control started from rest, wall friction static above
-    /// kinetic; time series, torque envelope, stick-slip index, plots.
+    /// Transient dynamics of the case's string with the reduced
+    /// axial–torsional model: rotating off bottom (torsion, the top drive
+    /// started from rest) or drilling on bottom (`--on-bottom`: axial and
+    /// torsional chains coupled by the wall's friction and a bit–rock law);
+    /// top drive with PI speed control, wall friction static above
+    /// kinetic; time series, envelopes, stick-slip index, WOB
+    /// fluctuation, plots.
     Simulate(SimulateArgs),
+    /// RPM × WOB sweep of on-bottom drilling runs in parallel: the stability
+    /// map (stick-slip index, WOB fluctuation, friction torque), each pair
+    /// classed safe, warning or danger, and the recommended RPM windows;
+    /// table, CSV, JSON and a heat map.
+    Sweep(SweepArgs),
 }
 
 /// `simulate` arguments.
@@ -67,10 +75,71 @@ pub struct SimulateArgs {
     /// Top-drive set speed, rev/min.
     #[arg(long, default_value_t = 60.0)]
     pub rpm: f64,
-    /// Static over kinetic friction.
+    /// Drill on bottom (axial and torsional chains, the bit–rock law) instead of rotating off bottom.
+    #[arg(long)]
+    pub on_bottom: bool,
+    /// Set weight on bit on bottom, with its unit.
+    #[arg(long, default_value = "20 klbf")]
+    pub wob: String,
+    /// The bit's speed at the start on bottom, as a share below the set speed (a perturbation of the steady state).
+    #[arg(long, default_value_t = 0.1)]
+    pub perturbation: f64,
+    /// Interval of the written time series, s.
+    #[arg(long, default_value_t = 0.05)]
+    pub output_step: f64,
+    /// The dynamics' settings.
+    #[command(flatten)]
+    pub dynamics: DynamicsArgs,
+    /// The bit–rock law (on bottom).
+    #[command(flatten)]
+    pub bit: BitArgs,
+    /// Output options.
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// `sweep` arguments.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The case.
+    #[command(flatten)]
+    pub source: CaseSource,
+    /// Set speeds, rev/min: "first:last:step" or a list "40,60,80".
+    #[arg(long, default_value = "40:200:20")]
+    pub rpm: String,
+    /// Set weights on bit with their unit: "first:last:step unit" or a list "10,20,30 klbf".
+    #[arg(long, default_value = "10:40:10 klbf")]
+    pub wob: String,
+    /// Simulated time of each pair, s (statistics over its second half).
+    #[arg(long, default_value_t = 30.0)]
+    pub duration: f64,
+    /// The bit's speed at the start, as a share below the set speed.
+    #[arg(long, default_value_t = 0.1)]
+    pub perturbation: f64,
+    /// Largest stick-slip index of a safe pair.
+    #[arg(long, default_value_t = 0.3)]
+    pub max_stick_slip: f64,
+    /// Largest WOB fluctuation (standard deviation over mean) of a safe pair.
+    #[arg(long, default_value_t = 0.15)]
+    pub max_wob_fluctuation: f64,
+    /// The dynamics' settings.
+    #[command(flatten)]
+    pub dynamics: DynamicsArgs,
+    /// The bit–rock law.
+    #[command(flatten)]
+    pub bit: BitArgs,
+    /// Output options.
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// Settings of the transient models shared by `simulate` and `sweep`.
+#[derive(Debug, Args)]
+pub struct DynamicsArgs {
+    /// Static over kinetic wall friction.
     #[arg(long, default_value_t = 1.0)]
     pub static_ratio: f64,
-    /// Speed up to which the static friction holds, rev/min.
+    /// Speed up to which the static friction holds, rev/min (on bottom, as a sliding speed at the pipe's contact radius).
     #[arg(long, default_value_t = 1.0)]
     pub static_speed: f64,
     /// Top-drive rotary inertia, kg·m².
@@ -82,18 +151,59 @@ pub struct SimulateArgs {
     /// Viscous fluid damping of the rotation, N·m·s per metre of string.
     #[arg(long, default_value_t = 0.2)]
     pub damping: f64,
+    /// Viscous fluid damping of axial motion, N·s/m per metre of string (on bottom).
+    #[arg(long, default_value_t = 5.0)]
+    pub axial_damping: f64,
     /// Speed-controller bandwidth, rad/s.
     #[arg(long, default_value_t = 5.0)]
     pub bandwidth: f64,
     /// Motor torque limit, N·m (default three times the soft-string torque).
     #[arg(long)]
     pub torque_limit: Option<f64>,
-    /// Interval of the written time series, s.
+}
+
+/// The bit–rock law and the rock under the bit.
+#[derive(Debug, Args)]
+pub struct BitArgs {
+    /// Bit–rock law: friction (T = μ(Ω) r_e W, Stribeck decay) or depth-of-cut (Detournay–Defourny).
+    #[arg(long, value_enum, default_value_t = BitLawKind::Friction)]
+    pub bit_law: BitLawKind,
+    /// Bit friction factor at rest (friction law).
+    #[arg(long, default_value_t = 0.8)]
+    pub bit_mu_static: f64,
+    /// Bit friction factor sliding fast (friction law).
+    #[arg(long, default_value_t = 0.5)]
+    pub bit_mu_kinetic: f64,
+    /// Decay speed of the bit's friction, rev/min (friction law).
+    #[arg(long, default_value_t = 20.0)]
+    pub bit_decay_rpm: f64,
+    /// Depth of cut per revolution per kN of WOB, mm (friction law).
     #[arg(long, default_value_t = 0.05)]
-    pub output_step: f64,
-    /// Output options.
-    #[command(flatten)]
-    pub output: OutputArgs,
+    pub drillability_mm_per_kn: f64,
+    /// Rock's intrinsic specific energy, MPa (depth-of-cut law).
+    #[arg(long, default_value_t = 150.0)]
+    pub rock_energy_mpa: f64,
+    /// Cutters' force ratio ζ (depth-of-cut law).
+    #[arg(long, default_value_t = 0.6)]
+    pub zeta: f64,
+    /// Weight the wear flats carry, kN (depth-of-cut law).
+    #[arg(long, default_value_t = 20.0)]
+    pub contact_weight_kn: f64,
+    /// Wear flats' friction μγ (depth-of-cut law).
+    #[arg(long, default_value_t = 0.5)]
+    pub contact_friction: f64,
+    /// Rock stiffness under the bit, MN/m.
+    #[arg(long, default_value_t = 100.0)]
+    pub rock_stiffness_mn_per_m: f64,
+}
+
+/// A bit–rock law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum BitLawKind {
+    /// Friction torque with a Stribeck decay; depth of cut proportional to WOB.
+    Friction,
+    /// Cutting and wear-flat contact (Detournay and Defourny).
+    DepthOfCut,
 }
 
 /// The case of `interpret` and `calibrate`, with the rig's block weight.

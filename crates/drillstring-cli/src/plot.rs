@@ -247,6 +247,107 @@ pub fn write_panels(base: &Path, charts: &[Chart]) -> Result<(), String> {
     write_stack(base, charts, 420)
 }
 
+/// A grid of coloured cells, each with a label (a stability map): cell
+/// (i, j) at `x[i]`, `y[j]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeatMap {
+    /// Title.
+    pub title: String,
+    /// X-axis label.
+    pub x_label: String,
+    /// Y-axis label.
+    pub y_label: String,
+    /// Column values, ascending.
+    pub x: Vec<f64>,
+    /// Row values, ascending.
+    pub y: Vec<f64>,
+    /// Per row, per column: the colour (an index into [`HEAT`]) and the label.
+    pub cells: Vec<Vec<(usize, String)>>,
+    /// The colours' meanings, for the legend.
+    pub legend: Vec<String>,
+}
+
+/// Cell colours: green, amber, red.
+pub const HEAT: [RGBColor; 3] = [RGBColor(120, 200, 120), RGBColor(245, 200, 90), RGBColor(225, 100, 90)];
+
+fn draw_heat_map<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, map: &HeatMap) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let (nx, ny) = (map.x.len().max(1), map.y.len().max(1));
+    let mut ctx = ChartBuilder::on(&root)
+        .caption(&map.title, ("sans-serif", 24))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(80)
+        .build_cartesian_2d(-0.5..nx as f64 - 0.5, -0.5..ny as f64 - 0.5)
+        .map_err(e)?;
+    let label = |values: &[f64], v: f64| {
+        let i = v.round();
+        if (v - i).abs() < 1e-6 && i >= 0.0 {
+            values.get(i as usize).map_or(String::new(), |x| format!("{x}"))
+        } else {
+            String::new()
+        }
+    };
+    ctx.configure_mesh()
+        .disable_mesh()
+        .x_labels(nx)
+        .y_labels(ny)
+        .x_label_formatter(&|v| label(&map.x, *v))
+        .y_label_formatter(&|v| label(&map.y, *v))
+        .x_desc(map.x_label.as_str())
+        .y_desc(map.y_label.as_str())
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()
+        .map_err(e)?;
+    for (j, row) in map.cells.iter().enumerate() {
+        for (i, (colour, text)) in row.iter().enumerate() {
+            let (x, y) = (i as f64, j as f64);
+            let fill = HEAT[colour % HEAT.len()];
+            ctx.draw_series(std::iter::once(Rectangle::new([(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)], fill.filled()))).map_err(e)?;
+            ctx.draw_series(std::iter::once(Rectangle::new([(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)], WHITE.stroke_width(1)))).map_err(e)?;
+            let style = ("sans-serif", 13)
+                .into_font()
+                .color(&BLACK)
+                .pos(plotters::style::text_anchor::Pos::new(plotters::style::text_anchor::HPos::Center, plotters::style::text_anchor::VPos::Center));
+            ctx.draw_series(std::iter::once(Text::new(text.clone(), (x, y), style))).map_err(e)?;
+        }
+    }
+    for (k, name) in map.legend.iter().enumerate() {
+        let colour = HEAT[k % HEAT.len()];
+        ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+            .map_err(e)?
+            .label(name.as_str())
+            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], colour.filled()));
+    }
+    if !map.legend.is_empty() {
+        ctx.configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(e)?;
+    }
+    root.present().map_err(e)?;
+    Ok(())
+}
+
+/// Writes `<base>.png` and `<base>.svg` of a heat map.
+pub fn write_heat_map(base: &Path, map: &HeatMap) -> Result<(), String> {
+    register_font();
+    let png = base.with_extension("png");
+    let svg = base.with_extension("svg");
+    let size = (1100, 800);
+    draw_heat_map(BitMapBackend::new(&png, size).into_drawing_area(), map).map_err(|m| format!("{}: {m}", png.display()))?;
+    draw_heat_map(SVGBackend::new(&svg, size).into_drawing_area(), map).map_err(|m| format!("{}: {m}", svg.display()))?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

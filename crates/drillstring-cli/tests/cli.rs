@@ -847,3 +847,66 @@ fn simulate_rotates_the_string_off_bottom() {
     let bad = run(&["simulate", case.to_str().unwrap(), "--static-ratio", "0.5"]);
     assert_eq!(bad.status.code(), Some(2));
 }
+
+#[test]
+fn simulate_drills_on_bottom_and_sweep_maps_stability() {
+    // `simulate --on-bottom` on the small J-well (2,000 m, 5 m elements):
+    // 10 klbf at 120 rpm with the depth-of-cut law, 30 s from the
+    // perturbed steady state. It settles (stick-slip index < 0.05, the bit
+    // on bottom throughout); the mean hookload and surface torque within
+    // 2 % of the soft string's for rotary drilling with that WOB (plus the
+    // fluid damping's c Ω L on the torque); the ROP the law's at the mean
+    // WOB within 1 %. `sweep` over 2 speeds × 2 WOBs writes its table,
+    // map and windows; malformed set points are refused.
+    let dir = tmp("on-bottom");
+    let case = data("small.toml");
+    let out_dir = dir.join("simulate");
+    let out = run(&[
+        "simulate",
+        case.to_str().unwrap(),
+        "--on-bottom",
+        "--wob",
+        "10 klbf",
+        "--rpm",
+        "120",
+        "--duration",
+        "30",
+        "--bit-law",
+        "depth-of-cut",
+        "--json",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["simulate.csv", "simulate_envelope.csv", "simulate.json", "simulate_time.png", "simulate_envelope.svg", "simulate_tension_envelope.png"] {
+        assert!(out_dir.join(f).exists(), "{f}");
+    }
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let half = &j["second_half"];
+    let get = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k} in {v}"));
+    assert!(get(half, "stick_slip_index") < 0.05 && get(half, "off_bottom_share") == 0.0, "{half}");
+    let soft = &j["soft_string"];
+    let omega = 120.0 / 60.0 * std::f64::consts::TAU;
+    assert!((get(half, "hookload_mean_n") / get(soft, "hookload_n") - 1.0).abs() < 0.02, "{j}");
+    let torque = get(soft, "surface_torque_n_m") + 0.2 * omega * 2000.0;
+    assert!((get(half, "surface_torque_mean_n_m") / torque - 1.0).abs() < 0.02, "{j}");
+    // Depth-of-cut law defaults: ε 150 MPa, ζ 0.6, W_f 20 kN, a the hole's radius (8.5 in).
+    let a = 8.5 * 0.0254 / 2.0;
+    let rop = (get(half, "wob_mean_n") - 20e3).max(0.0) / (0.6 * 150e6 * a) * 2.0;
+    assert!((get(half, "rop_mean_m_s") / rop - 1.0).abs() < 0.01, "ROP {} vs {rop}", get(half, "rop_mean_m_s"));
+    let sweep_dir = dir.join("sweep");
+    let out =
+        run(&["sweep", case.to_str().unwrap(), "--rpm", "30,120", "--wob", "5,20 klbf", "--duration", "10", "--json", "--out", sweep_dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["sweep.csv", "sweep.json", "stability_map.png", "stability_map.svg"] {
+        assert!(sweep_dir.join(f).exists(), "{f}");
+    }
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(j["points"].as_array().unwrap().len(), 4, "{j}");
+    assert_eq!(j["windows"].as_array().unwrap().len(), 2, "{j}");
+    assert!(j["points"].as_array().unwrap().iter().all(|p| ["safe", "warning", "danger"].contains(&p["class"].as_str().unwrap())));
+    for bad in [["--rpm", "200:100:10"], ["--wob", "5,20"], ["--rpm", "abc"]] {
+        let out = run(&["sweep", case.to_str().unwrap(), bad[0], bad[1], "--out", sweep_dir.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}: {}", String::from_utf8_lossy(&out.stderr));
+    }
+}

@@ -4,7 +4,7 @@
 //! energy balance derived in docs/dynamics.md ("On bottom").
 
 use drillstring::dynamics::bit_rock::BitLaw;
-use drillstring::dynamics::drilling::{Controls, Drilling, NodeContact};
+use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact};
 use drillstring::dynamics::line::{Line, LineSection};
 use drillstring::dynamics::string_chain::StringChains;
 use drillstring::dynamics::sweep::{sweep, SweepLimits};
@@ -37,16 +37,13 @@ fn vertical_pipe(bit: BitLaw, damping: f64) -> Drilling {
         gravity,
         contact_radius: vec![od / 2.0; ELEMENTS],
         md: (1..=ELEMENTS).map(|i| i as f64 * h).collect(),
+        mesh_node: (1..=ELEMENTS).collect(),
     };
     Drilling {
         contacts: vec![NodeContact { normal: 0.0, mu_axial: 0.25, mu_rotational: 0.25, radius: od / 2.0 }; ELEMENTS],
         chains,
         bit,
-        rock_stiffness: 1e8,
-        axial_damping: 5.0,
-        torsional_damping: damping,
-        static_ratio: 1.0,
-        static_speed: 0.01,
+        parameters: DrillingParameters { rock_stiffness: 1e8, axial_damping: 5.0, torsional_damping: damping, static_ratio: 1.0, static_speed: 0.01 },
     }
 }
 
@@ -72,7 +69,7 @@ fn steady_drilling_meets_the_depth_of_cut_law() {
     // (a fixed point: the ROP depends on the WOB).
     let mut wob = 100e3;
     for _ in 0..20 {
-        wob = 100e3 - model.axial_damping * LENGTH * law.rate_of_penetration(wob, omega);
+        wob = 100e3 - model.parameters.axial_damping * LENGTH * law.rate_of_penetration(wob, omega);
     }
     let rop = law.rate_of_penetration(wob, omega);
     let torque = law.torque(wob, omega) + STEADY_DAMPING * LENGTH * omega;

@@ -413,7 +413,7 @@ fn slow_pickup_and_rotation_settle_to_the_soft_string() {
     // averaged likewise, within 2 % of the soft string's.
     let (traj, string, hole, fluid) = er_well();
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, 22_840.0 * FT, &MeshOptions { step: 10.0, joint_nodes: false }).unwrap();
-    let chains = string_chains(&mesh).unwrap();
+    let chains = string_chains(&mesh, 0.0).unwrap();
     let model = SoftStringModel::new(&mesh, &SoftStringOptions::default()).unwrap();
     let n = chains.torsion.len();
     let mu = |i: usize, rotational: bool| {

@@ -12,6 +12,7 @@ macro_rules! outln {
 mod broomstick;
 mod calibrate;
 mod check;
+mod drilling;
 mod import_witsml;
 mod ingest;
 mod interpret;
@@ -19,6 +20,7 @@ mod simulate;
 mod spline_stiff;
 mod stiff;
 mod survey;
+mod sweep;
 mod synth;
 mod td;
 
@@ -41,6 +43,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Interpret(a) => interpret::run(&a),
         Command::Calibrate(a) => calibrate::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
         Command::Example => {
             std::io::stdout().lock().write_all(case::EXAMPLE_CASE.as_bytes()).map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))?;
             Ok(())

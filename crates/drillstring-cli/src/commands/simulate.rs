@@ -1,20 +1,31 @@
-//! `drillstring simulate CASE`: transient torsional dynamics of the case's
-//! string rotating off bottom (issue 9, in progress): the top drive started
-//! from rest to `--rpm` under its PI speed controller, wall friction from
-//! the soft string's contact forces (static `--static-ratio` × the case's
-//! rotational factor up to `--static-speed`, kinetic the case's above),
-//! viscous fluid damping `--damping` a metre, on a mesh of `--element` m,
-//! integrated explicitly at the stable step. Writes the time series, the
-//! along-string torque envelope, a summary and plots.
+//! `drillstring simulate CASE`: transient dynamics of the case's string
+//! with the reduced axial–torsional model (issue 9), integrated explicitly
+//! at the stable step on a mesh of `--element` m.
+//!
+//! - Off bottom (default): the torsional chain, the top drive started from
+//!   rest to `--rpm` under its PI speed controller, wall friction from the
+//!   soft string's contact forces (static `--static-ratio` × the case's
+//!   rotational factor up to `--static-speed`, kinetic the case's above),
+//!   viscous fluid damping `--damping` a metre.
+//! - On bottom (`--on-bottom`): the axial and torsional chains coupled by
+//!   the wall's friction and the bit–rock law, the hook holding the
+//!   string's weight less `--wob`, started from the steady state with the
+//!   bit `--perturbation` slow.
+//!
+//! Writes the time series, the along-string envelope, a summary and plots.
 
+use super::drilling as shared;
 use super::{case_model_mesh, load_case, out_dir, without_nulls, write_file, write_streamed};
+use crate::case::Case;
 use crate::cli::SimulateArgs;
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
+use crate::units::Quantity;
 use anyhow::Result;
 use drillstring::dynamics::line::{explicit_step, Friction, NodeLoads, State};
 use drillstring::dynamics::string_chain::string_chains;
 use drillstring::dynamics::top_drive::TopDrive;
+use drillstring::mesh::Mesh;
 use drillstring::soft_string::{LoadCase, SoftStringModel};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
@@ -22,53 +33,43 @@ use std::io::{IsTerminal, Write};
 
 pub fn run(a: &SimulateArgs) -> Result<()> {
     let case = load_case(&a.source)?;
-    for (v, name) in [(a.duration, "duration"), (a.rpm, "rpm"), (a.output_step, "output-step"), (a.static_ratio, "static-ratio")] {
+    for (v, name) in [(a.duration, "duration"), (a.rpm, "rpm"), (a.output_step, "output-step")] {
         if !(v.is_finite() && v > 0.0) {
             anyhow::bail!("--{name} must be a positive number, got {v}");
         }
     }
-    if a.static_ratio < 1.0 {
-        anyhow::bail!("--static-ratio must be at least 1 (static friction is not below kinetic), got {}", a.static_ratio);
-    }
-    if !(a.element.is_finite() && a.element >= 0.5 && a.damping.is_finite() && a.damping >= 0.0) {
-        anyhow::bail!("--element must be at least 0.5 m and --damping non-negative");
-    }
+    shared::check(&a.dynamics)?;
     case_model_mesh(&case)?;
-    // The dynamics' own mesh: elements of --element m, tool joints smeared
-    // (a 0.5 m joint as its own element would set a 50 µs stable step).
-    let options = drillstring::mesh::MeshOptions { step: a.element, joint_nodes: false };
-    let mesh = drillstring::mesh::Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &options)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
-    let chains = string_chains(&mesh).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
+    let mesh = shared::mesh(&case, &a.dynamics)?;
+    if a.on_bottom {
+        return on_bottom(a, &case, &mesh);
+    }
+    let a_d = &a.dynamics;
+    let chains = string_chains(&mesh, shared::chain_length(a_d)).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
     let model = SoftStringModel::new(&mesh, &case.soft).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
     let soft = model.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
     let n = chains.torsion.len();
-    let line = chains.torsion.clone().with_top_node(a.top_drive_inertia, 0.0);
-    let static_speed = a.static_speed / 60.0 * std::f64::consts::TAU;
+    let line = chains.torsion.clone().with_top_node(a_d.top_drive_inertia, 0.0);
+    let static_speed = a_d.static_speed / 60.0 * std::f64::consts::TAU;
+    let wall = chains.lumped(&soft.nodes.iter().map(|n| n.wall_force_node).collect::<Vec<_>>());
     let friction: Vec<Friction> = (0..n)
         .map(|i| {
-            let kinetic = mesh.elements[i].mu_rotational * soft.nodes[i + 1].wall_force_node * chains.contact_radius[i];
-            Friction { node: i + 2, static_limit: a.static_ratio * kinetic, kinetic, threshold: static_speed, decay: 0.0 }
+            let kinetic = mesh.elements[chains.mesh_node[i] - 1].mu_rotational * wall[i] * chains.contact_radius[i];
+            Friction { node: i + 2, static_limit: a_d.static_ratio * kinetic, kinetic, threshold: static_speed, decay: 0.0 }
         })
         .collect();
     let set = a.rpm / 60.0 * std::f64::consts::TAU;
-    let limit = a.torque_limit.unwrap_or(3.0 * soft.nodes[0].torque.abs().max(1e3));
-    let mut td = TopDrive::stiff(a.top_drive_inertia, a.bandwidth, limit);
+    let limit = a_d.torque_limit.unwrap_or(3.0 * soft.nodes[0].torque.abs().max(1e3));
+    let mut td = TopDrive::stiff(a_d.top_drive_inertia, a_d.bandwidth, limit);
     let dt = line.stable_step();
     let steps = (a.duration / dt).ceil() as u64;
     let every = ((a.output_step / dt).round() as u64).max(1);
-    let bar = if std::io::stderr().is_terminal() && !a.output.json {
-        let pb = ProgressBar::new(steps);
-        pb.set_style(ProgressStyle::with_template("{bar:40} {msg} {eta}").expect("valid template"));
-        Some(pb)
-    } else {
-        None
-    };
+    let bar = progress_bar(steps, a.output.json);
     let mut s = State::at_rest(&line);
     let mut external = vec![0.0; n + 1];
     // Fluid damping a metre, lumped at the string's nodes (none on the top drive).
     let damping: Vec<f64> =
-        std::iter::once(0.0).chain((0..n).map(|i| a.damping * 0.5 * (line.length[i + 1] + line.length.get(i + 2).copied().unwrap_or(0.0)))).collect();
+        std::iter::once(0.0).chain((0..n).map(|i| a_d.damping * 0.5 * (line.length[i + 1] + line.length.get(i + 2).copied().unwrap_or(0.0)))).collect();
     let mut work = Vec::new();
     let mut rows: Vec<[f64; 5]> = Vec::new();
     let (mut t_min, mut t_max, mut t_sum) = (vec![f64::INFINITY; n + 1], vec![f64::NEG_INFINITY; n + 1], vec![0.0; n + 1]);
@@ -193,6 +194,184 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
             bmax,
             bmean,
             index,
+            t = d.torque.0
+        );
+    }
+    Ok(())
+}
+
+/// A progress bar of `len` steps on a terminal, none under `--json` or
+/// when standard error is not a terminal.
+fn progress_bar(len: u64, json: bool) -> Option<ProgressBar> {
+    (std::io::stderr().is_terminal() && !json).then(|| {
+        let pb = ProgressBar::new(len);
+        pb.set_style(ProgressStyle::with_template("{bar:40} {msg} {eta}").expect("valid template"));
+        pb
+    })
+}
+
+/// `simulate --on-bottom`: drilling with the bit–rock law.
+fn on_bottom(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
+    let wob = crate::units::parse(&a.wob, Quantity::Force).map_err(|m| anyhow::anyhow!("--wob: {m}"))?;
+    if wob.is_nan() || wob <= 0.0 {
+        anyhow::bail!("--wob must be positive, got '{}'", a.wob);
+    }
+    if !(a.perturbation.is_finite() && (0.0..1.0).contains(&a.perturbation)) {
+        anyhow::bail!("--perturbation must be at least 0 and below 1, got {}", a.perturbation);
+    }
+    let (model, soft) = shared::drilling_at(case, mesh, wob, a.rpm, &a.dynamics, &a.bit)?;
+    let controls = shared::controls(case, &a.dynamics, a.rpm, wob, a.perturbation, soft.surface_torque_n_m);
+    let bar = progress_bar((a.duration * 1e3).ceil() as u64, a.output.json);
+    let started = std::time::Instant::now();
+    let mut tick = |t: f64| {
+        if let Some(pb) = &bar {
+            pb.set_position((t * 1e3) as u64);
+            pb.set_message(format!("{t:.1} s simulated, {:.0}× real time", t / started.elapsed().as_secs_f64().max(1e-9)));
+        }
+    };
+    let run = model.run(&controls, a.duration, a.output_step, &mut tick).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
+    if let Some(pb) = bar {
+        pb.finish_and_clear();
+    }
+    let wall = started.elapsed().as_secs_f64();
+    let factor = a.duration / wall.max(1e-9);
+    out_dir(&a.output.out)?;
+    write_streamed(&a.output.out.join("simulate.csv"), |w| {
+        writeln!(w, "time_s,hookload_n,surface_torque_n_m,wob_n,bit_torque_n_m,top_rpm,bit_rpm,bit_axial_speed_m_s,drilled_m")?;
+        for r in &run.samples {
+            writeln!(
+                w,
+                "{},{},{},{},{},{},{},{},{}",
+                cell(r.time, 4),
+                cell(r.hookload, 1),
+                cell(r.surface_torque, 1),
+                cell(r.wob, 1),
+                cell(r.bit_torque, 1),
+                cell(r.top_rpm, 3),
+                cell(r.bit_rpm, 3),
+                cell(r.bit_speed, 6),
+                cell(r.drilled, 5)
+            )?;
+        }
+        Ok(())
+    })?;
+    let env = &run.envelope;
+    write_streamed(&a.output.out.join("simulate_envelope.csv"), |w| {
+        writeln!(w, "md_m,tension_min_n,tension_max_n,tension_mean_n,torque_min_n_m,torque_max_n_m,torque_mean_n_m")?;
+        for i in 0..env.md.len() {
+            writeln!(
+                w,
+                "{},{},{},{},{},{},{}",
+                cell(env.md[i], 2),
+                cell(env.tension_min[i], 1),
+                cell(env.tension_max[i], 1),
+                cell(env.tension_mean[i], 1),
+                cell(env.torque_min[i], 1),
+                cell(env.torque_max[i], 1),
+                cell(env.torque_mean[i], 1)
+            )?;
+        }
+        Ok(())
+    })?;
+    let st = &run.stats;
+    let summary = json!({
+        "case": case.title, "model": "axial and torsional chains on bottom", "integrator": "explicit (semi-implicit Euler)",
+        "bit_law": format!("{:?}", model.bit), "elements": model.chains.torsion.len(), "step_s": run.step, "duration_s": a.duration,
+        "wall_s": wall, "real_time_factor": factor, "set_rpm": a.rpm, "set_wob_n": wob,
+        "soft_string": {"hookload_n": soft.hookload_n, "surface_torque_n_m": soft.surface_torque_n_m},
+        "second_half": {"stick_slip_index": st.stick_slip_index, "bit_rpm_min": st.bit_rpm_min, "bit_rpm_max": st.bit_rpm_max,
+            "wob_mean_n": st.wob_mean, "wob_std_n": st.wob_std, "wob_min_n": st.wob_min, "wob_max_n": st.wob_max,
+            "wob_fluctuation": if st.wob_mean > 0.0 { st.wob_std / st.wob_mean } else { f64::NAN },
+            "off_bottom_share": st.off_bottom_share, "surface_torque_mean_n_m": st.surface_torque_mean, "hookload_mean_n": st.hookload_mean,
+            "friction_torque_mean_n_m": st.friction_torque_mean, "rop_mean_m_s": st.rop_mean},
+    });
+    write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
+    let d = Display::new(a.output.units);
+    if !a.output.no_plots {
+        let series = |f: &dyn Fn(&drillstring::dynamics::drilling::Sample) -> f64, label: &str, color: usize| Series {
+            label: label.into(),
+            points: run.samples.iter().map(|r| (r.time, f(r))).collect(),
+            style: Style::Line,
+            color,
+        };
+        let chart = |title: &str, y: String, s: Vec<Series>| Chart {
+            title: title.into(),
+            x_label: "time, s".into(),
+            y_label: y,
+            series: s,
+            y_down: false,
+            equal_axes: false,
+        };
+        plot::write_panels(
+            &a.output.out.join("simulate_time"),
+            &[
+                chart("Top and bit speed", "rpm".into(), vec![series(&|r| r.top_rpm, "top drive", 0), series(&|r| r.bit_rpm, "bit", 1)]),
+                chart(
+                    "Torque",
+                    format!("torque, {}", d.torque.0),
+                    vec![series(&|r| d.torque(r.surface_torque), "surface", 0), series(&|r| d.torque(r.bit_torque), "on bit", 1)],
+                ),
+                chart("Weight on bit", format!("WOB, {}", d.force.0), vec![series(&|r| d.force(r.wob), "WOB", 2)]),
+                chart("Hookload (string's top tension)", format!("hookload, {}", d.force.0), vec![series(&|r| d.force(r.hookload), "hookload", 3)]),
+            ],
+        )
+        .map_err(|e| anyhow::anyhow!(e))?;
+        let depth = |v: &[f64], scale: &dyn Fn(f64) -> f64, label: &str, color: usize, style: Style| Series {
+            label: label.into(),
+            points: (0..env.md.len()).map(|i| (scale(v[i]), d.len(env.md[i]))).collect(),
+            style,
+            color,
+        };
+        let torque = |v: f64| d.torque(v);
+        let force = |v: f64| d.force(v);
+        for (name, title, unit, scale, (lo, hi, mean)) in [
+            (
+                "simulate_envelope",
+                "Torque along the string (second half)",
+                d.torque.0,
+                &torque as &dyn Fn(f64) -> f64,
+                (&env.torque_min, &env.torque_max, &env.torque_mean),
+            ),
+            ("simulate_tension_envelope", "Tension along the string (second half)", d.force.0, &force, (&env.tension_min, &env.tension_max, &env.tension_mean)),
+        ] {
+            plot::write(
+                &a.output.out.join(name),
+                &Chart::depth(
+                    title.into(),
+                    unit.to_string(),
+                    format!("MD, {}", d.length.0),
+                    vec![depth(lo, scale, "min", 0, Style::Dashed), depth(hi, scale, "max", 1, Style::Dashed), depth(mean, scale, "mean", 2, Style::Line)],
+                ),
+            )
+            .map_err(|e| anyhow::anyhow!(e))?;
+        }
+    }
+    if a.output.json {
+        outln!("{}", serde_json::to_string_pretty(&without_nulls(summary))?);
+    } else {
+        outln!(
+            "{}: axial and torsional chains of {} elements drilling at {} rpm with {} {f}, {} s simulated in {wall:.2} s ({factor:.0}× real time, step {:.2} ms)",
+            case.title,
+            model.chains.torsion.len(),
+            a.rpm,
+            cell(d.force(wob), 1),
+            a.duration,
+            1e3 * run.step,
+            f = d.force.0
+        );
+        outln!(
+            "  second half: bit {:.1}–{:.1} rpm, stick-slip index {:.2}; WOB {} ± {} {f} ({:.1} %), off bottom {:.1} %; surface torque {} {t}, friction torque {} {t}; ROP {:.1} m/h",
+            st.bit_rpm_min,
+            st.bit_rpm_max,
+            st.stick_slip_index,
+            cell(d.force(st.wob_mean), 1),
+            cell(d.force(st.wob_std), 2),
+            100.0 * st.wob_std / st.wob_mean.max(f64::MIN_POSITIVE),
+            100.0 * st.off_bottom_share,
+            cell(d.torque(st.surface_torque_mean), 2),
+            cell(d.torque(st.friction_torque_mean), 2),
+            st.rop_mean * 3600.0,
+            f = d.force.0,
             t = d.torque.0
         );
     }

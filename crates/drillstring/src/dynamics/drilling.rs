@@ -11,9 +11,11 @@
 
 use super::bit_rock::BitLaw;
 use super::line::{explicit_step, Friction, Line, NodeLoads, State};
-use super::string_chain::StringChains;
+use super::string_chain::{string_chains, StringChains};
 use super::top_drive::TopDrive;
 use crate::error::ModelError;
+use crate::mesh::Mesh;
+use crate::soft_string::SoftStringResult;
 use std::f64::consts::TAU;
 
 /// Sweeps of the steady WOB's fixed point (the drag's share is small).
@@ -41,16 +43,8 @@ pub struct Drilling {
     pub contacts: Vec<NodeContact>,
     /// The bit–rock law.
     pub bit: BitLaw,
-    /// Rock stiffness under the bit, N/m.
-    pub rock_stiffness: f64,
-    /// Viscous damping of axial motion per metre of string, N·s/m².
-    pub axial_damping: f64,
-    /// Viscous damping of rotation per metre of string, N·m·s/m.
-    pub torsional_damping: f64,
-    /// Static over kinetic friction at the wall.
-    pub static_ratio: f64,
-    /// Sliding speed up to which the wall's static friction holds, m/s.
-    pub static_speed: f64,
+    /// Rock stiffness, damping and wall friction.
+    pub parameters: DrillingParameters,
 }
 
 /// The rig's set points and actuators.
@@ -62,7 +56,8 @@ pub struct Controls {
     pub wob: f64,
     /// The top drive (inertia, controller, torque limit).
     pub top_drive: TopDrive,
-    /// Mass of the hook and top drive moving with the string, kg.
+    /// Mass of the hook and top drive moving with the string, kg (its
+    /// weight is read in the hookload; the hook holds the string itself).
     pub hook_mass: f64,
     /// The bit's speed at the start, as a share of the set speed below it
     /// (the perturbation of the steady state that shows whether it is
@@ -75,7 +70,8 @@ pub struct Controls {
 pub struct Sample {
     /// Time, s.
     pub time: f64,
-    /// Tension at the top of the string, N.
+    /// Hookload as the rig reads it: the tension at the top of the string
+    /// plus the hook's weight, N.
     pub hookload: f64,
     /// Torque at the top of the string, N·m.
     pub surface_torque: f64,
@@ -114,10 +110,67 @@ pub struct RunStats {
     pub off_bottom_share: f64,
     /// Mean surface torque, N·m.
     pub surface_torque_mean: f64,
+    /// Mean hookload (with the hook's weight), N.
+    pub hookload_mean: f64,
     /// Mean friction torque (surface less bit torque, seed 004's), N·m.
     pub friction_torque_mean: f64,
     /// Mean rate of penetration, m/s.
     pub rop_mean: f64,
+}
+
+/// Along-string extremes and means over the second half of a run, at the
+/// written samples: per chain node, the tension (N) and torque (N·m) in the
+/// element above it.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Envelope {
+    /// MD of each node, m.
+    pub md: Vec<f64>,
+    /// Lowest, highest and mean tension, N.
+    pub tension_min: Vec<f64>,
+    /// Highest tension, N.
+    pub tension_max: Vec<f64>,
+    /// Mean tension, N.
+    pub tension_mean: Vec<f64>,
+    /// Lowest torque, N·m.
+    pub torque_min: Vec<f64>,
+    /// Highest torque, N·m.
+    pub torque_max: Vec<f64>,
+    /// Mean torque, N·m.
+    pub torque_mean: Vec<f64>,
+}
+
+impl Envelope {
+    fn new(md: &[f64]) -> Envelope {
+        let n = md.len();
+        Envelope {
+            md: md.to_vec(),
+            tension_min: vec![f64::INFINITY; n],
+            tension_max: vec![f64::NEG_INFINITY; n],
+            tension_mean: vec![0.0; n],
+            torque_min: vec![f64::INFINITY; n],
+            torque_max: vec![f64::NEG_INFINITY; n],
+            torque_mean: vec![0.0; n],
+        }
+    }
+
+    /// Adds one state (axial and torsional chains with their top nodes).
+    fn add(&mut self, axial: &Line, a: &State, torsion: &Line, t: &State) {
+        for i in 0..self.md.len() {
+            let (f, m) = (-axial.element_force(&a.u, 0.0, i + 1), torsion.element_force(&t.u, 0.0, i + 1));
+            self.tension_min[i] = self.tension_min[i].min(f);
+            self.tension_max[i] = self.tension_max[i].max(f);
+            self.tension_mean[i] += f;
+            self.torque_min[i] = self.torque_min[i].min(m);
+            self.torque_max[i] = self.torque_max[i].max(m);
+            self.torque_mean[i] += m;
+        }
+    }
+
+    /// Turns the sums of `count` states into means.
+    fn finish(&mut self, count: usize) {
+        let c = count.max(1) as f64;
+        self.tension_mean.iter_mut().chain(self.torque_mean.iter_mut()).for_each(|v| *v /= c);
+    }
 }
 
 /// A run's samples, statistics and cost.
@@ -125,13 +178,58 @@ pub struct RunStats {
 pub struct Run {
     /// Written samples.
     pub samples: Vec<Sample>,
+    /// Along-string envelope over the second half.
+    pub envelope: Envelope,
     /// Statistics over the second half.
     pub stats: RunStats,
     /// Integration step, s.
     pub step: f64,
 }
 
+/// The on-bottom model's parameters besides the string and the bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DrillingParameters {
+    /// Rock stiffness under the bit, N/m.
+    pub rock_stiffness: f64,
+    /// Viscous damping of axial motion per metre of string, N·s/m².
+    pub axial_damping: f64,
+    /// Viscous damping of rotation per metre of string, N·m·s/m.
+    pub torsional_damping: f64,
+    /// Static over kinetic friction at the wall.
+    pub static_ratio: f64,
+    /// Sliding speed up to which the wall's static friction holds, m/s.
+    pub static_speed: f64,
+}
+
 impl Drilling {
+    /// The string of `mesh` drilling with `bit`, in chain elements of at
+    /// least `min_length` m: the wall's normal force at each node the soft
+    /// string's `soft` (solved on the same mesh for the same operation)
+    /// summed over the mesh nodes lumped into it, friction factors of the
+    /// hole there.
+    pub fn on_mesh(mesh: &Mesh, soft: &SoftStringResult, bit: BitLaw, parameters: &DrillingParameters, min_length: f64) -> Result<Drilling, ModelError> {
+        let chains = string_chains(mesh, min_length)?;
+        if soft.nodes.len() != mesh.nodes.len() {
+            return Err(ModelError::Invalid {
+                item: "drilling dynamics".into(),
+                message: format!("the soft-string result has {} nodes, the mesh {}", soft.nodes.len(), mesh.nodes.len()),
+            });
+        }
+        let wall: Vec<f64> = soft.nodes.iter().map(|n| n.wall_force_node).collect();
+        // Friction factors of the mesh element above each chain node.
+        let contacts = chains
+            .lumped(&wall)
+            .into_iter()
+            .zip(&chains.mesh_node)
+            .zip(&chains.contact_radius)
+            .map(|((normal, &m), &radius)| {
+                let e = &mesh.elements[m - 1];
+                NodeContact { normal, mu_axial: e.mu_axial, mu_rotational: e.mu_rotational, radius }
+            })
+            .collect();
+        Ok(Drilling { chains, contacts, bit, parameters: *parameters })
+    }
+
     /// Checks the model's parameters.
     pub fn validate(&self) -> Result<(), ModelError> {
         let bad = |m: String| Err(ModelError::Invalid { item: "drilling dynamics".into(), message: m });
@@ -140,11 +238,16 @@ impl Drilling {
             return bad(format!("{} contacts for {} nodes", self.contacts.len(), self.chains.torsion.len()));
         }
         let ok = |v: f64| v.is_finite() && v >= 0.0;
-        if !(ok(self.rock_stiffness) && self.rock_stiffness > 0.0 && ok(self.axial_damping) && ok(self.torsional_damping) && ok(self.static_speed)) {
+        if !(ok(self.parameters.rock_stiffness)
+            && self.parameters.rock_stiffness > 0.0
+            && ok(self.parameters.axial_damping)
+            && ok(self.parameters.torsional_damping)
+            && ok(self.parameters.static_speed))
+        {
             return bad("rock stiffness must be positive; damping and static speed non-negative".into());
         }
-        if !(self.static_ratio.is_finite() && self.static_ratio >= 1.0) {
-            return bad(format!("static over kinetic wall friction must be at least 1, got {}", self.static_ratio));
+        if !(self.parameters.static_ratio.is_finite() && self.parameters.static_ratio >= 1.0) {
+            return bad(format!("static over kinetic wall friction must be at least 1, got {}", self.parameters.static_ratio));
         }
         if self.contacts.iter().any(|c| !(ok(c.normal) && ok(c.mu_axial) && ok(c.mu_rotational) && ok(c.radius))) {
             return bad("wall forces, friction factors and radii must be non-negative".into());
@@ -174,8 +277,8 @@ impl Drilling {
         let mut t = State::at_rest(&torsion);
         let mut td = controls.top_drive;
         let tributary = |i: usize, line: &Line| 0.5 * (line.length[i] + line.length.get(i + 1).copied().unwrap_or(0.0));
-        let axial_damping: Vec<f64> = (0..=n).map(|i| if i == 0 { 0.0 } else { self.axial_damping * tributary(i, &axial) }).collect();
-        let torsional_damping: Vec<f64> = (0..=n).map(|i| if i == 0 { 0.0 } else { self.torsional_damping * tributary(i, &torsion) }).collect();
+        let axial_damping: Vec<f64> = (0..=n).map(|i| if i == 0 { 0.0 } else { self.parameters.axial_damping * tributary(i, &axial) }).collect();
+        let torsional_damping: Vec<f64> = (0..=n).map(|i| if i == 0 { 0.0 } else { self.parameters.torsional_damping * tributary(i, &torsion) }).collect();
         // The steady state: every node turning at Ω and sinking at the ROP,
         // the string twisted by the bit torque, the wall's and the fluid's
         // below, and stretched by the weight below less the WOB and the
@@ -200,11 +303,11 @@ impl Drilling {
         t.v[n] = omega * (1.0 - controls.perturbation);
         a.v.iter_mut().for_each(|v| *v = rop);
         td.integral = surface_torque / td.ki.max(f64::MIN_POSITIVE);
-        let mut bottom = a.u[n] - wob / self.rock_stiffness;
+        let mut bottom = a.u[n] - wob / self.parameters.rock_stiffness;
         let start_bottom = bottom;
         // The rock spring on the bit's mass bounds the step too.
         let bit_mass = axial.mass[n];
-        let rock_step = 0.9 * 2.0 / ((2.0 * axial.spring[n] + self.rock_stiffness) / bit_mass).sqrt();
+        let rock_step = 0.9 * 2.0 / ((2.0 * axial.spring[n] + self.parameters.rock_stiffness) / bit_mass).sqrt();
         let dt = axial.stable_step().min(torsion.stable_step()).min(rock_step);
         let steps = (duration / dt).ceil() as u64;
         let every = ((output_step / dt).round() as u64).max(1);
@@ -216,15 +319,18 @@ impl Drilling {
         let (mut work_a, mut work_t) = (Vec::new(), Vec::new());
         let mut samples = Vec::with_capacity((steps / every + 2) as usize);
         let gravity_bit = self.chains.gravity[n - 1];
+        let hook_weight = controls.hook_mass * crate::GRAVITY;
+        let mut envelope = Envelope::new(&self.chains.md);
+        let mut enveloped = 0;
         for k in 0..steps {
-            let wob = (self.rock_stiffness * (a.u[n] - bottom)).max(0.0);
+            let wob = (self.parameters.rock_stiffness * (a.u[n] - bottom)).max(0.0);
             axial_external[n] = gravity_bit - wob;
             // The wall's friction, split by each node's sliding velocity.
             for (i, c) in self.contacts.iter().enumerate() {
                 let (va, vr) = (a.v[i + 1], t.v[i + 1] * c.radius);
                 let speed = va.hypot(vr);
-                let (fa, ft) = if speed <= self.static_speed {
-                    (self.static_ratio * c.mu_axial * c.normal, self.static_ratio * c.mu_rotational * c.normal * c.radius)
+                let (fa, ft) = if speed <= self.parameters.static_speed {
+                    (self.parameters.static_ratio * c.mu_axial * c.normal, self.parameters.static_ratio * c.mu_rotational * c.normal * c.radius)
                 } else {
                     (c.mu_axial * c.normal * va.abs() / speed, c.mu_rotational * c.normal * c.radius * vr.abs() / speed)
                 };
@@ -239,7 +345,7 @@ impl Drilling {
             let bit = &mut torsion_friction[n - 1];
             bit.static_limit += self.bit.torque(wob, 0.0);
             bit.kinetic += self.bit.torque(wob, t.v[n]);
-            bit.threshold = self.static_speed / self.contacts[n - 1].radius.max(1e-3);
+            bit.threshold = self.parameters.static_speed / self.contacts[n - 1].radius.max(1e-3);
             torsion_external[0] = td.torque(omega, t.v[0], dt);
             let bit_speed = t.v[n];
             explicit_step(&axial, &mut a, dt, 0.0, &NodeLoads { external: &axial_external, damping: &axial_damping, friction: &axial_friction }, &mut work_a);
@@ -258,7 +364,7 @@ impl Drilling {
                 let to_rpm = 60.0 / TAU;
                 samples.push(Sample {
                     time: t.time,
-                    hookload: -axial.element_force(&a.u, 0.0, 1),
+                    hookload: -axial.element_force(&a.u, 0.0, 1) + hook_weight,
                     surface_torque: torsion.element_force(&t.u, 0.0, 1),
                     wob,
                     bit_torque: if t.v[n] == 0.0 {
@@ -271,6 +377,10 @@ impl Drilling {
                     bit_speed: a.v[n],
                     drilled: bottom - start_bottom,
                 });
+                if t.time >= 0.5 * duration {
+                    envelope.add(&axial, &a, &torsion, &t);
+                    enveloped += 1;
+                }
                 progress(t.time);
             }
             if !(a.u[n].is_finite() && t.u[n].is_finite()) {
@@ -278,7 +388,8 @@ impl Drilling {
             }
         }
         let stats = RunStats::of(&samples, 0.5 * duration);
-        Ok(Run { samples, stats, step: dt })
+        envelope.finish(enveloped);
+        Ok(Run { samples, envelope, stats, step: dt })
     }
 }
 
@@ -304,6 +415,7 @@ impl RunStats {
             wob_max,
             off_bottom_share: tail.iter().filter(|s| s.wob <= 0.0).count() as f64 / count,
             surface_torque_mean: mean(&|s| s.surface_torque),
+            hookload_mean: mean(&|s| s.hookload),
             friction_torque_mean: mean(&|s| s.surface_torque - s.bit_torque),
             rop_mean: if span > 0.0 { tail.last().zip(tail.first()).map_or(0.0, |(l, f)| (l.drilled - f.drilled) / span) } else { 0.0 },
         }

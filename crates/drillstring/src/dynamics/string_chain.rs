@@ -1,9 +1,12 @@
-//! The string of a mesh as the axial and torsional chains (one chain
-//! element per mesh element, node 0 at the surface): EA and GJ of the
-//! element's body, its mass per length from its weight in air (tool joints
-//! included) and its polar mass moment ρJ; the buoyed weight's along-hole
-//! component lumped at the nodes (the axial chain's gravity), and each
-//! node's contact radius for wall friction torque.
+//! The string of a mesh as the axial and torsional chains (node 0 at the
+//! surface): each chain element one mesh element, or a run of consecutive
+//! ones merged until it is at least `min_length` long (meshes split at
+//! survey stations and component ends leave centimetre elements that would
+//! set a microsecond stable step). A merged element keeps the run's
+//! compliance (Σ h/EA, Σ h/GJ: springs in series), mass and polar mass
+//! moment; the buoyed weight's along-hole component is lumped at the
+//! nodes (half of each run's weight ΔTVD to each end), and each node
+//! carries the largest contact radius of the mesh nodes lumped into it.
 
 use super::line::{Line, LineSection};
 use crate::error::ModelError;
@@ -18,35 +21,93 @@ pub struct StringChains {
     pub torsion: Line,
     /// Buoyed weight's along-hole component at each free node, N (down-hole positive).
     pub gravity: Vec<f64>,
-    /// Contact radius at each free node, m (the larger of the elements' on either side).
+    /// Contact radius at each free node, m.
     pub contact_radius: Vec<f64>,
     /// MD of each free node, m.
     pub md: Vec<f64>,
+    /// For each free node, the last mesh node lumped into it (the node it
+    /// sits on); it takes the mesh nodes after the previous one's.
+    pub mesh_node: Vec<usize>,
 }
 
-/// The chains of `mesh`.
-pub fn string_chains(mesh: &Mesh) -> Result<StringChains, ModelError> {
-    let mut axial = Vec::with_capacity(mesh.elements.len());
-    let mut torsion = Vec::with_capacity(mesh.elements.len());
-    for e in &mesh.elements {
-        let c = &mesh.components[e.component];
-        let m = &c.spec.material;
-        let mass = e.w_air / crate::GRAVITY;
-        axial.push(LineSection { length: e.length, stiffness: m.youngs_modulus * e.area_body, inertia: mass, elements: 1 });
-        torsion.push(LineSection { length: e.length, stiffness: c.gj, inertia: m.density * c.polar_inertia, elements: 1 });
+impl StringChains {
+    /// Sums a quantity given at every mesh node (a wall force, N) onto the
+    /// chain's free nodes: each mesh node to the first chain node at or
+    /// below it (the surface node's share is dropped: it is held).
+    pub fn lumped(&self, per_mesh_node: &[f64]) -> Vec<f64> {
+        let mut first = 1;
+        self.mesh_node
+            .iter()
+            .map(|&last| {
+                let sum = per_mesh_node.get(first..=last).map_or(0.0, |s| s.iter().sum());
+                first = last + 1;
+                sum
+            })
+            .collect()
     }
-    let n = mesh.elements.len();
-    let weight = |k: usize| {
-        let e = &mesh.elements[k];
-        0.5 * e.w_buoyed * (mesh.nodes[k + 1].position.tvd - mesh.nodes[k].position.tvd)
-    };
-    let gravity = (0..n).map(|k| weight(k) + if k + 1 < n { weight(k + 1) } else { 0.0 }).collect();
-    let contact_radius = (0..n).map(|k| mesh.elements[k].contact_radius.max(mesh.elements.get(k + 1).map_or(0.0, |e| e.contact_radius))).collect();
+}
+
+/// The chains of `mesh`, elements at least `min_length` m long where the
+/// mesh allows (0 keeps the mesh's elements).
+pub fn string_chains(mesh: &Mesh, min_length: f64) -> Result<StringChains, ModelError> {
+    if mesh.elements.is_empty() {
+        return Err(ModelError::Invalid { item: "dynamics chain".into(), message: "the mesh has no elements".into() });
+    }
+    // Runs of mesh elements [start, end) forming each chain element.
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    let (mut start, mut length) = (0, 0.0);
+    for (k, e) in mesh.elements.iter().enumerate() {
+        length += e.length;
+        if length >= min_length {
+            runs.push((start, k + 1));
+            (start, length) = (k + 1, 0.0);
+        }
+    }
+    if start < mesh.elements.len() {
+        match runs.last_mut() {
+            Some(last) => last.1 = mesh.elements.len(),
+            None => runs.push((start, mesh.elements.len())),
+        }
+    }
+    let mut axial = Vec::with_capacity(runs.len());
+    let mut torsion = Vec::with_capacity(runs.len());
+    let mut weight = Vec::with_capacity(runs.len());
+    for &(a, b) in &runs {
+        let (mut l, mut axial_compliance, mut torsion_compliance, mut mass, mut polar, mut w) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        for k in a..b {
+            let e = &mesh.elements[k];
+            let c = &mesh.components[e.component];
+            let m = &c.spec.material;
+            l += e.length;
+            axial_compliance += e.length / (m.youngs_modulus * e.area_body);
+            torsion_compliance += e.length / c.gj;
+            mass += e.w_air / crate::GRAVITY * e.length;
+            polar += m.density * c.polar_inertia * e.length;
+            w += e.w_buoyed * (mesh.nodes[k + 1].position.tvd - mesh.nodes[k].position.tvd);
+        }
+        axial.push(LineSection { length: l, stiffness: l / axial_compliance, inertia: mass / l, elements: 1 });
+        torsion.push(LineSection { length: l, stiffness: l / torsion_compliance, inertia: polar / l, elements: 1 });
+        weight.push(w);
+    }
+    let n = runs.len();
+    let gravity = (0..n).map(|k| 0.5 * weight[k] + if k + 1 < n { 0.5 * weight[k + 1] } else { 0.0 }).collect();
+    let mesh_node: Vec<usize> = runs.iter().map(|r| r.1).collect();
+    let mut first = 1;
+    let contact_radius = mesh_node
+        .iter()
+        .map(|&last| {
+            // The elements touching mesh nodes first..=last.
+            let r = (first - 1..=last.min(mesh.elements.len() - 1)).map(|k| mesh.elements[k].contact_radius).fold(0.0, f64::max);
+            first = last + 1;
+            r
+        })
+        .collect();
     Ok(StringChains {
         axial: Line::new(&axial, 0.0)?,
         torsion: Line::new(&torsion, 0.0)?,
         gravity,
         contact_radius,
-        md: mesh.nodes[1..].iter().map(|n| n.md).collect(),
+        md: mesh_node.iter().map(|&i| mesh.nodes[i].md).collect(),
+        mesh_node,
     })
 }
