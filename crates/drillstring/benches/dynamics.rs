@@ -3,12 +3,19 @@
 //! 10 s simulated, axial and torsional together, each integrator at its
 //! step: the explicit one at its stable step (0.9 × 2/ω_max, set by the
 //! axial wave), the implicit generalised-α (ρ∞ = 0.9) and Wilson-θ (θ = 1.4)
-//! at 10 ms. Real-time
+//! at 10 ms; and the on-bottom drilling model (`dynamics::drilling`: both
+//! chains coupled at every node by the wall's friction split by the
+//! node's velocity, a bit–rock law, the rock spring, the PI top drive) on
+//! the same string with 500 N of wall force at every node. Real-time
 //! factor = 10 s / the time measured.
 #![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use drillstring::dynamics::bit_rock::BitLaw;
+use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact};
 use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, Line, LineSection, NodeLoads, State, WilsonTheta};
+use drillstring::dynamics::string_chain::StringChains;
+use drillstring::dynamics::top_drive::TopDrive;
 use std::f64::consts::PI;
 
 fn chains() -> (Line, Line) {
@@ -50,6 +57,21 @@ fn bench(c: &mut Criterion) {
         }
         (st.u[799], sa.u[799])
     }
+    let drilling = Drilling {
+        chains: StringChains {
+            gravity: vec![0.9 * 7850.0 * 9.81 * PI / 4.0 * (0.127f64.powi(2) - 0.108_61f64.powi(2)) * 5.0; 800],
+            contact_radius: vec![0.0635; 800],
+            md: (1..=800).map(|i| 5.0 * i as f64).collect(),
+            mesh_node: (1..=800).collect(),
+            axial: axial.clone(),
+            torsion: torsion.clone(),
+        },
+        contacts: vec![NodeContact { normal: 500.0, mu_axial: 0.25, mu_rotational: 0.25, radius: 0.0635 }; 800],
+        bit: BitLaw::Friction { effective_radius: 0.072, mu_static: 0.8, mu_kinetic: 0.5, decay: 2.0, drillability: 5e-8 },
+        parameters: DrillingParameters { rock_stiffness: 1e8, axial_damping: 5.0, torsional_damping: 0.2, static_ratio: 1.2, static_speed: 0.01 },
+    };
+    let controls = Controls { rpm: 120.0, wob: 100e3, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1 };
+    g.bench_function("on_bottom_drilling_coupled_explicit", |b| b.iter(|| drilling.run(&controls, 10.0, 0.05, &mut |_| {}).unwrap().stats.wob_mean));
     g.bench_function("implicit_generalised_alpha_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| GeneralisedAlpha::new(l, s, 0.9))));
     g.bench_function("implicit_wilson_theta_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| WilsonTheta::new(l, s, 1.4))));
     g.finish();

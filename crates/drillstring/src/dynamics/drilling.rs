@@ -313,9 +313,18 @@ impl Drilling {
         let every = ((output_step / dt).round() as u64).max(1);
         let mut axial_external: Vec<f64> = std::iter::once(-hook_tension).chain(self.chains.gravity.iter().copied()).collect();
         let mut torsion_external = vec![0.0; n + 1];
+        // Friction acts at the nodes touching the wall, and at the bit (last).
         let still = Friction { node: 0, static_limit: 0.0, kinetic: 0.0, threshold: 0.0, decay: 0.0 };
-        let mut axial_friction: Vec<Friction> = (1..=n).map(|i| Friction { node: i + 1, ..still }).collect();
-        let mut torsion_friction: Vec<Friction> = (1..=n).map(|i| Friction { node: i + 1, ..still }).collect();
+        let mut touching: Vec<usize> = (0..n - 1).filter(|&i| self.contacts[i].normal > 0.0).collect();
+        touching.push(n - 1);
+        let axial_limit: Vec<f64> = touching.iter().map(|&i| self.contacts[i].mu_axial * self.contacts[i].normal).collect();
+        let torque_limit: Vec<f64> = touching.iter().map(|&i| wall_torque(i)).collect();
+        let radius: Vec<f64> = touching.iter().map(|&i| self.contacts[i].radius).collect();
+        let mut axial_friction: Vec<Friction> = touching.iter().map(|&i| Friction { node: i + 2, ..still }).collect();
+        let mut torsion_friction = axial_friction.clone();
+        let bit_entry = touching.len() - 1;
+        let static_speed2 = self.parameters.static_speed.powi(2);
+        let ratio = self.parameters.static_ratio;
         let (mut work_a, mut work_t) = (Vec::new(), Vec::new());
         let mut samples = Vec::with_capacity((steps / every + 2) as usize);
         let gravity_bit = self.chains.gravity[n - 1];
@@ -326,26 +335,27 @@ impl Drilling {
             let wob = (self.parameters.rock_stiffness * (a.u[n] - bottom)).max(0.0);
             axial_external[n] = gravity_bit - wob;
             // The wall's friction, split by each node's sliding velocity.
-            for (i, c) in self.contacts.iter().enumerate() {
-                let (va, vr) = (a.v[i + 1], t.v[i + 1] * c.radius);
-                let speed = va.hypot(vr);
-                let (fa, ft) = if speed <= self.parameters.static_speed {
-                    (self.parameters.static_ratio * c.mu_axial * c.normal, self.parameters.static_ratio * c.mu_rotational * c.normal * c.radius)
+            for (k, &i) in touching.iter().enumerate() {
+                let (va, vr) = (a.v[i + 1], t.v[i + 1] * radius[k]);
+                let speed2 = va * va + vr * vr;
+                let (fa, ft) = if speed2 <= static_speed2 {
+                    (ratio * axial_limit[k], ratio * torque_limit[k])
                 } else {
-                    (c.mu_axial * c.normal * va.abs() / speed, c.mu_rotational * c.normal * c.radius * vr.abs() / speed)
+                    let inverse = 1.0 / speed2.sqrt();
+                    (axial_limit[k] * va.abs() * inverse, torque_limit[k] * vr.abs() * inverse)
                 };
-                axial_friction[i].static_limit = fa;
-                axial_friction[i].kinetic = fa;
-                torsion_friction[i].static_limit = ft;
-                torsion_friction[i].kinetic = ft;
+                axial_friction[k].static_limit = fa;
+                axial_friction[k].kinetic = fa;
+                torsion_friction[k].static_limit = ft;
+                torsion_friction[k].kinetic = ft;
             }
             // The bit: its law's torque at the present weight, on top of the
             // wall's at the bit node (static up to the static sliding speed
             // at the bit's contact radius).
-            let bit = &mut torsion_friction[n - 1];
+            let bit = &mut torsion_friction[bit_entry];
             bit.static_limit += self.bit.torque(wob, 0.0);
             bit.kinetic += self.bit.torque(wob, t.v[n]);
-            bit.threshold = self.parameters.static_speed / self.contacts[n - 1].radius.max(1e-3);
+            bit.threshold = self.parameters.static_speed / radius[bit_entry].max(1e-3);
             torsion_external[0] = td.torque(omega, t.v[0], dt);
             let bit_speed = t.v[n];
             explicit_step(&axial, &mut a, dt, 0.0, &NodeLoads { external: &axial_external, damping: &axial_damping, friction: &axial_friction }, &mut work_a);

@@ -281,16 +281,19 @@ pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, loads: 
     // speed) or the kinetic force (above it); a node whose needed force is
     // within the limit stops, exactly, and stays stuck (Aarsnes and Shor's
     // eq. 22 in lumped form).
+    let inverse_dt = 1.0 / dt;
     for f in friction {
         let i = f.node - 1;
-        let needed = work[i] + line.mass[i] * s.v[i] / dt;
+        let momentum_rate = line.mass[i] * s.v[i] * inverse_dt;
+        let needed = work[i] + momentum_rate;
         let limit = f.limit(s.v[i]);
         s.stuck[i] = needed.abs() <= limit;
-        work[i] -= needed.clamp(-limit, limit);
-        if s.stuck[i] {
+        work[i] = if s.stuck[i] {
             // Exactly at rest after the update (v + dt·(others − needed)/m = 0).
-            work[i] = -line.mass[i] * s.v[i] / dt;
-        }
+            -momentum_rate
+        } else {
+            work[i] - needed.clamp(-limit, limit)
+        };
     }
     for (((u, v), w), m) in s.u.iter_mut().zip(s.v.iter_mut()).zip(work.iter()).zip(&line.mass) {
         *v += dt * w / m;
