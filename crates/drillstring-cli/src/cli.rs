@@ -87,6 +87,12 @@ pub struct SimulateArgs {
     /// Interval of the written time series, s.
     #[arg(long, default_value_t = 0.05)]
     pub output_step: f64,
+    /// Integrator (off bottom; on bottom the explicit one).
+    #[arg(long, value_enum, default_value_t = Integrator::Explicit)]
+    pub integrator: Integrator,
+    /// Step of the implicit integrators, s (the explicit one takes its stable step).
+    #[arg(long, default_value_t = 0.005)]
+    pub step: f64,
     /// The dynamics' settings.
     #[command(flatten)]
     pub dynamics: DynamicsArgs,
@@ -195,6 +201,17 @@ pub struct BitArgs {
     /// Rock stiffness under the bit, MN/m.
     #[arg(long, default_value_t = 100.0)]
     pub rock_stiffness_mn_per_m: f64,
+}
+
+/// A time integrator of the chains.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Integrator {
+    /// Semi-implicit Euler at the stable step; static and kinetic friction with sticking.
+    Explicit,
+    /// Generalised-α (ρ∞ = 0.9) at --step; friction lagged, kinetic only.
+    GeneralisedAlpha,
+    /// Wilson-θ (θ = 1.4) at --step; friction lagged, kinetic only.
+    WilsonTheta,
 }
 
 /// A bit–rock law.

@@ -841,6 +841,13 @@ fn simulate_rotates_the_string_off_bottom() {
     let surface = 0.5 * (half["surface_torque_max_n_m"].as_f64().unwrap() + half["surface_torque_min_n_m"].as_f64().unwrap());
     assert!((surface / expected - 1.0).abs() < 0.02, "{surface} vs {expected}");
     assert!(steady["real_time_factor"].as_f64().unwrap() > 0.0);
+    // The implicit integrators at 5 ms settle to the same torque (0.1 %).
+    for integrator in ["generalised-alpha", "wilson-theta"] {
+        let implicit = run_sim(&["--integrator", integrator]);
+        let h = &implicit["second_half"];
+        let torque = 0.5 * (h["surface_torque_max_n_m"].as_f64().unwrap() + h["surface_torque_min_n_m"].as_f64().unwrap());
+        assert!((torque / surface - 1.0).abs() < 1e-3 && h["stick_slip_index"].as_f64().unwrap() < 0.05, "{integrator}: {h}");
+    }
     let slipping = run_sim(&["--static-ratio", "1.5", "--static-speed", "35"]);
     let half = &slipping["second_half"];
     assert!(half["stick_slip_index"].as_f64().unwrap() > 0.5 && half["bit_rpm_min"].as_f64().unwrap() <= 0.01, "{half}");

@@ -17,12 +17,12 @@
 use super::drilling as shared;
 use super::{case_model_mesh, load_case, out_dir, without_nulls, write_file, write_streamed};
 use crate::case::Case;
-use crate::cli::SimulateArgs;
+use crate::cli::{Integrator, SimulateArgs};
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use crate::units::Quantity;
 use anyhow::Result;
-use drillstring::dynamics::line::{explicit_step, Friction, NodeLoads, State};
+use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, NodeLoads, State, WilsonTheta};
 use drillstring::dynamics::string_chain::string_chains;
 use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::mesh::Mesh;
@@ -61,11 +61,18 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let set = a.rpm / 60.0 * std::f64::consts::TAU;
     let limit = a_d.torque_limit.unwrap_or(3.0 * soft.nodes[0].torque.abs().max(1e3));
     let mut td = TopDrive::stiff(a_d.top_drive_inertia, a_d.bandwidth, limit);
-    let dt = line.stable_step();
+    let mut s = State::at_rest(&line);
+    let (dt, mut implicit): (f64, Option<Box<dyn ImplicitScheme>>) = match a.integrator {
+        Integrator::Explicit => (line.stable_step(), None),
+        Integrator::GeneralisedAlpha => (a.step, Some(Box::new(GeneralisedAlpha::new(&line, &s, 0.9)))),
+        Integrator::WilsonTheta => (a.step, Some(Box::new(WilsonTheta::new(&line, &s, 1.4)))),
+    };
+    if !(dt.is_finite() && dt > 0.0 && dt <= a.output_step) {
+        anyhow::bail!("--step must be positive and not above --output-step, got {dt}");
+    }
     let steps = (a.duration / dt).ceil() as u64;
     let every = ((a.output_step / dt).round() as u64).max(1);
     let bar = progress_bar(steps, a.output.json);
-    let mut s = State::at_rest(&line);
     let mut external = vec![0.0; n + 1];
     // Fluid damping a metre, lumped at the string's nodes (none on the top drive).
     let damping: Vec<f64> =
@@ -77,7 +84,11 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let started = std::time::Instant::now();
     for k in 0..steps {
         external[0] = td.torque(set, s.v[0], dt);
-        explicit_step(&line, &mut s, dt, 0.0, &NodeLoads { external: &external, damping: &damping, friction: &friction }, &mut work);
+        let loads = NodeLoads { external: &external, damping: &damping, friction: &friction };
+        match implicit.as_mut() {
+            Some(scheme) => scheme.step(&line, &mut s, dt, 0.0, &loads),
+            None => explicit_step(&line, &mut s, dt, 0.0, &loads, &mut work),
+        }
         if k % every == 0 || k + 1 == steps {
             let surface = line.element_force(&s.u, 0.0, 1);
             rows.push([s.time, s.v[0] * 60.0 / std::f64::consts::TAU, s.v[n] * 60.0 / std::f64::consts::TAU, surface, external[0]]);
@@ -125,7 +136,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         half.iter().fold((f64::INFINITY, f64::NEG_INFINITY, 0.0), |acc, r| (acc.0.min(r[2]), acc.1.max(r[2]), acc.2 + r[2] / half.len() as f64));
     let index = if bmean > 0.0 { (bmax - bmin) / (2.0 * bmean) } else { f64::NAN };
     let summary = json!({
-        "case": case.title, "model": "torsional chain, rotating off bottom", "integrator": "explicit (semi-implicit Euler)",
+        "case": case.title, "model": "torsional chain, rotating off bottom", "integrator": integrator_name(a.integrator),
         "elements": n, "step_s": dt, "duration_s": a.duration, "wall_s": wall, "real_time_factor": factor,
         "set_rpm": a.rpm, "soft_string_torque_n_m": soft.nodes[0].torque,
         "second_half": {"bit_rpm_min": bmin, "bit_rpm_max": bmax, "bit_rpm_mean": bmean, "stick_slip_index": index,
@@ -198,6 +209,15 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// The integrator's name in the summary.
+fn integrator_name(i: Integrator) -> &'static str {
+    match i {
+        Integrator::Explicit => "explicit (semi-implicit Euler)",
+        Integrator::GeneralisedAlpha => "implicit generalised-α (ρ∞ 0.9), friction lagged and kinetic",
+        Integrator::WilsonTheta => "implicit Wilson-θ (θ 1.4), friction lagged and kinetic",
+    }
 }
 
 /// A progress bar of `len` steps on a terminal, none under `--json` or
