@@ -755,3 +755,79 @@ fn a_stand_pulled_on_a_hook_spring() {
     assert!((block + 27.0).abs() < 1e-9, "{block}");
     assert!((bit0 - s.u[n] - 27.0).abs() < 1e-3, "{}", bit0 - s.u[n]);
 }
+
+#[test]
+fn trip_pressure_splits_and_follows_the_moving_string() {
+    // Seed 002's static surge model at every instant (docs/dynamics.md,
+    // "Trip pressure"). 5-in pipe (bore 0.1086 m) in 8½-in hole, mud
+    // 1,200 kg/m³ and 30 mPa·s, 2,000 m.
+    // (1) Open end, laminar (0.2 m/s in): the annulus share f from the
+    //     balance of the two paths' linear laws, (f Q_s − Q_w)/P_a =
+    //     k_b ((1 − f) Q_s + v A_b), k_b = 128 μ/(π d⁴) — within 10⁻⁹; the
+    //     closed end is `closed_pipe_surge` (10⁻¹²).
+    // (2) Open end, turbulent (2 m/s, 3 mPa·s): both paths lose the same
+    //     pressure (10⁻⁹ of it).
+    // (3) A stand of 27 m pulled at 0.5 m/s (0.25 m/s² ramps) on the axial
+    //     chain (200 elements, light damping), closed end: the swab at the
+    //     bit from the nodes' own speeds equals the steady closed form at
+    //     0.5 m/s during the cruise (1 %), is larger in size while the
+    //     string's stretch changes (the bit overshoots the block), and goes
+    //     to zero when the string stops.
+    use drillstring::dynamics::block::BlockProfile;
+    use drillstring::dynamics::surge::Annulus;
+    use drillstring::dynamics::trip_pressure::{trip_pressure, PipeEnd, Segment};
+    let (od, bore, hole, l) = (0.127, 0.1086, 0.2159, 2000.0);
+    let annulus = Annulus { inner: od, outer: hole, density: 1200.0, viscosity: 0.03 };
+    let one = [Segment { length: l, annulus, bore }];
+    let v = 0.2;
+    let (a_o, a_b) = (PI / 4.0 * od * od, PI / 4.0 * bore * bore);
+    let q_s = v * (a_o - a_b);
+    let k_b = 128.0 * annulus.viscosity / (PI * bore.powi(4));
+    let (p_a, q_w) = (annulus.poiseuille(), annulus.couette(-v));
+    let expected = (k_b * (q_s + v * a_b) + q_w / p_a) / (q_s * (1.0 / p_a + k_b));
+    let open = trip_pressure(&one, &[v], PipeEnd::Open);
+    eprintln!("laminar open end: annulus share {:.9} (closed form {expected:.9}), surge {:.0} Pa", open.annulus_share, open.surge);
+    assert!((open.annulus_share - expected).abs() < 1e-9);
+    assert!((open.surge - (expected * q_s - q_w) / p_a * l).abs() < 1e-9 * open.surge.abs());
+    let closed = trip_pressure(&one, &[v], PipeEnd::Closed);
+    assert!((closed.surge - annulus.closed_pipe_surge(v, l)).abs() < 1e-12 * closed.surge.abs());
+    assert!(closed.surge > open.surge && open.surge > 0.0);
+    let thin = [Segment { length: l, annulus: Annulus { viscosity: 0.003, ..annulus }, bore }];
+    let fast = trip_pressure(&thin, &[2.0], PipeEnd::Open);
+    let q = 2.0 * (a_o - a_b);
+    let bore_loss = thin[0].bore_gradient((1.0 - fast.annulus_share) * q, 2.0) * l;
+    eprintln!("turbulent open end: share {:.4}, annulus {:.0} Pa, bore {bore_loss:.0} Pa", fast.annulus_share, fast.surge);
+    assert!((fast.surge - bore_loss).abs() < 1e-9 * fast.surge.abs());
+    // (3) The stand on the axial chain.
+    let n = 200;
+    let a = area(od, bore);
+    let line = Line::new(&[LineSection { length: l, stiffness: E * a, inertia: RHO * a, elements: n }], 0.0).unwrap();
+    let w1 = TAU * line.natural_frequencies(1)[0];
+    let damping: Vec<f64> = line.mass.iter().map(|m| 2.0 * 0.05 * w1 * m).collect();
+    let segments: Vec<Segment> = (0..n).map(|_| Segment { length: l / n as f64, annulus, bore }).collect();
+    let stand = BlockProfile::Stand { length: 27.0, speed: -0.5, accel: 0.25, start: 1.0 };
+    let dt = line.stable_step();
+    let mut s = State::at_rest(&line);
+    let mut work = Vec::new();
+    let (mut block, mut peak, mut cruise, mut last) = (0.0, 0.0f64, Vec::new(), 0.0);
+    let loads = NodeLoads { damping: &damping, ..NodeLoads::default() };
+    while s.time < 100.0 {
+        let next = stand.advance(block, s.time, dt);
+        explicit_step(&line, &mut s, dt, next, &loads, &mut work);
+        block = next;
+        // Each element moves at the mean of its nodes' speeds.
+        let speeds: Vec<f64> = (0..n).map(|e| 0.5 * (if e == 0 { stand.speed(s.time) } else { s.v[e - 1] } + s.v[e])).collect();
+        let swab = trip_pressure(&segments, &speeds, PipeEnd::Closed).surge;
+        peak = peak.min(swab);
+        // Cruise: 2 s after the ramp (at 3 s) until the slowing (at 55 s).
+        if (20.0..50.0).contains(&s.time) {
+            cruise.push(swab);
+        }
+        last = swab;
+    }
+    let steady = annulus.closed_pipe_surge(-0.5, l);
+    let mean = cruise.iter().sum::<f64>() / cruise.len() as f64;
+    eprintln!("stand: swab in cruise {mean:.0} Pa (steady {steady:.0}), peak {peak:.0} Pa, at rest {last:.2} Pa");
+    assert!((mean / steady - 1.0).abs() < 0.01);
+    assert!(peak < steady && last.abs() < 1e-3 * steady.abs());
+}

@@ -1,16 +1,16 @@
-//! Transient drillstring dynamics (issue 9, in progress): the reduced
-//! axial–torsional model — each degree of freedom a lumped chain along the
-//! string (`line`) with natural frequencies, explicit and implicit
-//! integrators and Coulomb friction with static above kinetic
-//! (`docs/dynamics.md`), the chains of a meshed string (`string_chain`)
-//! the top drive with its PI speed controller (`top_drive`), and steady
-//! surge and swab in a concentric annulus (`surge`), and rainflow
-//! fatigue with an S–N curve and Miner's rule (`fatigue`), and the block's
-//! velocity profiles and hook suspension (`block`). Not built yet: the lateral model with wall
-//! contact, bit–rock laws, transient surge and bottom-hole pressure
-//! during a trip, fatigue along the string from the lateral model's
-//! bending stress,
-//! sweeps and the `simulate` / `sweep` commands.
+//! Transient drillstring dynamics (issue 9, in progress; `docs/dynamics.md`):
+//! the reduced axial–torsional model — each degree of freedom a lumped
+//! chain along the string (`line`) with natural frequencies, explicit and
+//! implicit integrators and Coulomb friction with static above kinetic —
+//! the chains of a meshed string (`string_chain`), the top drive with its
+//! PI speed controller (`top_drive`), the block's velocity profiles and hook
+//! suspension (`block`), bit–rock laws (`bit_rock`), drilling on bottom with
+//! both chains coupled by the wall's friction split (`drilling`), RPM × WOB
+//! sweeps and stability maps (`sweep`), steady surge and swab in an annulus
+//! (`surge`) and along a moving string, open or closed end (`trip_pressure`),
+//! and rainflow fatigue with an S–N curve and Miner's rule (`fatigue`). Not
+//! built yet: the lateral model with wall contact, and with it the bending
+//! stress that fatigue along the string needs.
 
 pub mod bit_rock;
 pub mod block;
@@ -21,3 +21,4 @@ pub mod string_chain;
 pub mod surge;
 pub mod sweep;
 pub mod top_drive;
+pub mod trip_pressure;
