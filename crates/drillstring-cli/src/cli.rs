@@ -84,6 +84,24 @@ pub struct SimulateArgs {
     /// The bit's speed at the start on bottom, as a share below the set speed (a perturbation of the steady state).
     #[arg(long, default_value_t = 0.1)]
     pub perturbation: f64,
+    /// Trip a stand instead (axial chain, the block's stand profile, wall friction) with the surge or swab and the bottom-hole pressure.
+    #[arg(long, conflicts_with = "on_bottom")]
+    pub trip: bool,
+    /// Stand length of the trip, with its unit.
+    #[arg(long, default_value = "90 ft")]
+    pub stand: String,
+    /// The block's travel speed in the trip, with its unit (negative pulls out).
+    #[arg(long, default_value = "-60 ft/min", allow_hyphen_values = true)]
+    pub trip_speed: String,
+    /// The block's acceleration and deceleration in the trip, m/s².
+    #[arg(long, default_value_t = 0.3)]
+    pub trip_accel: f64,
+    /// The pipe's lower end is open (the displaced mud splits between annulus and bore); closed by default.
+    #[arg(long)]
+    pub open_end: bool,
+    /// Mud viscosity (Newtonian) for surge and swab, mPa·s.
+    #[arg(long, default_value_t = 30.0)]
+    pub viscosity_mpa_s: f64,
     /// Interval of the written time series, s.
     #[arg(long, default_value_t = 0.05)]
     pub output_step: f64,

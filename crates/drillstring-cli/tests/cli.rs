@@ -917,3 +917,38 @@ fn simulate_drills_on_bottom_and_sweep_maps_stability() {
         assert_eq!(out.status.code(), Some(2), "{bad:?}: {}", String::from_utf8_lossy(&out.stderr));
     }
 }
+
+#[test]
+fn simulate_trips_a_stand_with_the_bottom_hole_pressure() {
+    // `simulate --trip` on the small J-well: a 90 ft stand pulled at
+    // 60 ft/min, closed end, 30 mPa·s mud. The steady swab is the annulus
+    // closed form summed over the string (negative); the run's swab reaches
+    // at least that (the elastic string's bit overshoots the block) and the
+    // BHP never exceeds the hydrostatic ρ g TVD, which it equals at rest.
+    // Running in with the end open, the surge is positive and below the
+    // closed end's.
+    let dir = tmp("trip");
+    let case = data("small.toml");
+    let go = |extra: &[&str]| -> serde_json::Value {
+        let out_dir = dir.join(extra.len().to_string());
+        let base = ["simulate", case.to_str().unwrap(), "--trip", "--duration", "60", "--json", "--out", out_dir.to_str().unwrap()];
+        let out = run(&[&base[..], extra].concat());
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        for f in ["simulate.csv", "simulate.json", "simulate_time.png"] {
+            assert!(out_dir.join(f).exists(), "{f}");
+        }
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let get = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k} in {v}"));
+    let pull = go(&[]);
+    let (steady, hydrostatic) = (get(&pull, "steady_surge_pa"), get(&pull, "hydrostatic_bhp_pa"));
+    assert!(steady < 0.0 && get(&pull, "surge_min_pa") <= steady, "{pull}");
+    assert!((get(&pull, "bhp_max_pa") - hydrostatic).abs() < 1.0, "{pull}");
+    assert!((get(&pull, "bhp_min_pa") - (hydrostatic + get(&pull, "surge_min_pa"))).abs() < 1.0, "{pull}");
+    let open = go(&["--trip-speed", "60 ft/min", "--open-end"]);
+    let closed = go(&["--trip-speed", "60 ft/min", "--viscosity-mpa-s", "30"]);
+    assert!(get(&open, "steady_surge_pa") > 0.0 && get(&open, "steady_surge_pa") < get(&closed, "steady_surge_pa"), "{open} {closed}");
+    assert!((0.0..1.0).contains(&get(&open, "steady_annulus_share")), "{open}");
+    let bad = run(&["simulate", case.to_str().unwrap(), "--trip", "--trip-speed", "0 ft/min"]);
+    assert_eq!(bad.status.code(), Some(2));
+}

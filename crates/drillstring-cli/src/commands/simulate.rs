@@ -44,6 +44,9 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     if a.on_bottom {
         return on_bottom(a, &case, &mesh);
     }
+    if a.trip {
+        return super::simulate_trip::run(a, &case, &mesh);
+    }
     let a_d = &a.dynamics;
     let chains = string_chains(&mesh, shared::chain_length(a_d)).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
     let model = SoftStringModel::new(&mesh, &case.soft).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
@@ -222,7 +225,7 @@ fn integrator_name(i: Integrator) -> &'static str {
 
 /// A progress bar of `len` steps on a terminal, none under `--json` or
 /// when standard error is not a terminal.
-fn progress_bar(len: u64, json: bool) -> Option<ProgressBar> {
+pub(super) fn progress_bar(len: u64, json: bool) -> Option<ProgressBar> {
     (std::io::stderr().is_terminal() && !json).then(|| {
         let pb = ProgressBar::new(len);
         pb.set_style(ProgressStyle::with_template("{bar:40} {msg} {eta}").expect("valid template"));
