@@ -6,7 +6,7 @@
 //! within each step, mass-proportional damping. The reference the direct
 //! Newton route is checked against (`docs/stiff-string.md`).
 
-use super::lateral::{LateralOptions, LateralProblem, LateralSolution, Wall, DOF};
+use super::lateral::{LateralOptions, LateralProblem, LateralSolution, LateralSystem, Wall, DOF};
 
 /// Settings of the time integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,6 +60,232 @@ const REFERENCE_SPAN: f64 = 30.0;
 /// Newton iterations allowed within a step.
 const STEP_ITERATIONS: usize = 30;
 
+/// The lateral beam in time: lumped mass (half of each element's mass on
+/// its nodes, rotary inertia m h³/24 on the slopes), mass-proportional
+/// damping, implicit generalised-α with Newton's method on the banded
+/// system within each step. The problem may change from step to step (its
+/// tension and rotating friction), its nodes and wall not.
+pub struct LateralStepper {
+    x: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    mass: Vec<f64>,
+    damping: f64,
+    /// Generalised-α's α_m, α_f, β, γ.
+    alpha_m: f64,
+    alpha_f: f64,
+    beta: f64,
+    gamma: f64,
+    penalty: Vec<f64>,
+    width: Vec<f64>,
+    tol: f64,
+}
+
+/// The tangential friction of rotating pipe at a node, taken with the
+/// lateral motion (the slip at the contact is the pipe's surface speed
+/// plus its centre's speed round the wall): μ N s / max(√(v_a² + s²), v_s)
+/// against the slip s, implicit in the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tangential {
+    /// Rotational friction factor.
+    pub mu: f64,
+    /// Surface speed ω r of the pipe at the contact, m/s (clockwise looking down-hole positive).
+    pub surface_speed: f64,
+    /// Axial sliding speed, m/s.
+    pub axial_speed: f64,
+    /// Regularising speed v_s, m/s.
+    pub static_speed: f64,
+}
+
+/// A step's Newton solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    /// Newton iterations.
+    pub iterations: usize,
+    /// Largest dynamic residual at the end, N.
+    pub residual: f64,
+}
+
+impl LateralStepper {
+    /// The beam of `problem` at rest at `start` (or the guess) with mass
+    /// `mass_per_length` kg/m per element, damping `damping` 1/s (times the
+    /// mass), high-frequency dissipation `rho_inf`, the wall and tolerance
+    /// of `options`; the accelerations consistent with the forces there.
+    pub fn new(problem: &LateralProblem, start: Option<&[[f64; 2]]>, mass_per_length: &[f64], damping: f64, rho_inf: f64, options: &LateralOptions) -> Self {
+        let n = problem.nodes() * DOF;
+        let sys = problem.prepare(start, options);
+        let mut mass = vec![0.0; n];
+        for (e_idx, (e, &m)) in problem.elements.iter().zip(mass_per_length).enumerate() {
+            for node in [e_idx, e_idx + 1] {
+                for plane in 0..2 {
+                    mass[node * DOF + 2 * plane] += 0.5 * m * e.length;
+                    mass[node * DOF + 2 * plane + 1] += m * e.length.powi(3) / 24.0;
+                }
+            }
+        }
+        let rho = rho_inf.clamp(0.0, 1.0);
+        let (alpha_m, alpha_f) = ((2.0 * rho - 1.0) / (rho + 1.0), rho / (rho + 1.0));
+        let gamma = 0.5 - alpha_m + alpha_f;
+        let beta = 0.25 * (1.0 - alpha_m + alpha_f).powi(2);
+        let wall = Wall { penalty: &sys.penalty, width: &sys.width };
+        let (r0, _) = problem.residual(&sys.k, &sys.f, &wall, &sys.x, &problem.centred_ends());
+        let a = r0.iter().zip(&mass).map(|(r, m)| if *m > 0.0 { r / m } else { 0.0 }).collect();
+        LateralStepper { v: vec![0.0; n], a, mass, damping, alpha_m, alpha_f, beta, gamma, penalty: sys.penalty, width: sys.width, tol: sys.tol, x: sys.x }
+    }
+
+    /// The beam of `problem` at rest in the static `solution` (offsets and
+    /// slopes), as [`LateralStepper::new`] otherwise.
+    pub fn at_rest_in(
+        problem: &LateralProblem,
+        solution: &LateralSolution,
+        mass_per_length: &[f64],
+        damping: f64,
+        rho_inf: f64,
+        options: &LateralOptions,
+    ) -> Self {
+        let mut stepper = LateralStepper::new(problem, Some(&solution.offset), mass_per_length, damping, rho_inf, options);
+        for (i, s) in solution.slope.iter().enumerate() {
+            stepper.x[i * DOF + 1] = s[0];
+            stepper.x[i * DOF + 3] = s[1];
+        }
+        let (k, f) = problem.assemble();
+        let wall = Wall { penalty: &stepper.penalty, width: &stepper.width };
+        let (r, _) = problem.residual(&k, &f, &wall, &stepper.x, &problem.centred_ends());
+        stepper.a = r.iter().zip(&stepper.mass).map(|(r, m)| if *m > 0.0 { r / m } else { 0.0 }).collect();
+        stepper
+    }
+
+    /// One step of `dt` s under `problem` (same nodes and wall as at the
+    /// start), with the tangential friction `tangential` at each node (empty:
+    /// the problem's own, from its rotating friction factors, as statics
+    /// take it).
+    pub fn step(&mut self, problem: &LateralProblem, dt: f64, tangential: &[Tangential]) -> StepReport {
+        let n = self.x.len();
+        let (k, f) = problem.assemble();
+        let held = problem.centred_ends();
+        let wall = Wall { penalty: &self.penalty, width: &self.width };
+        let (am, af, beta, gamma, damping) = (self.alpha_m, self.alpha_f, self.beta, self.gamma, self.damping);
+        let (x, v, a) = (&self.x, &self.v, &self.a);
+        let mut local = problem.clone();
+        if !tangential.is_empty() {
+            local.rotation_friction = vec![0.0; problem.nodes()];
+        }
+        let norm_inf = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut x1 = x.clone();
+        let (mut a1, mut v1) = (a.clone(), v.clone());
+        let kinematics = |x1: &[f64], a1: &mut [f64], v1: &mut [f64]| {
+            for d in 0..n {
+                a1[d] = (x1[d] - x[d] - dt * v[d]) / (beta * dt * dt) - (0.5 / beta - 1.0) * a[d];
+                v1[d] = v[d] + dt * ((1.0 - gamma) * a[d] + gamma * a1[d]);
+            }
+        };
+        let mut report = StepReport { iterations: 0, residual: f64::INFINITY };
+        for _ in 0..STEP_ITERATIONS {
+            kinematics(&x1, &mut a1, &mut v1);
+            let xm: Vec<f64> = x1.iter().zip(x).map(|(p, q)| (1.0 - af) * p + af * q).collect();
+            // Tangential friction along τ = (n₂, −n₁) = −(t × n), against the
+            // slip s = ω r + (t × n)·v at the α-point: the problem's rotating
+            // friction factor becomes μ φ(s) (its force and its tangent in
+            // the offsets are the statics'), and φ's dependence on the
+            // velocity adds the damping-like tangent c τ τᵀ.
+            let mut friction_tangent = Vec::new();
+            if !tangential.is_empty() {
+                let rate = (1.0 - af) * gamma / (beta * dt);
+                for (i, tf) in tangential.iter().enumerate() {
+                    let (u1, u2) = (xm[i * DOF], xm[i * DOF + 2]);
+                    let norm = u1.hypot(u2);
+                    if norm <= 0.0 || tf.mu == 0.0 {
+                        local.rotation_friction[i] = 0.0;
+                        continue;
+                    }
+                    let (n1, n2) = (u1 / norm, u2 / norm);
+                    let (w1, w2) = ((1.0 - af) * v1[i * DOF] + af * v[i * DOF], (1.0 - af) * v1[i * DOF + 2] + af * v[i * DOF + 2]);
+                    let slip = tf.surface_speed - n2 * w1 + n1 * w2;
+                    let speed = (tf.axial_speed * tf.axial_speed + slip * slip).sqrt();
+                    let (phi, slope) = if speed > tf.static_speed {
+                        (slip / speed, tf.axial_speed * tf.axial_speed / speed.powi(3))
+                    } else {
+                        (slip / tf.static_speed, 1.0 / tf.static_speed)
+                    };
+                    local.rotation_friction[i] = tf.mu * phi;
+                    friction_tangent.push((i, n1, n2, tf.mu * slope * rate));
+                }
+            }
+            let (mut r, _) = local.residual(&k, &f, &wall, &xm, &held);
+            for d in 0..n {
+                let am_d = (1.0 - am) * a1[d] + am * a[d];
+                let vm_d = (1.0 - af) * v1[d] + af * v[d];
+                r[d] -= self.mass[d] * (am_d + damping * vm_d);
+            }
+            for &d in &held {
+                r[d] = 0.0;
+            }
+            report.residual = norm_inf(&r);
+            if report.residual <= self.tol {
+                break;
+            }
+            report.iterations += 1;
+            let mut jac = k.clone();
+            local.add_wall_tangent(&wall, &xm, &mut jac);
+            jac.scale(1.0 - af);
+            let pushes = if friction_tangent.is_empty() { Vec::new() } else { local.wall_pushes(&wall, &xm) };
+            for &(i, n1, n2, c) in &friction_tangent {
+                let c = c * pushes[i];
+                let (p, q) = (i * DOF, i * DOF + 2);
+                jac.add(p, p, c * n2 * n2);
+                jac.add(p, q, -c * n2 * n1);
+                jac.add(q, p, -c * n1 * n2);
+                jac.add(q, q, c * n1 * n1);
+            }
+            let inertia = (1.0 - am) / (beta * dt * dt) + damping * (1.0 - af) * gamma / (beta * dt);
+            for (d, m) in self.mass.iter().enumerate() {
+                jac.add(d, d, m * inertia);
+            }
+            for &d in &held {
+                let diagonal = jac.get(d, d).abs().max(1.0);
+                jac.fix(d, diagonal);
+            }
+            let Some(lu) = jac.factor() else { break };
+            lu.solve(&mut r);
+            for (p, dx) in x1.iter_mut().zip(&r) {
+                *p += dx;
+            }
+        }
+        kinematics(&x1, &mut a1, &mut v1);
+        (self.x, self.v, self.a) = (x1, v1, a1);
+        report
+    }
+
+    /// Kinetic energy, J.
+    pub fn kinetic_energy(&self) -> f64 {
+        0.5 * self.v.iter().zip(&self.mass).map(|(v, m)| m * v * v).sum::<f64>()
+    }
+
+    /// The wall's normal force on each node, N.
+    pub fn wall_forces(&self, problem: &LateralProblem) -> Vec<f64> {
+        problem.wall_pushes(&Wall { penalty: &self.penalty, width: &self.width }, &self.x)
+    }
+
+    /// Velocities of the nodes' offsets in the hole's frame, m/s.
+    pub fn velocities(&self) -> Vec<[f64; 2]> {
+        self.v.chunks(DOF).map(|c| [c[0], c[2]]).collect()
+    }
+
+    /// Offsets of the nodes in the hole's frame, m.
+    pub fn offsets(&self) -> Vec<[f64; 2]> {
+        self.x.chunks(DOF).map(|c| [c[0], c[2]]).collect()
+    }
+
+    /// The solution at the present state under `problem` (static residual).
+    pub fn solution(&self, problem: &LateralProblem, iterations: usize) -> LateralSolution {
+        let (k, f) = problem.assemble();
+        let sys = LateralSystem { k, f, penalty: self.penalty.clone(), width: self.width.clone(), tol: self.tol, x: self.x.clone() };
+        let wall = Wall { penalty: &sys.penalty, width: &sys.width };
+        let (r, _) = problem.residual(&sys.k, &sys.f, &wall, &sys.x, &problem.centred_ends());
+        problem.finish(&sys, iterations, r.iter().fold(0.0f64, |m, v| m.max(v.abs())))
+    }
+}
+
 impl LateralProblem {
     /// Releases the beam at rest from `start` (or the guess) with mass
     /// `mass_per_length` (kg/m, per element) and integrates until its
@@ -68,95 +294,31 @@ impl LateralProblem {
     /// section (critical for it), the step a quarter of that frequency's
     /// period over 2π. The solution's residual is the static one at the end.
     pub fn settle(&self, start: Option<&[[f64; 2]]>, mass_per_length: &[f64], options: &DynamicOptions) -> (LateralSolution, DynamicReport) {
-        let nodes = self.nodes();
-        let n = nodes * DOF;
-        let mut sys = self.prepare(start, &options.lateral);
-        let held = self.centred_ends();
-        // Lumped mass: half of each element's mass on its nodes, and a
-        // rotary inertia m h³/24 on the slopes.
-        let mut mass = vec![0.0; n];
-        for (e_idx, (e, &m)) in self.elements.iter().zip(mass_per_length).enumerate() {
-            for node in [e_idx, e_idx + 1] {
-                for plane in 0..2 {
-                    mass[node * DOF + 2 * plane] += 0.5 * m * e.length;
-                    mass[node * DOF + 2 * plane + 1] += m * e.length.powi(3) / 24.0;
-                }
-            }
-        }
-        let mut ratios: Vec<f64> = self.elements.iter().zip(mass_per_length).map(|(e, &m)| e.ei / m.max(f64::MIN_POSITIVE)).collect();
-        ratios.sort_by(f64::total_cmp);
-        let omega = (std::f64::consts::PI / REFERENCE_SPAN).powi(2) * ratios[ratios.len() / 2].sqrt();
+        let omega = reference_frequency(self, mass_per_length);
         let damping = 2.0 * omega;
         let dt = 0.25 / omega;
-        // Generalised-α parameters from ρ∞.
-        let rho = options.rho_infinity.clamp(0.0, 1.0);
-        let (am, af) = ((2.0 * rho - 1.0) / (rho + 1.0), rho / (rho + 1.0));
-        let gamma = 0.5 - am + af;
-        let beta = 0.25 * (1.0 - am + af).powi(2);
-        let wall = Wall { penalty: &sys.penalty, width: &sys.width };
-        let norm_inf = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let mut x = sys.x.clone();
-        let mut v = vec![0.0; n];
-        // Consistent start: M a = r at rest.
-        let (r0, _) = self.residual(&sys.k, &sys.f, &wall, &x, &held);
-        let mut a: Vec<f64> = r0.iter().zip(&mass).map(|(r, m)| if *m > 0.0 { r / m } else { 0.0 }).collect();
+        let mut stepper = LateralStepper::new(self, start, mass_per_length, damping, options.rho_infinity, &options.lateral);
         let mut iterations = 0;
         let mut report = DynamicReport { steps: 0, time_step: dt, time: 0.0, kinetic_energy: f64::INFINITY, damping };
         while report.steps < options.max_steps {
             report.steps += 1;
-            let mut x1 = x.clone();
-            let (mut a1, mut v1) = (a.clone(), v.clone());
-            for _ in 0..STEP_ITERATIONS {
-                for d in 0..n {
-                    a1[d] = (x1[d] - x[d] - dt * v[d]) / (beta * dt * dt) - (0.5 / beta - 1.0) * a[d];
-                    v1[d] = v[d] + dt * ((1.0 - gamma) * a[d] + gamma * a1[d]);
-                }
-                let xm: Vec<f64> = x1.iter().zip(&x).map(|(p, q)| (1.0 - af) * p + af * q).collect();
-                let (mut r, _) = self.residual(&sys.k, &sys.f, &wall, &xm, &held);
-                for d in 0..n {
-                    let am_d = (1.0 - am) * a1[d] + am * a[d];
-                    let vm_d = (1.0 - af) * v1[d] + af * v[d];
-                    r[d] -= mass[d] * (am_d + damping * vm_d);
-                }
-                for &d in &held {
-                    r[d] = 0.0;
-                }
-                if norm_inf(&r) <= sys.tol {
-                    break;
-                }
-                iterations += 1;
-                let mut jac = sys.k.clone();
-                self.add_wall_tangent(&wall, &xm, &mut jac);
-                jac.scale(1.0 - af);
-                let inertia = (1.0 - am) / (beta * dt * dt) + damping * (1.0 - af) * gamma / (beta * dt);
-                for (d, m) in mass.iter().enumerate() {
-                    jac.add(d, d, m * inertia);
-                }
-                for &d in &held {
-                    let diagonal = jac.get(d, d).abs().max(1.0);
-                    jac.fix(d, diagonal);
-                }
-                let Some(lu) = jac.factor() else { break };
-                lu.solve(&mut r);
-                for (p, dx) in x1.iter_mut().zip(&r) {
-                    *p += dx;
-                }
-            }
-            for d in 0..n {
-                a1[d] = (x1[d] - x[d] - dt * v[d]) / (beta * dt * dt) - (0.5 / beta - 1.0) * a[d];
-                v1[d] = v[d] + dt * ((1.0 - gamma) * a[d] + gamma * a1[d]);
-            }
-            (x, v, a) = (x1, v1, a1);
+            iterations += stepper.step(self, dt, &[]).iterations;
             report.time += dt;
-            report.kinetic_energy = 0.5 * v.iter().zip(&mass).map(|(v, m)| m * v * v).sum::<f64>();
+            report.kinetic_energy = stepper.kinetic_energy();
             if report.kinetic_energy < options.kinetic_energy_threshold && report.steps > 1 {
                 break;
             }
         }
-        sys.x = x;
-        let (r, _) = self.residual(&sys.k, &sys.f, &wall, &sys.x, &held);
-        let mut solution = self.finish(&sys, iterations, norm_inf(&r));
+        let mut solution = stepper.solution(self, iterations);
         solution.converged = report.kinetic_energy < options.kinetic_energy_threshold;
         (solution, report)
     }
+}
+
+/// The first bending frequency (rad/s) of a REFERENCE_SPAN span of the
+/// problem's median section, pinned at both ends: (π/L)² √(EI/m).
+pub fn reference_frequency(problem: &LateralProblem, mass_per_length: &[f64]) -> f64 {
+    let mut ratios: Vec<f64> = problem.elements.iter().zip(mass_per_length).map(|(e, &m)| e.ei / m.max(f64::MIN_POSITIVE)).collect();
+    ratios.sort_by(f64::total_cmp);
+    (std::f64::consts::PI / REFERENCE_SPAN).powi(2) * ratios[ratios.len() / 2].sqrt()
 }

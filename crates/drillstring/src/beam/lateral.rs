@@ -225,7 +225,7 @@ impl LateralProblem {
 
     /// Stiffness (bending, geometric, and a faint spring to the axis at
     /// every node) and the load vector, without the wall or the supports.
-    fn assemble(&self) -> (Banded, Vec<f64>) {
+    pub(super) fn assemble(&self) -> (Banded, Vec<f64>) {
         let n = self.nodes() * DOF;
         let mut k = Banded::zeros(n, HALF_BANDWIDTH, HALF_BANDWIDTH);
         let mut f = vec![0.0; n];
@@ -395,6 +395,12 @@ impl LateralProblem {
             bending_moment[e_idx + 1] = bending_moment[e_idx + 1].max(ends[0].1.hypot(ends[1].1));
         }
         LateralSolution { offset, slope, wall_force, bending_moment, end_reactions, iterations, residual: res, max_penetration, converged: res <= sys.tol }
+    }
+
+    /// The wall's push on every node of state `x` (magnitude, N; the
+    /// normal force, without the rotating pipe's friction).
+    pub(super) fn wall_pushes(&self, wall: &Wall, x: &[f64]) -> Vec<f64> {
+        (0..self.nodes()).map(|i| self.contact(wall, x, i).map_or(0.0, |c| c.push)).collect()
     }
 
     /// The wall's contact at node `i` of state `x`, if it touches.

@@ -10,6 +10,6 @@ pub mod dynamic;
 pub mod lateral;
 pub mod model;
 
-pub use dynamic::{DynamicOptions, DynamicReport};
+pub use dynamic::{reference_frequency, DynamicOptions, DynamicReport, LateralStepper, StepReport, Tangential};
 pub use lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution};
 pub use model::{Route, SolverReport, StiffNode, StiffOptions, StiffResult, StiffStringModel};

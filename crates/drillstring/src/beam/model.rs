@@ -300,6 +300,17 @@ impl StiffStringModel {
 
     /// The lateral problem of `load` under the node tensions `tension`.
     fn lateral(&self, load: &LoadCase, tension: &[f64]) -> LateralProblem {
+        // Rotating pipe: the rotational friction's share of the sliding velocity.
+        let share: Vec<f64> =
+            self.nodes.iter().map(|n| if n.contact_radius > 0.0 { load.friction_split(n.contact_radius).1 / n.contact_radius } else { 0.0 }).collect();
+        self.lateral_problem(tension, &share)
+    }
+
+    /// The lateral problem under the node tensions `tension` (N) with the
+    /// rotation's share of each node's sliding velocity `rotation_share`
+    /// (0 to 1: the tangential friction of rotating pipe is the rotational
+    /// factor times it).
+    pub fn lateral_problem(&self, tension: &[f64], rotation_share: &[f64]) -> LateralProblem {
         let elements = self
             .elements
             .iter()
@@ -318,20 +329,28 @@ impl StiffStringModel {
                 }
             })
             .collect();
-        // Rotating pipe: the rotational friction's share of the sliding velocity.
-        let rotation_friction = self
-            .nodes
-            .iter()
-            .map(|n| {
-                let arm = load.friction_split(n.contact_radius).1;
-                if n.contact_radius > 0.0 {
-                    n.mu_rotational * arm / n.contact_radius
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let rotation_friction = self.nodes.iter().zip(rotation_share).map(|(n, s)| n.mu_rotational * s).collect();
         LateralProblem { elements, clearance: self.nodes.iter().map(|n| n.clearance).collect(), rotation_friction }
+    }
+
+    /// MD of each beam node, m.
+    pub fn node_md(&self) -> Vec<f64> {
+        self.nodes.iter().map(|n| n.md).collect()
+    }
+
+    /// Contact radius of each beam node, m.
+    pub fn node_contact_radius(&self) -> Vec<f64> {
+        self.nodes.iter().map(|n| n.contact_radius).collect()
+    }
+
+    /// Rotational friction factor at each beam node.
+    pub fn node_mu_rotational(&self) -> Vec<f64> {
+        self.nodes.iter().map(|n| n.mu_rotational).collect()
+    }
+
+    /// Steel mass per length of each beam element, kg/m.
+    pub fn element_mass(&self) -> Vec<f64> {
+        self.elements.iter().map(|e| e.mass).collect()
     }
 
     /// Solves one load case: the lateral beam-column under the axial force,

@@ -323,7 +323,6 @@ impl Drilling {
         let mut axial_friction: Vec<Friction> = touching.iter().map(|&i| Friction { node: i + 2, ..still }).collect();
         let mut torsion_friction = axial_friction.clone();
         let bit_entry = touching.len() - 1;
-        let static_speed2 = self.parameters.static_speed.powi(2);
         let ratio = self.parameters.static_ratio;
         let (mut work_a, mut work_t) = (Vec::new(), Vec::new());
         let mut samples = Vec::with_capacity((steps / every + 2) as usize);
@@ -336,14 +335,7 @@ impl Drilling {
             axial_external[n] = gravity_bit - wob;
             // The wall's friction, split by each node's sliding velocity.
             for (k, &i) in touching.iter().enumerate() {
-                let (va, vr) = (a.v[i + 1], t.v[i + 1] * radius[k]);
-                let speed2 = va * va + vr * vr;
-                let (fa, ft) = if speed2 <= static_speed2 {
-                    (ratio * axial_limit[k], ratio * torque_limit[k])
-                } else {
-                    let inverse = 1.0 / speed2.sqrt();
-                    (axial_limit[k] * va.abs() * inverse, torque_limit[k] * vr.abs() * inverse)
-                };
+                let (fa, ft) = split_friction(axial_limit[k], torque_limit[k], a.v[i + 1], t.v[i + 1] * radius[k], self.parameters.static_speed, ratio);
                 axial_friction[k].static_limit = fa;
                 axial_friction[k].kinetic = fa;
                 torsion_friction[k].static_limit = ft;
@@ -400,6 +392,21 @@ impl Drilling {
         let stats = RunStats::of(&samples, 0.5 * duration);
         envelope.finish(enveloped);
         Ok(Run { samples, envelope, stats, step: dt })
+    }
+}
+
+/// The wall's friction at a node split by its sliding velocity: the axial
+/// force and the torque (limits `axial` N and `torque` N·m at full share)
+/// for axial speed `va` m/s and surface speed `vr` m/s; at or below
+/// `static_speed` both at `ratio` × their full limits (static).
+#[inline]
+pub fn split_friction(axial: f64, torque: f64, va: f64, vr: f64, static_speed: f64, ratio: f64) -> (f64, f64) {
+    let speed2 = va * va + vr * vr;
+    if speed2 <= static_speed * static_speed {
+        (ratio * axial, ratio * torque)
+    } else {
+        let inverse = 1.0 / speed2.sqrt();
+        (axial * va.abs() * inverse, torque * vr.abs() * inverse)
     }
 }
 

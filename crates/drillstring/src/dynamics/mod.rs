@@ -16,6 +16,7 @@ pub mod bit_rock;
 pub mod block;
 pub mod drilling;
 pub mod fatigue;
+pub mod full;
 pub mod line;
 pub mod string_chain;
 pub mod surge;

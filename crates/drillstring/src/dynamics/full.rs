@@ -1,0 +1,253 @@
+//! The full model: the reduced axial and torsional chains together with
+//! the lateral beam of the stiff string in time (`docs/dynamics.md`, "Full
+//! model"). Every lateral step (implicit generalised-α on the banded
+//! system, the beam module's `LateralStepper`: two offsets and two slopes a
+//! node in the hole's rotation-minimising frame, bending and geometric
+//! stiffness, the penalty wall, the tangential friction of rotating pipe)
+//! runs under the chains' present tension and each node's rotation share of
+//! its sliding velocity; between lateral steps the chains run explicitly at
+//! their stable step with the wall's normal forces of the last lateral step
+//! as the Coulomb friction's load, split between axial and rotation by each
+//! node's own velocity (static above kinetic below a sliding speed).
+//! Off bottom: the block still or moving at a set speed, the top drive
+//! under its PI controller from rest.
+
+use super::drilling::split_friction;
+use super::line::{explicit_step, Friction, NodeLoads, State};
+use super::string_chain::{string_chains, StringChains};
+use super::top_drive::TopDrive;
+use crate::beam::{reference_frequency, LateralOptions, LateralStepper, StiffStringModel, Tangential};
+use crate::error::ModelError;
+use crate::mesh::Mesh;
+use std::f64::consts::TAU;
+
+/// Damping, friction and steps of the full model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FullParameters {
+    /// Viscous damping of axial motion per metre of string, N·s/m².
+    pub axial_damping: f64,
+    /// Viscous damping of rotation per metre of string, N·m·s/m.
+    pub torsional_damping: f64,
+    /// Mass-proportional damping of the lateral motion, as a share of
+    /// critical for the first bending mode of a 30 m span.
+    pub lateral_damping_ratio: f64,
+    /// Static over kinetic wall friction.
+    pub static_ratio: f64,
+    /// Sliding speed up to which the static friction holds, m/s.
+    pub static_speed: f64,
+    /// Step of the lateral integration, s.
+    pub lateral_step: f64,
+}
+
+/// The set points of an off-bottom run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FullControls {
+    /// Top-drive set speed, rev/min.
+    pub rpm: f64,
+    /// Block speed, m/s (down-hole positive; 0 holds it still).
+    pub block_speed: f64,
+    /// The top drive.
+    pub top_drive: TopDrive,
+}
+
+/// One written sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FullSample {
+    /// Time, s.
+    pub time: f64,
+    /// Tension at the top of the string, N.
+    pub hookload: f64,
+    /// Torque at the top of the string, N·m.
+    pub surface_torque: f64,
+    /// Top-drive and bit speeds, rev/min.
+    pub top_rpm: f64,
+    /// Bit speed, rev/min.
+    pub bit_rpm: f64,
+    /// Sum of the wall's normal forces, N.
+    pub wall_force: f64,
+    /// Largest offset of the pipe from the hole's axis over its clearance.
+    pub largest_offset: f64,
+}
+
+/// A run's samples, the final wall forces and its cost.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullRun {
+    /// Written samples.
+    pub samples: Vec<FullSample>,
+    /// MD of each beam node, m, and the wall's normal force there at the end, N.
+    pub wall_force: Vec<(f64, f64)>,
+    /// Chain step, s.
+    pub chain_step: f64,
+    /// Newton iterations of all lateral steps.
+    pub lateral_iterations: usize,
+}
+
+/// The full model of a meshed string.
+pub struct FullModel {
+    /// The chains (elements of at least the given length).
+    pub chains: StringChains,
+    /// The beam (the mesh's nodes and the tool joints' ends).
+    pub beam: StiffStringModel,
+    /// Axial and rotational friction factors at each chain node.
+    pub mu: Vec<(f64, f64)>,
+    /// Damping, friction and steps.
+    pub parameters: FullParameters,
+    /// Per beam node: the chain element it lies in (its tension) and the
+    /// chain node nearest (its velocities, where its wall force goes).
+    element_of: Vec<usize>,
+    nearest: Vec<Option<usize>>,
+    /// Rotational friction factor at each beam node.
+    beam_mu_rotational: Vec<f64>,
+}
+
+impl FullModel {
+    /// The full model of `mesh` laid on `traj`, chain elements at least
+    /// `min_length` m.
+    pub fn new(traj: &dyn wellpath::Trajectory, mesh: &Mesh, min_length: f64, parameters: &FullParameters) -> Result<FullModel, ModelError> {
+        let chains = string_chains(mesh, min_length)?;
+        let beam = StiffStringModel::new(traj, mesh)?;
+        let top_md = mesh.nodes[0].md;
+        let md = &chains.md;
+        let (element_of, nearest) = beam
+            .node_md()
+            .iter()
+            .map(|&m| {
+                let e = md.partition_point(|&c| c < m).min(md.len() - 1);
+                let above = if e == 0 { top_md } else { md[e - 1] };
+                let near = if (md[e] - m).abs() <= (m - above).abs() { Some(e) } else { e.checked_sub(1) };
+                (e, near)
+            })
+            .unzip();
+        let mu = chains.mesh_node.iter().map(|&m| (mesh.elements[m - 1].mu_axial, mesh.elements[m - 1].mu_rotational)).collect();
+        let beam_mu_rotational = beam.node_mu_rotational();
+        Ok(FullModel { chains, beam, mu, parameters: *parameters, element_of, nearest, beam_mu_rotational })
+    }
+
+    /// Runs `duration` s from the string hanging still (the lateral beam in
+    /// its static state under the hanging tension), writing a sample every
+    /// `output_step` s.
+    pub fn run(&self, controls: &FullControls, duration: f64, output_step: f64, progress: &mut dyn FnMut(f64)) -> Result<FullRun, ModelError> {
+        let p = &self.parameters;
+        let bad = |m: String| Err(ModelError::Invalid { item: "full dynamics".into(), message: m });
+        if !(duration > 0.0 && output_step > 0.0 && p.lateral_step > 0.0 && duration.is_finite() && p.lateral_step.is_finite()) {
+            return bad("duration, output step and lateral step must be positive".into());
+        }
+        let n = self.chains.axial.len();
+        let axial = &self.chains.axial;
+        let torsion = self.chains.torsion.clone().with_top_node(controls.top_drive.inertia, 0.0);
+        let mut td = controls.top_drive;
+        let omega = controls.rpm / 60.0 * TAU;
+        // Hanging still: each element carries the weight below it.
+        let mut a = State::at_rest(axial);
+        let (mut below, mut u) = (self.chains.gravity.iter().sum::<f64>(), 0.0);
+        for i in 0..n {
+            u += below / axial.spring[i];
+            a.u[i] = u;
+            below -= self.chains.gravity[i];
+        }
+        let mut t = State::at_rest(&torsion);
+        let tension_at_beam = |a: &State| -> Vec<f64> { self.element_of.iter().map(|&e| -axial.element_force(&a.u, a.top, e)).collect() };
+        let radius = self.beam.node_contact_radius();
+        let mass = self.beam.element_mass();
+        let options = LateralOptions { tolerance: 1e-7, ..LateralOptions::default() };
+        let still = vec![0.0; radius.len()];
+        let hanging = self.beam.lateral_problem(&tension_at_beam(&a), &still);
+        let rest = hanging.solve(None, &options);
+        if !rest.converged {
+            return bad(format!("the hanging string's lateral statics did not converge (residual {:.3e} N)", rest.residual));
+        }
+        let damping = 2.0 * p.lateral_damping_ratio * reference_frequency(&hanging, &mass);
+        let mut lateral = LateralStepper::at_rest_in(&hanging, &rest, &mass, damping, 0.5, &options);
+        let mut wall_beam = lateral.wall_forces(&hanging);
+        let dt = axial.stable_step().min(torsion.stable_step());
+        let substeps = ((p.lateral_step / dt).ceil() as usize).max(1);
+        let dt = p.lateral_step / substeps as f64;
+        let lateral_steps = (duration / p.lateral_step).ceil() as usize;
+        let every = ((output_step / p.lateral_step).round() as usize).max(1);
+        let tributary = |i: usize, l: &[f64]| 0.5 * (l[i] + l.get(i + 1).copied().unwrap_or(0.0));
+        let axial_damping: Vec<f64> = (0..n).map(|i| p.axial_damping * tributary(i, &axial.length)).collect();
+        let torsional_damping: Vec<f64> = (0..=n).map(|i| if i == 0 { 0.0 } else { p.torsional_damping * tributary(i, &torsion.length) }).collect();
+        let mut axial_friction: Vec<Friction> = (0..n).map(|i| Friction { node: i + 1, static_limit: 0.0, kinetic: 0.0, threshold: 0.0, decay: 0.0 }).collect();
+        let mut torsion_friction: Vec<Friction> = (0..n).map(|i| Friction { node: i + 2, ..axial_friction[i] }).collect();
+        let mut external = vec![0.0; n + 1];
+        let (mut work_a, mut work_t) = (Vec::new(), Vec::new());
+        let mut samples = Vec::new();
+        let mut iterations = 0;
+        let (mut block, mut normal) = (0.0, vec![0.0; n]);
+        let clearance: Vec<f64> = hanging.clearance.clone();
+        for step in 0..lateral_steps {
+            // The wall's normal forces of the last lateral step, at the chain nodes.
+            normal.iter_mut().for_each(|v| *v = 0.0);
+            for (j, f) in wall_beam.iter().enumerate() {
+                if let Some(k) = self.nearest[j] {
+                    normal[k] += f;
+                }
+            }
+            for _ in 0..substeps {
+                for i in 0..n {
+                    let (mu_a, mu_r) = self.mu[i];
+                    let r = self.chains.contact_radius[i];
+                    let (fa, ft) = split_friction(mu_a * normal[i], mu_r * normal[i] * r, a.v[i], t.v[i + 1] * r, p.static_speed, p.static_ratio);
+                    (axial_friction[i].static_limit, axial_friction[i].kinetic) = (fa, fa);
+                    (torsion_friction[i].static_limit, torsion_friction[i].kinetic) = (ft, ft);
+                }
+                block += controls.block_speed * dt;
+                explicit_step(
+                    axial,
+                    &mut a,
+                    dt,
+                    block,
+                    &NodeLoads { external: &self.chains.gravity, damping: &axial_damping, friction: &axial_friction },
+                    &mut work_a,
+                );
+                external[0] = td.torque(omega, t.v[0], dt);
+                explicit_step(
+                    &torsion,
+                    &mut t,
+                    dt,
+                    0.0,
+                    &NodeLoads { external: &external, damping: &torsional_damping, friction: &torsion_friction },
+                    &mut work_t,
+                );
+            }
+            // The lateral step under the present tension, with the tangential
+            // friction of rotating pipe against the contact's slip (implicit
+            // in the step: the pipe rolling back round the wall does not slip).
+            let tangential: Vec<Tangential> = self
+                .nearest
+                .iter()
+                .zip(&radius)
+                .zip(&self.beam_mu_rotational)
+                .map(|((k, &r), &mu)| {
+                    k.map_or(Tangential { mu: 0.0, surface_speed: 0.0, axial_speed: 0.0, static_speed: p.static_speed }, |k| Tangential {
+                        mu,
+                        surface_speed: t.v[k + 1] * r,
+                        axial_speed: a.v[k],
+                        static_speed: p.static_speed,
+                    })
+                })
+                .collect();
+            let problem = self.beam.lateral_problem(&tension_at_beam(&a), &still);
+            iterations += lateral.step(&problem, p.lateral_step, &tangential).iterations;
+            wall_beam = lateral.wall_forces(&problem);
+            if step % every == 0 || step + 1 == lateral_steps {
+                let offsets = lateral.offsets();
+                let largest = offsets.iter().zip(&clearance).map(|(o, c)| if *c > 0.0 { o[0].hypot(o[1]) / c } else { 0.0 }).fold(0.0, f64::max);
+                samples.push(FullSample {
+                    time: t.time,
+                    hookload: -axial.element_force(&a.u, a.top, 0),
+                    surface_torque: torsion.element_force(&t.u, 0.0, 1),
+                    top_rpm: t.v[0] * 60.0 / TAU,
+                    bit_rpm: t.v[n] * 60.0 / TAU,
+                    wall_force: wall_beam.iter().sum(),
+                    largest_offset: largest,
+                });
+                progress(t.time);
+            }
+            if !(a.u[n - 1].is_finite() && t.u[n].is_finite() && wall_beam.iter().all(|f| f.is_finite())) {
+                return bad(format!("the integration blew up at {:.3} s", t.time));
+            }
+        }
+        Ok(FullRun { samples, wall_force: self.beam.node_md().into_iter().zip(wall_beam).collect(), chain_step: dt, lateral_iterations: iterations })
+    }
+}
