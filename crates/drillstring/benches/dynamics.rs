@@ -7,12 +7,16 @@
 //! chains coupled at every node by the wall's friction split by the
 //! node's velocity, a bit–rock law, the rock spring, the PI top drive) on
 //! the same string with 500 N of wall force at every node. Real-time
-//! factor = 10 s / the time measured.
+//! factor = 10 s / the time measured. And the full model
+//! (`dynamics::full`: the chains with the stiff string's lateral beam in
+//! time, 10 ms lateral steps) on a 4,000 m build-and-hold well of jointed
+//! 5-in pipe (tool joints as beam segments) at 5 m, rotating off bottom.
 #![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use drillstring::dynamics::bit_rock::BitLaw;
 use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact};
+use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
 use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, Line, LineSection, NodeLoads, State, WilsonTheta};
 use drillstring::dynamics::string_chain::StringChains;
 use drillstring::dynamics::top_drive::TopDrive;
@@ -25,6 +29,23 @@ fn chains() -> (Line, Line) {
     let torsion = Line::new(&[LineSection { length: l, stiffness: 79.3e9 * j, inertia: 7850.0 * j, elements: 800 }], 0.0).unwrap();
     let axial = Line::new(&[LineSection { length: l, stiffness: 206.8e9 * a, inertia: 7850.0 * a, elements: 800 }], 0.0).unwrap();
     (torsion, axial)
+}
+
+/// 4,000 m: vertical to 500 m, built at 3°/30 m to 60°, held; jointed
+/// 5-in pipe (6⅝-in tool joints 0.5 m, 9.4 m joints) in 8½-in hole, μ 0.25.
+fn full_model() -> FullModel {
+    use drillstring::prelude::*;
+    let stations = [(0.0, 0.0, 0.0), (500.0, 0.0, 0.0), (1100.0, 60.0, 0.0), (4000.0, 60.0, 0.0)];
+    let traj = wellpath::MinCurve::new(&wellpath::Survey::new(stations.iter().map(|&(m, i, a)| wellpath::Station::from_degrees(m, i, a)).collect()).unwrap());
+    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 4000.0, 19.5 * 14.593_903);
+    spec.joint_length = Some(9.4);
+    spec.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
+    let string = DrillString::new(vec![spec]).unwrap();
+    let hole = Hole::new(vec![HoleSection::open(4000.0, 0.2159, 0.25)]).unwrap();
+    let mesh = Mesh::build(&traj, &string, &hole, &Fluid::uniform(1198.0), 4000.0, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
+    let parameters =
+        FullParameters { axial_damping: 5.0, torsional_damping: 0.2, lateral_damping_ratio: 0.5, static_ratio: 1.0, static_speed: 0.05, lateral_step: 0.005 };
+    FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap()
 }
 
 fn bench(c: &mut Criterion) {
@@ -72,6 +93,9 @@ fn bench(c: &mut Criterion) {
     };
     let controls = Controls { rpm: 120.0, wob: 100e3, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1 };
     g.bench_function("on_bottom_drilling_coupled_explicit", |b| b.iter(|| drilling.run(&controls, 10.0, 0.05, &mut |_| {}).unwrap().stats.wob_mean));
+    let full = full_model();
+    let spin = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5) };
+    g.bench_function("full_model_with_lateral_contact_rotating_4000m", |b| b.iter(|| full.run(&spin, 10.0, 0.05, &mut |_| {}).unwrap().lateral_iterations));
     g.bench_function("implicit_generalised_alpha_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| GeneralisedAlpha::new(l, s, 0.9))));
     g.bench_function("implicit_wilson_theta_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| WilsonTheta::new(l, s, 1.4))));
     g.finish();

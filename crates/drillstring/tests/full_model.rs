@@ -28,7 +28,7 @@ fn rotating_off_bottom_settles_to_the_stiff_string() {
     let (hole, fluid) = (open_hole(l, 0.25), Fluid::uniform(1198.0));
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
     let parameters =
-        FullParameters { axial_damping: 5.0, torsional_damping: 0.2, lateral_damping_ratio: 0.5, static_ratio: 1.0, static_speed: 0.01, lateral_step: 0.01 };
+        FullParameters { axial_damping: 5.0, torsional_damping: 0.2, lateral_damping_ratio: 0.5, static_ratio: 1.0, static_speed: 0.05, lateral_step: 0.005 };
     let model = FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap();
     let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5) };
     let started = std::time::Instant::now();

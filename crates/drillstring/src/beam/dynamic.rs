@@ -6,6 +6,7 @@
 //! within each step, mass-proportional damping. The reference the direct
 //! Newton route is checked against (`docs/stiff-string.md`).
 
+use super::banded::BandedLu;
 use super::lateral::{LateralOptions, LateralProblem, LateralSolution, LateralSystem, Wall, DOF};
 
 /// Settings of the time integration.
@@ -79,7 +80,16 @@ pub struct LateralStepper {
     penalty: Vec<f64>,
     width: Vec<f64>,
     tol: f64,
+    /// The last factorised tangent, kept for modified Newton.
+    factored: Option<BandedLu>,
+    /// Keep the factorisation between iterations and steps (modified
+    /// Newton) instead of factorising at every iteration.
+    modified_newton: bool,
 }
+
+/// Residual contraction an iteration below which a kept factorisation is
+/// used again.
+const STALE_CONTRACTION: f64 = 0.25;
 
 /// The tangential friction of rotating pipe at a node, taken with the
 /// lateral motion (the slip at the contact is the pipe's surface speed
@@ -102,8 +112,12 @@ pub struct Tangential {
 pub struct StepReport {
     /// Newton iterations.
     pub iterations: usize,
+    /// Factorisations of the tangent (modified Newton keeps the last).
+    pub factorisations: usize,
     /// Largest dynamic residual at the end, N.
     pub residual: f64,
+    /// The residual reached the tolerance.
+    pub converged: bool,
 }
 
 impl LateralStepper {
@@ -130,7 +144,22 @@ impl LateralStepper {
         let wall = Wall { penalty: &sys.penalty, width: &sys.width };
         let (r0, _) = problem.residual(&sys.k, &sys.f, &wall, &sys.x, &problem.centred_ends());
         let a = r0.iter().zip(&mass).map(|(r, m)| if *m > 0.0 { r / m } else { 0.0 }).collect();
-        LateralStepper { v: vec![0.0; n], a, mass, damping, alpha_m, alpha_f, beta, gamma, penalty: sys.penalty, width: sys.width, tol: sys.tol, x: sys.x }
+        LateralStepper {
+            v: vec![0.0; n],
+            a,
+            mass,
+            damping,
+            alpha_m,
+            alpha_f,
+            beta,
+            gamma,
+            penalty: sys.penalty,
+            width: sys.width,
+            tol: sys.tol,
+            x: sys.x,
+            factored: None,
+            modified_newton: false,
+        }
     }
 
     /// The beam of `problem` at rest in the static `solution` (offsets and
@@ -179,7 +208,7 @@ impl LateralStepper {
                 v1[d] = v[d] + dt * ((1.0 - gamma) * a[d] + gamma * a1[d]);
             }
         };
-        let mut report = StepReport { iterations: 0, residual: f64::INFINITY };
+        let mut report = StepReport { iterations: 0, factorisations: 0, residual: f64::INFINITY, converged: false };
         for _ in 0..STEP_ITERATIONS {
             kinematics(&x1, &mut a1, &mut v1);
             let xm: Vec<f64> = x1.iter().zip(x).map(|(p, q)| (1.0 - af) * p + af * q).collect();
@@ -193,7 +222,7 @@ impl LateralStepper {
                 let rate = (1.0 - af) * gamma / (beta * dt);
                 for (i, tf) in tangential.iter().enumerate() {
                     let (u1, u2) = (xm[i * DOF], xm[i * DOF + 2]);
-                    let norm = u1.hypot(u2);
+                    let norm = (u1 * u1 + u2 * u2).sqrt();
                     if norm <= 0.0 || tf.mu == 0.0 {
                         local.rotation_friction[i] = 0.0;
                         continue;
@@ -220,11 +249,23 @@ impl LateralStepper {
             for &d in &held {
                 r[d] = 0.0;
             }
+            let previous = report.residual;
             report.residual = norm_inf(&r);
             if report.residual <= self.tol {
+                report.converged = true;
                 break;
             }
             report.iterations += 1;
+            // Modified Newton: the last factorisation (of this step or an
+            // earlier one) is kept while it cuts the residual fourfold an
+            // iteration; otherwise the tangent is factorised afresh.
+            if let Some(lu) = self.factored.as_ref().filter(|_| self.modified_newton && report.residual <= STALE_CONTRACTION * previous) {
+                lu.solve(&mut r);
+                for (p, dx) in x1.iter_mut().zip(&r) {
+                    *p += dx;
+                }
+                continue;
+            }
             let mut jac = k.clone();
             local.add_wall_tangent(&wall, &xm, &mut jac);
             jac.scale(1.0 - af);
@@ -250,10 +291,31 @@ impl LateralStepper {
             for (p, dx) in x1.iter_mut().zip(&r) {
                 *p += dx;
             }
+            self.factored = Some(lu);
+            report.factorisations += 1;
         }
         kinematics(&x1, &mut a1, &mut v1);
         (self.x, self.v, self.a) = (x1, v1, a1);
         report
+    }
+
+    /// Keeps the tangent's factorisation while it cuts the residual fourfold
+    /// an iteration, across steps too (modified Newton: fewer factorisations
+    /// when the state changes slowly, more iterations when it does not).
+    pub fn with_modified_newton(mut self) -> Self {
+        self.modified_newton = true;
+        self
+    }
+
+    /// The state (offsets and slopes, their velocities and accelerations), to
+    /// go back to with [`LateralStepper::restore`].
+    pub fn state(&self) -> [Vec<f64>; 3] {
+        [self.x.clone(), self.v.clone(), self.a.clone()]
+    }
+
+    /// Goes back to a saved state.
+    pub fn restore(&mut self, state: [Vec<f64>; 3]) {
+        [self.x, self.v, self.a] = state;
     }
 
     /// Kinetic energy, J.

@@ -406,7 +406,8 @@ impl LateralProblem {
     /// The wall's contact at node `i` of state `x`, if it touches.
     fn contact(&self, wall: &Wall, x: &[f64], i: usize) -> Option<Contact> {
         let (u1, u2) = (x[i * DOF], x[i * DOF + 2]);
-        let norm = u1.hypot(u2);
+        // Offsets are millimetres to metres: no overflow to guard against.
+        let norm = (u1 * u1 + u2 * u2).sqrt();
         let (push, stiffness) = wall_law(norm - self.clearance[i], wall.penalty[i], wall.width[i]);
         (push > 0.0 && norm > 0.0).then(|| Contact {
             push,
@@ -437,7 +438,7 @@ impl LateralProblem {
             })
             .collect();
         for i in 0..self.nodes() {
-            energy += wall_energy(x[i * DOF].hypot(x[i * DOF + 2]) - self.clearance[i], wall.penalty[i], wall.width[i]);
+            energy += wall_energy((x[i * DOF] * x[i * DOF] + x[i * DOF + 2] * x[i * DOF + 2]).sqrt() - self.clearance[i], wall.penalty[i], wall.width[i]);
             if let Some(c) = self.contact(wall, x, i) {
                 // Friction of rotating pipe: μ F along −(t × n) = (n₂, −n₁).
                 let ([n1, n2], mu, push) = (c.normal, c.friction, c.push);

@@ -16,7 +16,7 @@ use super::drilling::split_friction;
 use super::line::{explicit_step, Friction, NodeLoads, State};
 use super::string_chain::{string_chains, StringChains};
 use super::top_drive::TopDrive;
-use crate::beam::{reference_frequency, LateralOptions, LateralStepper, StiffStringModel, Tangential};
+use crate::beam::{reference_frequency, LateralOptions, LateralProblem, LateralStepper, StiffStringModel, Tangential};
 use crate::error::ModelError;
 use crate::mesh::Mesh;
 use std::f64::consts::TAU;
@@ -100,6 +100,23 @@ pub struct FullModel {
     beam_mu_rotational: Vec<f64>,
 }
 
+/// Halvings of a lateral step whose Newton solve does not converge.
+const STEP_HALVINGS: usize = 6;
+
+/// Advances the lateral beam by `dt` s: one step, or, when its Newton
+/// solve does not converge, two of half the length (down to
+/// 2⁻STEP_HALVINGS of the step, which is then taken as it is). Returns the
+/// Newton iterations.
+fn advance(lateral: &mut LateralStepper, problem: &LateralProblem, dt: f64, tangential: &[Tangential], depth: usize) -> usize {
+    let saved = lateral.state();
+    let report = lateral.step(problem, dt, tangential);
+    if report.converged || depth >= STEP_HALVINGS {
+        return report.iterations;
+    }
+    lateral.restore(saved);
+    advance(lateral, problem, 0.5 * dt, tangential, depth + 1) + advance(lateral, problem, 0.5 * dt, tangential, depth + 1)
+}
+
 impl FullModel {
     /// The full model of `mesh` laid on `traj`, chain elements at least
     /// `min_length` m.
@@ -157,7 +174,7 @@ impl FullModel {
             return bad(format!("the hanging string's lateral statics did not converge (residual {:.3e} N)", rest.residual));
         }
         let damping = 2.0 * p.lateral_damping_ratio * reference_frequency(&hanging, &mass);
-        let mut lateral = LateralStepper::at_rest_in(&hanging, &rest, &mass, damping, 0.5, &options);
+        let mut lateral = LateralStepper::at_rest_in(&hanging, &rest, &mass, damping, 0.5, &options).with_modified_newton();
         let mut wall_beam = lateral.wall_forces(&hanging);
         let dt = axial.stable_step().min(torsion.stable_step());
         let substeps = ((p.lateral_step / dt).ceil() as usize).max(1);
@@ -228,7 +245,7 @@ impl FullModel {
                 })
                 .collect();
             let problem = self.beam.lateral_problem(&tension_at_beam(&a), &still);
-            iterations += lateral.step(&problem, p.lateral_step, &tangential).iterations;
+            iterations += advance(&mut lateral, &problem, p.lateral_step, &tangential, 0);
             wall_beam = lateral.wall_forces(&problem);
             if step % every == 0 || step + 1 == lateral_steps {
                 let offsets = lateral.offsets();
