@@ -105,6 +105,12 @@ pub struct SimulateArgs {
     /// Interval of the written time series, s.
     #[arg(long, default_value_t = 0.05)]
     pub output_step: f64,
+    /// Model off bottom: the reduced torsional chain, or the full model (the chains with the stiff string's lateral beam in time, wall contact).
+    #[arg(long, value_enum, default_value_t = DynamicsModel::Reduced)]
+    pub model: DynamicsModel,
+    /// Step of the full model's lateral integration, s.
+    #[arg(long, default_value_t = 0.005)]
+    pub lateral_step: f64,
     /// Integrator (off bottom; on bottom the explicit one).
     #[arg(long, value_enum, default_value_t = Integrator::Explicit)]
     pub integrator: Integrator,
@@ -219,6 +225,15 @@ pub struct BitArgs {
     /// Rock stiffness under the bit, MN/m.
     #[arg(long, default_value_t = 100.0)]
     pub rock_stiffness_mn_per_m: f64,
+}
+
+/// Which transient model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DynamicsModel {
+    /// The torsional (off bottom) or axial–torsional chains.
+    Reduced,
+    /// The chains with the stiff string's lateral beam in time.
+    Full,
 }
 
 /// A time integrator of the chains.

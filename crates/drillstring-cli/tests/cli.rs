@@ -952,3 +952,32 @@ fn simulate_trips_a_stand_with_the_bottom_hole_pressure() {
     let bad = run(&["simulate", case.to_str().unwrap(), "--trip", "--trip-speed", "0 ft/min"]);
     assert_eq!(bad.status.code(), Some(2));
 }
+
+#[test]
+fn simulate_full_model_settles_to_the_stiff_string() {
+    // `simulate --model full` on the small J-well (a rotating-off-bottom
+    // operation added), 60 rpm from rest, 20 s: the bit turns steadily
+    // (index < 0.05) and the mean surface torque of the second half is the
+    // stiff string's for the same operation plus the fluid damping's
+    // c Ω L (0.2 N·m·s/m) within 3 %; the files are written.
+    let dir = tmp("full-model");
+    let text = std::fs::read_to_string(data("small.toml")).unwrap() + "\n[[operations]]\nkind = \"rotate_off_bottom\"\nrpm = \"60 rpm\"\n";
+    let case = dir.join("rob.toml");
+    std::fs::write(&case, text).unwrap();
+    let out = run(&["td", case.to_str().unwrap(), "--model", "stiff", "--json", "--no-plots", "--out", dir.join("td").to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let td: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let stiff = td["stiff_operations"].as_array().unwrap().iter().find(|o| o["kind"] == "rotate_off_bottom").unwrap()["surface_torque_n_m"].as_f64().unwrap();
+    let out_dir = dir.join("simulate");
+    let out = run(&["simulate", case.to_str().unwrap(), "--model", "full", "--rpm", "60", "--duration", "20", "--json", "--out", out_dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["simulate.csv", "simulate_wall_force.csv", "simulate.json", "simulate_time.png", "simulate_wall_force.svg"] {
+        assert!(out_dir.join(f).exists(), "{f}");
+    }
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let half = &j["second_half"];
+    let torque = half["surface_torque_mean_n_m"].as_f64().unwrap();
+    let expected = stiff + 0.2 * 2.0 * std::f64::consts::PI * 2000.0;
+    assert!(half["stick_slip_index"].as_f64().unwrap() < 0.05, "{half}");
+    assert!((torque / expected - 1.0).abs() < 0.03, "full {torque} vs stiff {stiff} + fluid: {expected}");
+}

@@ -17,6 +17,7 @@ mod import_witsml;
 mod ingest;
 mod interpret;
 mod simulate;
+mod simulate_full;
 mod simulate_trip;
 mod spline_stiff;
 mod stiff;

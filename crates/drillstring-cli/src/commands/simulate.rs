@@ -17,7 +17,7 @@
 use super::drilling as shared;
 use super::{case_model_mesh, load_case, out_dir, without_nulls, write_file, write_streamed};
 use crate::case::Case;
-use crate::cli::{Integrator, SimulateArgs};
+use crate::cli::{DynamicsModel, Integrator, SimulateArgs};
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use crate::units::Quantity;
@@ -46,6 +46,9 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     }
     if a.trip {
         return super::simulate_trip::run(a, &case, &mesh);
+    }
+    if a.model == DynamicsModel::Full {
+        return super::simulate_full::run(a, &case, &mesh);
     }
     let a_d = &a.dynamics;
     let chains = string_chains(&mesh, shared::chain_length(a_d)).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;

@@ -1,0 +1,164 @@
+//! `drillstring simulate CASE --model full`: the full model off bottom
+//! (`dynamics::full`: the axial and torsional chains with the stiff
+//! string's lateral beam in time, wall contact, the tangential friction of
+//! rotating pipe), the string hanging still and the top drive started from
+//! rest to `--rpm`. Writes the time series, the wall force along the string
+//! at the end, a summary and plots.
+
+use super::drilling as shared;
+use super::simulate::progress_bar;
+use super::{out_dir, without_nulls, write_file, write_streamed};
+use crate::case::Case;
+use crate::cli::SimulateArgs;
+use crate::display::{cell, Display};
+use crate::plot::{self, Chart, Series, Style};
+use anyhow::Result;
+use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
+use drillstring::dynamics::top_drive::TopDrive;
+use drillstring::mesh::Mesh;
+use drillstring::soft_string::{LoadCase, SoftStringModel};
+use serde_json::json;
+use std::io::Write;
+
+pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
+    if !(a.lateral_step.is_finite() && a.lateral_step > 0.0 && a.lateral_step <= a.output_step) {
+        anyhow::bail!("--lateral-step must be positive and not above --output-step, got {}", a.lateral_step);
+    }
+    let d_args = &a.dynamics;
+    let parameters = FullParameters {
+        axial_damping: d_args.axial_damping,
+        torsional_damping: d_args.damping,
+        lateral_damping_ratio: LATERAL_DAMPING_RATIO,
+        static_ratio: d_args.static_ratio,
+        static_speed: d_args.static_speed / 60.0 * std::f64::consts::TAU * mean_contact_radius(mesh),
+        lateral_step: a.lateral_step,
+    };
+    let named = |e: drillstring::error::ModelError| anyhow::anyhow!("{}: {e}", case.file);
+    let model = FullModel::new(case.trajectory.as_dyn(), mesh, shared::chain_length(d_args), &parameters).map_err(named)?;
+    // The motor's limit by default three times the soft string's torque.
+    let soft = SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(named)?;
+    let limit = d_args.torque_limit.unwrap_or(3.0 * soft.surface_torque_n_m.abs().max(1e3));
+    let controls = FullControls { rpm: a.rpm, block_speed: 0.0, top_drive: TopDrive::stiff(d_args.top_drive_inertia, d_args.bandwidth, limit) };
+    let bar = progress_bar((a.duration * 1e3).ceil() as u64, a.output.json);
+    let started = std::time::Instant::now();
+    let mut tick = |t: f64| {
+        if let Some(pb) = &bar {
+            pb.set_position((t * 1e3) as u64);
+            pb.set_message(format!("{t:.1} s simulated, {:.1}× real time", t / started.elapsed().as_secs_f64().max(1e-9)));
+        }
+    };
+    let run = model.run(&controls, a.duration, a.output_step, &mut tick).map_err(named)?;
+    if let Some(pb) = bar {
+        pb.finish_and_clear();
+    }
+    let wall_s = started.elapsed().as_secs_f64();
+    out_dir(&a.output.out)?;
+    write_streamed(&a.output.out.join("simulate.csv"), |w| {
+        writeln!(w, "time_s,hookload_n,surface_torque_n_m,top_rpm,bit_rpm,wall_force_n,largest_offset_share")?;
+        for r in &run.samples {
+            let row = [
+                cell(r.time, 4),
+                cell(r.hookload, 1),
+                cell(r.surface_torque, 1),
+                cell(r.top_rpm, 3),
+                cell(r.bit_rpm, 3),
+                cell(r.wall_force, 1),
+                cell(r.largest_offset, 4),
+            ];
+            writeln!(w, "{}", row.map(|c| c.to_string()).join(","))?;
+        }
+        Ok(())
+    })?;
+    write_streamed(&a.output.out.join("simulate_wall_force.csv"), |w| {
+        writeln!(w, "md_m,wall_force_n")?;
+        for (md, f) in &run.wall_force {
+            writeln!(w, "{},{}", cell(*md, 2), cell(*f, 1))?;
+        }
+        Ok(())
+    })?;
+    let half: Vec<_> = run.samples.iter().filter(|s| s.time >= 0.5 * a.duration).collect();
+    let mean = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64| half.iter().map(|s| f(s)).sum::<f64>() / half.len().max(1) as f64;
+    let (bit_min, bit_max) = half.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| (lo.min(s.bit_rpm), hi.max(s.bit_rpm)));
+    let bit_mean = mean(&|s| s.bit_rpm);
+    let summary = json!({
+        "case": case.title, "model": "full: axial and torsional chains with the stiff string's lateral beam in time",
+        "integrator": "chains explicit, lateral implicit generalised-α", "chain_elements": model.chains.torsion.len(),
+        "chain_step_s": run.chain_step, "lateral_step_s": a.lateral_step, "lateral_iterations": run.lateral_iterations,
+        "duration_s": a.duration, "wall_s": wall_s, "real_time_factor": a.duration / wall_s.max(1e-9), "set_rpm": a.rpm,
+        "second_half": {"surface_torque_mean_n_m": mean(&|s| s.surface_torque), "hookload_mean_n": mean(&|s| s.hookload),
+            "wall_force_mean_n": mean(&|s| s.wall_force), "bit_rpm_min": bit_min, "bit_rpm_max": bit_max, "bit_rpm_mean": bit_mean,
+            "stick_slip_index": if bit_mean > 0.0 { (bit_max - bit_min) / (2.0 * bit_mean) } else { f64::NAN }},
+    });
+    write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
+    let d = Display::new(a.output.units);
+    if !a.output.no_plots {
+        let series = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64, label: &str, color: usize| Series {
+            label: label.into(),
+            points: run.samples.iter().map(|r| (r.time, f(r))).collect(),
+            style: Style::Line,
+            color,
+        };
+        let chart = |title: &str, y: String, s: Vec<Series>| Chart {
+            title: title.into(),
+            x_label: "time, s".into(),
+            y_label: y,
+            series: s,
+            y_down: false,
+            equal_axes: false,
+        };
+        plot::write_panels(
+            &a.output.out.join("simulate_time"),
+            &[
+                chart("Top and bit speed", "rpm".into(), vec![series(&|r| r.top_rpm, "top drive", 0), series(&|r| r.bit_rpm, "bit", 1)]),
+                chart("Surface torque", format!("torque, {}", d.torque.0), vec![series(&|r| d.torque(r.surface_torque), "surface", 0)]),
+                chart("Wall force, whole string", format!("force, {}", d.force.0), vec![series(&|r| d.force(r.wall_force), "sum of normal forces", 2)]),
+            ],
+        )
+        .map_err(|e| anyhow::anyhow!(e))?;
+        plot::write(
+            &a.output.out.join("simulate_wall_force"),
+            &Chart::depth(
+                "Wall force per node at the end".into(),
+                format!("wall force, {}", d.force.0),
+                format!("MD, {}", d.length.0),
+                vec![Series {
+                    label: "full model".into(),
+                    points: run.wall_force.iter().map(|(m, f)| (d.force(*f), d.len(*m))).collect(),
+                    style: Style::Line,
+                    color: 0,
+                }],
+            ),
+        )
+        .map_err(|e| anyhow::anyhow!(e))?;
+    }
+    if a.output.json {
+        outln!("{}", serde_json::to_string_pretty(&without_nulls(summary))?);
+    } else {
+        outln!(
+            "{}: full model ({} chain elements, lateral beam {} nodes), rotating off bottom at {} rpm, {} s simulated in {wall_s:.1} s ({:.1}× real time)",
+            case.title,
+            model.chains.torsion.len(),
+            run.wall_force.len(),
+            a.rpm,
+            a.duration,
+            a.duration / wall_s.max(1e-9)
+        );
+        outln!(
+            "  second half: surface torque {} {t}, hookload {} {f}, bit {:.1}–{:.1} rpm",
+            cell(d.torque(mean(&|s| s.surface_torque)), 2),
+            cell(d.force(mean(&|s| s.hookload)), 1),
+            bit_min,
+            bit_max,
+            t = d.torque.0,
+            f = d.force.0
+        );
+    }
+    Ok(())
+}
+
+/// Lateral damping, share of critical for the first bending mode of a 30 m span.
+const LATERAL_DAMPING_RATIO: f64 = 0.5;
+
+fn mean_contact_radius(mesh: &Mesh) -> f64 {
+    mesh.elements.iter().map(|e| e.contact_radius).sum::<f64>() / mesh.elements.len().max(1) as f64
+}
