@@ -64,7 +64,19 @@ pub const BLACK_INDEX: usize = 8;
 /// Palette index of dark grey.
 pub const GREY_INDEX: usize = 9;
 
+impl Series {
+    /// A solid line through `rows`, x from `x` and y from `y` of each row.
+    pub fn line<T>(rows: &[T], x: impl Fn(&T) -> f64, y: impl Fn(&T) -> f64, label: &str, color: usize) -> Series {
+        Series { label: label.into(), points: rows.iter().map(|r| (x(r), y(r))).collect(), style: Style::Line, color }
+    }
+}
+
 impl Chart {
+    /// A time-history panel: `series` against time in seconds.
+    pub fn time(title: &str, y_label: String, series: Vec<Series>) -> Chart {
+        Chart { title: title.into(), x_label: "time, s".into(), y_label, series, y_down: false, equal_axes: false }
+    }
+
     /// A chart of values against depth (y growing downwards).
     pub fn depth(title: String, x_label: String, y_label: String, series: Vec<Series>) -> Chart {
         Chart { title, x_label, y_label, series, y_down: true, equal_axes: false }

@@ -152,20 +152,8 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
     let d = Display::new(a.output.units);
     if !a.output.no_plots {
-        let series = |col: usize, scale: &dyn Fn(f64) -> f64, label: &str, color: usize| Series {
-            label: label.into(),
-            points: rows.iter().map(|r| (r[0], scale(r[col]))).collect(),
-            style: Style::Line,
-            color,
-        };
-        let chart = |title: &str, y: String, s: Vec<Series>| Chart {
-            title: title.into(),
-            x_label: "time, s".into(),
-            y_label: y,
-            series: s,
-            y_down: false,
-            equal_axes: false,
-        };
+        let series = |col: usize, scale: &dyn Fn(f64) -> f64, label: &str, color: usize| Series::line(&rows, |r| r[0], |r| scale(r[col]), label, color);
+        let chart = Chart::time;
         let id = |v: f64| v;
         let torque = |v: f64| d.torque(v);
         plot::write_panels(
@@ -314,20 +302,9 @@ fn on_bottom(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
     let d = Display::new(a.output.units);
     if !a.output.no_plots {
-        let series = |f: &dyn Fn(&drillstring::dynamics::drilling::Sample) -> f64, label: &str, color: usize| Series {
-            label: label.into(),
-            points: run.samples.iter().map(|r| (r.time, f(r))).collect(),
-            style: Style::Line,
-            color,
-        };
-        let chart = |title: &str, y: String, s: Vec<Series>| Chart {
-            title: title.into(),
-            x_label: "time, s".into(),
-            y_label: y,
-            series: s,
-            y_down: false,
-            equal_axes: false,
-        };
+        let series =
+            |f: &dyn Fn(&drillstring::dynamics::drilling::Sample) -> f64, label: &str, color: usize| Series::line(&run.samples, |r| r.time, f, label, color);
+        let chart = Chart::time;
         plot::write_panels(
             &a.output.out.join("simulate_time"),
             &[

@@ -92,20 +92,9 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
     let d = Display::new(a.output.units);
     if !a.output.no_plots {
-        let series = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64, label: &str, color: usize| Series {
-            label: label.into(),
-            points: run.samples.iter().map(|r| (r.time, f(r))).collect(),
-            style: Style::Line,
-            color,
-        };
-        let chart = |title: &str, y: String, s: Vec<Series>| Chart {
-            title: title.into(),
-            x_label: "time, s".into(),
-            y_label: y,
-            series: s,
-            y_down: false,
-            equal_axes: false,
-        };
+        let series =
+            |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64, label: &str, color: usize| Series::line(&run.samples, |r| r.time, f, label, color);
+        let chart = Chart::time;
         plot::write_panels(
             &a.output.out.join("simulate_time"),
             &[

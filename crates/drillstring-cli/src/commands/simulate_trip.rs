@@ -11,7 +11,7 @@ use super::{out_dir, without_nulls, write_file, write_streamed};
 use crate::case::Case;
 use crate::cli::SimulateArgs;
 use crate::display::{cell, Display};
-use crate::plot::{self, Chart, Series, Style};
+use crate::plot::{self, Chart, Series};
 use crate::units::{parse, Quantity};
 use anyhow::Result;
 use drillstring::dynamics::block::BlockProfile;
@@ -133,20 +133,8 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
     let d = Display::new(a.output.units);
     if !a.output.no_plots {
-        let series = |col: usize, scale: &dyn Fn(f64) -> f64, label: &str, color: usize| Series {
-            label: label.into(),
-            points: rows.iter().map(|r| (r[0], scale(r[col]))).collect(),
-            style: Style::Line,
-            color,
-        };
-        let chart = |title: &str, y: String, s: Vec<Series>| Chart {
-            title: title.into(),
-            x_label: "time, s".into(),
-            y_label: y,
-            series: s,
-            y_down: false,
-            equal_axes: false,
-        };
+        let series = |col: usize, scale: &dyn Fn(f64) -> f64, label: &str, color: usize| Series::line(&rows, |r| r[0], |r| scale(r[col]), label, color);
+        let chart = Chart::time;
         let id = |v: f64| v;
         let kpa = |v: f64| v / 1e3;
         let force = |v: f64| d.force(v);
