@@ -459,14 +459,7 @@ fn slow_pickup_and_rotation_settle_to_the_soft_string() {
         })
         .collect();
     let line = &chains.axial;
-    let mut s = State::at_rest(line);
-    // Hanging still: each element carries the weight below it.
-    let (mut below, mut u): (f64, f64) = (chains.gravity.iter().sum(), 0.0);
-    for i in 0..n {
-        u += below / line.spring[i];
-        s.u[i] = u;
-        below -= chains.gravity[i];
-    }
+    let mut s = State::hanging(line, &chains.gravity);
     let dt = line.stable_step();
     let (mut sum, mut count) = (0.0, 0);
     let loads = NodeLoads { external: &chains.gravity, friction: &friction, ..NodeLoads::default() };

@@ -8,7 +8,6 @@ use drillstring::beam::{StiffOptions, StiffStringModel};
 use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
 use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::prelude::*;
-use wellpath::MinCurve;
 
 #[test]
 fn rotating_off_bottom_settles_to_the_stiff_string() {
@@ -19,13 +18,8 @@ fn rotating_off_bottom_settles_to_the_stiff_string() {
     // rest. After 30 s the surface torque (mean of the last 5 s) and the
     // hookload within 2 % of the stiff string's direct solve for the same
     // operation on the same beam (the pipe has climbed the wall).
-    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (400.0, 0.0, 0.0), (1000.0, 60.0, 0.0), (1600.0, 60.0, 0.0), (1900.0, 45.0, 15.0)]));
+    let (traj, string, hole, fluid) = jointed_test_well();
     let l = 1900.0;
-    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
-    spec.joint_length = Some(9.4);
-    spec.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
-    let string = DrillString::new(vec![spec]).unwrap();
-    let (hole, fluid) = (open_hole(l, 0.25), Fluid::uniform(1198.0));
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
     let parameters =
         FullParameters { axial_damping: 5.0, torsional_damping: 0.2, lateral_damping_ratio: 0.5, static_ratio: 1.0, static_speed: 0.05, lateral_step: 0.005 };

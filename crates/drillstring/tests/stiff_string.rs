@@ -116,13 +116,8 @@ fn time_integration_and_direct_newton_agree() {
     // bottom and drilled with 100 kN WOB. Hookload and torque within 1 %,
     // per-joint wall force (sum over the tool joint's nodes) within 5 % on
     // every joint carrying more than 5 % of the largest.
-    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (400.0, 0.0, 0.0), (1000.0, 60.0, 0.0), (1600.0, 60.0, 0.0), (1900.0, 45.0, 15.0)]));
+    let (traj, string, hole, fluid) = jointed_test_well();
     let l = 1900.0;
-    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
-    spec.joint_length = Some(9.4);
-    spec.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
-    let string = DrillString::new(vec![spec]).unwrap();
-    let (hole, fluid) = (open_hole(l, 0.25), Fluid::uniform(1198.0));
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions::default()).unwrap();
     let model = StiffStringModel::new(&traj, &mesh).unwrap();
     let connections: Vec<f64> = mesh.elements.windows(2).zip(&mesh.nodes[1..]).filter(|(p, _)| p[0].joint != p[1].joint).map(|(_, n)| n.md).collect();

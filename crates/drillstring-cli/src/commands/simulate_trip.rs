@@ -68,14 +68,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         .collect();
     let end = if a.open_end { PipeEnd::Open } else { PipeEnd::Closed };
     let profile = BlockProfile::Stand { length: stand, speed, accel: a.trip_accel, start: 1.0 };
-    // Hanging still at the start: each element carries the weight below it.
-    let mut s = State::at_rest(line);
-    let (mut below, mut u): (f64, f64) = (chains.gravity.iter().sum(), 0.0);
-    for i in 0..n {
-        u += below / line.spring[i];
-        s.u[i] = u;
-        below -= chains.gravity[i];
-    }
+    let mut s = State::hanging(line, &chains.gravity);
     let damping: Vec<f64> = (0..n).map(|i| d_args.axial_damping * 0.5 * (line.length[i] + line.length.get(i + 1).copied().unwrap_or(0.0))).collect();
     let dt = line.stable_step();
     let steps = (a.duration / dt).ceil() as u64;

@@ -154,14 +154,7 @@ impl FullModel {
         let torsion = self.chains.torsion.clone().with_top_node(controls.top_drive.inertia, 0.0);
         let mut td = controls.top_drive;
         let omega = controls.rpm / 60.0 * TAU;
-        // Hanging still: each element carries the weight below it.
-        let mut a = State::at_rest(axial);
-        let (mut below, mut u) = (self.chains.gravity.iter().sum::<f64>(), 0.0);
-        for i in 0..n {
-            u += below / axial.spring[i];
-            a.u[i] = u;
-            below -= self.chains.gravity[i];
-        }
+        let mut a = State::hanging(axial, &self.chains.gravity);
         let mut t = State::at_rest(&torsion);
         let tension_at_beam = |a: &State| -> Vec<f64> { self.element_of.iter().map(|&e| -axial.element_force(&a.u, a.top, e)).collect() };
         let radius = self.beam.node_contact_radius();

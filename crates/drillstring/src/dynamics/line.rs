@@ -259,6 +259,20 @@ impl State {
         let n = line.len();
         State { time: 0.0, top: 0.0, u: vec![0.0; n], v: vec![0.0; n], stuck: vec![false; n] }
     }
+
+    /// At rest hanging from the top (at 0) under the node forces `gravity`
+    /// (N, down-hole positive): each element stretched by the force of the
+    /// nodes below it.
+    pub fn hanging(line: &Line, gravity: &[f64]) -> State {
+        let mut s = State::at_rest(line);
+        let (mut below, mut u) = (gravity.iter().take(line.len()).sum::<f64>(), 0.0);
+        for (i, g) in gravity.iter().enumerate().take(line.len()) {
+            u += below / line.spring[i];
+            s.u[i] = u;
+            below -= g;
+        }
+        s
+    }
 }
 
 /// Explicit step (semi-implicit Euler: velocities from the forces at the
