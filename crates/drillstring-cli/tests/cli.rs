@@ -971,7 +971,7 @@ fn simulate_full_model_settles_to_the_stiff_string() {
     let out_dir = dir.join("simulate");
     let out = run(&["simulate", case.to_str().unwrap(), "--model", "full", "--rpm", "60", "--duration", "20", "--json", "--out", out_dir.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    for f in ["simulate.csv", "simulate_wall_force.csv", "simulate.json", "simulate_time.png", "simulate_wall_force.svg"] {
+    for f in ["simulate.csv", "simulate_wall_force.csv", "simulate_fatigue.csv", "simulate.json", "simulate_time.png", "simulate_wall_force.svg"] {
         assert!(out_dir.join(f).exists(), "{f}");
     }
     let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -980,4 +980,6 @@ fn simulate_full_model_settles_to_the_stiff_string() {
     let expected = stiff + 0.2 * 2.0 * std::f64::consts::PI * 2000.0;
     assert!(half["stick_slip_index"].as_f64().unwrap() < 0.05, "{half}");
     assert!((torque / expected - 1.0).abs() < 0.03, "full {torque} vs stiff {stiff} + fluid: {expected}");
+    let hot = j["fatigue"]["hot_spots"].as_array().unwrap();
+    assert!(!hot.is_empty() && hot.windows(2).all(|w| w[0]["damage"].as_f64() >= w[1]["damage"].as_f64()), "{hot:?}");
 }

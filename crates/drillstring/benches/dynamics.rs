@@ -16,7 +16,11 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use drillstring::dynamics::bit_rock::BitLaw;
 use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact};
+use drillstring::dynamics::fatigue::SnCurve;
 use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
+
+/// API RP 7G-like S–N curve for steel drill pipe in mud (m = 3, C = 10¹² MPa³ in Pa³), no endurance limit.
+const SN: SnCurve = SnCurve { m: 3.0, c: 1e12 * 1e18, endurance: 0.0 };
 use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, Line, LineSection, NodeLoads, State, WilsonTheta};
 use drillstring::dynamics::string_chain::StringChains;
 use drillstring::dynamics::top_drive::TopDrive;
@@ -43,8 +47,15 @@ fn full_model() -> FullModel {
     let string = DrillString::new(vec![spec]).unwrap();
     let hole = Hole::new(vec![HoleSection::open(4000.0, 0.2159, 0.25)]).unwrap();
     let mesh = Mesh::build(&traj, &string, &hole, &Fluid::uniform(1198.0), 4000.0, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let parameters =
-        FullParameters { axial_damping: 5.0, torsional_damping: 0.2, lateral_damping_ratio: 0.5, static_ratio: 1.0, static_speed: 0.05, lateral_step: 0.005 };
+    let parameters = FullParameters {
+        axial_damping: 5.0,
+        torsional_damping: 0.2,
+        lateral_damping_ratio: 0.5,
+        static_ratio: 1.0,
+        static_speed: 0.05,
+        lateral_step: 0.005,
+        sn_curve: SN,
+    };
     FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap()
 }
 

@@ -5,7 +5,11 @@
 mod common;
 use common::*;
 use drillstring::beam::{StiffOptions, StiffStringModel};
+use drillstring::dynamics::fatigue::SnCurve;
 use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
+
+/// API RP 7G-like S–N curve for steel drill pipe in mud (m = 3, C = 10¹² MPa³ in Pa³), no endurance limit.
+const SN: SnCurve = SnCurve { m: 3.0, c: 1e12 * 1e18, endurance: 0.0 };
 use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::prelude::*;
 
@@ -21,8 +25,15 @@ fn rotating_off_bottom_settles_to_the_stiff_string() {
     let (traj, string, hole, fluid) = jointed_test_well();
     let l = 1900.0;
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let parameters =
-        FullParameters { axial_damping: 5.0, torsional_damping: 0.2, lateral_damping_ratio: 0.5, static_ratio: 1.0, static_speed: 0.05, lateral_step: 0.005 };
+    let parameters = FullParameters {
+        axial_damping: 5.0,
+        torsional_damping: 0.2,
+        lateral_damping_ratio: 0.5,
+        static_ratio: 1.0,
+        static_speed: 0.05,
+        lateral_step: 0.005,
+        sn_curve: SN,
+    };
     let model = FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap();
     let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5) };
     let started = std::time::Instant::now();
@@ -59,8 +70,15 @@ fn rotating_off_bottom_on_the_extended_reach_example_settles_to_the_stiff_string
     let (traj, string, hole, fluid) = er::er_well();
     let bit = 22_840.0 * wellpath::units::FT;
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let parameters =
-        FullParameters { axial_damping: 5.0, torsional_damping: 0.2, lateral_damping_ratio: 0.5, static_ratio: 1.0, static_speed: 0.05, lateral_step: 0.005 };
+    let parameters = FullParameters {
+        axial_damping: 5.0,
+        torsional_damping: 0.2,
+        lateral_damping_ratio: 0.5,
+        static_ratio: 1.0,
+        static_speed: 0.05,
+        lateral_step: 0.005,
+        sn_curve: SN,
+    };
     let model = FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap();
     let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 2e5) };
     let run = model.run(&controls, 40.0, 0.1, &mut |_| {}).unwrap();
@@ -75,4 +93,53 @@ fn rotating_off_bottom_on_the_extended_reach_example_settles_to_the_stiff_string
     );
     assert!(rel(torque, stiff.surface_torque + fluid_torque) < 0.02);
     assert!(rel(hookload, stiff.hookload) < 0.02);
+}
+
+#[test]
+fn rotating_bending_fatigue_in_a_build_meets_the_closed_form() {
+    // Plain 5-in pipe (no tool joints) through a 3°/30 m build (300–900 m,
+    // to 60°) and a 2,100 m tangent, rotated at 120 rpm from rest for 40 s.
+    // In the build the tangent's weight pulls the pipe onto the high side
+    // (T κ ≈ 0.7 kN/m against w sin θ ≤ 0.2 kN/m) and it bends with the
+    // hole: M = EI κ, so a point of its outer fibre sees σ = ±E κ r once a
+    // revolution (rotating bending). Over the second half (20 s, 40
+    // revolutions) Miner's damage at the build's middle nodes is
+    // 40 (2 E κ r)³ / C within 5 % (the ends of the count add ±½ cycle),
+    // and the hot spot lies in the build.
+    let traj = wellpath::MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (300.0, 0.0, 0.0), (900.0, 60.0, 0.0), (3000.0, 60.0, 0.0)]));
+    let (string, hole, fluid) = (dp_string(3000.0), open_hole(3000.0, 0.25), Fluid::uniform(1198.0));
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, 3000.0, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
+    let parameters = FullParameters {
+        axial_damping: 5.0,
+        torsional_damping: 0.2,
+        lateral_damping_ratio: 0.5,
+        static_ratio: 1.0,
+        static_speed: 0.05,
+        lateral_step: 0.005,
+        sn_curve: SN,
+    };
+    let model = FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap();
+    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5) };
+    let run = model.run(&controls, 40.0, 0.1, &mut |_| {}).unwrap();
+    let last = run.samples.iter().filter(|s| s.time >= 20.0).map(|s| s.bit_rpm).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let kappa = 3f64.to_radians() / 30.0;
+    let range = 2.0 * 206.8e9 * kappa * 0.0635;
+    let expected = 40.0 * range.powi(3) / SN.c;
+    let middle: Vec<_> = run.fatigue.iter().filter(|f| (550.0..650.0).contains(&f.md)).collect();
+    let hot = run.fatigue.iter().max_by(|a, b| a.damage.total_cmp(&b.damage)).unwrap();
+    eprintln!(
+        "bit {:.1}–{:.1} rpm in the second half; build range {:.2} MPa (closed form {:.2}), damage {:.3e}–{:.3e} (closed form {expected:.3e}); hot spot {:.0} m, life {:.0} h",
+        last.0,
+        last.1,
+        middle[0].largest_range / 1e6,
+        range / 1e6,
+        middle.iter().map(|f| f.damage).fold(f64::INFINITY, f64::min),
+        middle.iter().map(|f| f.damage).fold(0.0, f64::max),
+        hot.md,
+        hot.life / 3600.0
+    );
+    for f in &middle {
+        assert!(rel(f.damage, expected) < 0.05, "{f:?} vs {expected}");
+    }
+    assert!((300.0..=900.0).contains(&hot.md), "{hot:?}");
 }

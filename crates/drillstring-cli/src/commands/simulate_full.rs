@@ -13,6 +13,7 @@ use crate::cli::SimulateArgs;
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use anyhow::Result;
+use drillstring::dynamics::fatigue::SnCurve;
 use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
 use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::mesh::Mesh;
@@ -32,6 +33,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         static_ratio: d_args.static_ratio,
         static_speed: d_args.static_speed / 60.0 * std::f64::consts::TAU * mean_contact_radius(mesh),
         lateral_step: a.lateral_step,
+        sn_curve: SN_CURVE,
     };
     let named = |e: drillstring::error::ModelError| anyhow::anyhow!("{}: {e}", case.file);
     let model = FullModel::new(case.trajectory.as_dyn(), mesh, shared::chain_length(d_args), &parameters).map_err(named)?;
@@ -76,6 +78,20 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         }
         Ok(())
     })?;
+    write_streamed(&a.output.out.join("simulate_fatigue.csv"), |w| {
+        writeln!(w, "md_m,largest_stress_range_pa,damage,life_h")?;
+        for f in &run.fatigue {
+            writeln!(w, "{},{},{},{}", cell(f.md, 2), cell(f.largest_range, 0), f.damage, cell(f.life / 3600.0, 1))?;
+        }
+        Ok(())
+    })?;
+    let mut hot: Vec<_> = run.fatigue.iter().filter(|f| f.damage > 0.0).collect();
+    hot.sort_by(|a, b| b.damage.total_cmp(&a.damage));
+    let hot_spots: Vec<_> = hot
+        .iter()
+        .take(HOT_SPOTS)
+        .map(|f| json!({"md_m": f.md, "largest_stress_range_pa": f.largest_range, "damage": f.damage, "life_h": f.life / 3600.0}))
+        .collect();
     let half: Vec<_> = run.samples.iter().filter(|s| s.time >= 0.5 * a.duration).collect();
     let mean = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64| half.iter().map(|s| f(s)).sum::<f64>() / half.len().max(1) as f64;
     let (bit_min, bit_max) = half.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| (lo.min(s.bit_rpm), hi.max(s.bit_rpm)));
@@ -88,6 +104,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         "second_half": {"surface_torque_mean_n_m": mean(&|s| s.surface_torque), "hookload_mean_n": mean(&|s| s.hookload),
             "wall_force_mean_n": mean(&|s| s.wall_force), "bit_rpm_min": bit_min, "bit_rpm_max": bit_max, "bit_rpm_mean": bit_mean,
             "stick_slip_index": if bit_mean > 0.0 { (bit_max - bit_min) / (2.0 * bit_mean) } else { f64::NAN }},
+        "fatigue": {"sn_curve": {"m": SN_CURVE.m, "c_pa_m": SN_CURVE.c, "endurance_pa": SN_CURVE.endurance}, "counted_s": 0.5 * a.duration, "hot_spots": hot_spots},
     });
     write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
     let d = Display::new(a.output.units);
@@ -144,6 +161,14 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     }
     Ok(())
 }
+
+/// The S–N curve of the fatigue report: σ³ N = 10¹² MPa³ on the stress
+/// range, no endurance limit (a steel curve in the form DNV-RP-C203 uses;
+/// an assumption to replace with the pipe's own).
+const SN_CURVE: SnCurve = SnCurve { m: 3.0, c: 1e12 * 1e18, endurance: 0.0 };
+
+/// Hot spots listed in the summary.
+const HOT_SPOTS: usize = 5;
 
 /// Lateral damping, share of critical for the first bending mode of a 30 m span.
 const LATERAL_DAMPING_RATIO: f64 = 0.5;

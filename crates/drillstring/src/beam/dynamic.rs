@@ -328,6 +328,12 @@ impl LateralStepper {
         problem.wall_pushes(&Wall { penalty: &self.penalty, width: &self.width }, &self.x)
     }
 
+    /// Bending moment vector of every element (averaged along it) in the
+    /// hole's frame, N·m.
+    pub fn moments(&self, problem: &LateralProblem) -> Vec<[f64; 2]> {
+        problem.element_moments(&self.x)
+    }
+
     /// Velocities of the nodes' offsets in the hole's frame, m/s.
     pub fn velocities(&self) -> Vec<[f64; 2]> {
         self.v.chunks(DOF).map(|c| [c[0], c[2]]).collect()

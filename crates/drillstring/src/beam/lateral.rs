@@ -383,18 +383,40 @@ impl LateralProblem {
         // moments (K_e u_e − f_e: exact at the nodes of Hermite elements),
         // the larger of the two elements meeting there.
         let mut bending_moment = vec![0.0f64; nodes];
-        for (e_idx, e) in self.elements.iter().enumerate() {
-            // Per plane: the moments at the element's start and end.
-            let ends = [0, 1].map(|plane| {
-                let dofs = element_dofs(e_idx, plane);
-                let (ke, fe) = element_system(e, plane);
-                let m: Vec<f64> = (0..4).map(|r| (0..4).map(|c| ke[r][c] * x[dofs[c]]).sum::<f64>() - fe[r]).collect();
-                (-m[1], m[3])
-            });
-            bending_moment[e_idx] = bending_moment[e_idx].max(ends[0].0.hypot(ends[1].0));
-            bending_moment[e_idx + 1] = bending_moment[e_idx + 1].max(ends[0].1.hypot(ends[1].1));
+        for e_idx in 0..self.elements.len() {
+            let [start, end] = self.element_end_moments(e_idx, x);
+            bending_moment[e_idx] = bending_moment[e_idx].max(start[0].hypot(start[1]));
+            bending_moment[e_idx + 1] = bending_moment[e_idx + 1].max(end[0].hypot(end[1]));
         }
         LateralSolution { offset, slope, wall_force, bending_moment, end_reactions, iterations, residual: res, max_penetration, converged: res <= sys.tol }
+    }
+
+    /// Bending moment EI (κ + u″) at the start and the end of element
+    /// `e_idx` for state `x`, per plane, N·m (K_e u_e − f_e: exact at the
+    /// nodes of Hermite elements).
+    fn element_end_moments(&self, e_idx: usize, x: &[f64]) -> [[f64; 2]; 2] {
+        let e = &self.elements[e_idx];
+        let per_plane = [0, 1].map(|plane| {
+            let dofs = element_dofs(e_idx, plane);
+            let (ke, fe) = element_system(e, plane);
+            let m: Vec<f64> = (0..4).map(|r| (0..4).map(|c| ke[r][c] * x[dofs[c]]).sum::<f64>() - fe[r]).collect();
+            (-m[1], m[3])
+        });
+        [[per_plane[0].0, per_plane[1].0], [per_plane[0].1, per_plane[1].1]]
+    }
+
+    /// Bending moment vector of every element of state `x` in the hole's
+    /// frame averaged along it, N·m: EI (κ + (θ₂ − θ₁)/h), the mean of
+    /// EI (κ + u″) over the element (exact for the cubic). Unlike the end
+    /// moments it carries no q h²/12 of the element's load between nodal
+    /// supports, so pipe lying on the wall with the hole's curvature has
+    /// EI κ whatever the element length.
+    pub(super) fn element_moments(&self, x: &[f64]) -> Vec<[f64; 2]> {
+        self.elements
+            .iter()
+            .enumerate()
+            .map(|(k, e)| [0, 1].map(|plane| e.ei * (e.curvature[plane] + (x[(k + 1) * DOF + 2 * plane + 1] - x[k * DOF + 2 * plane + 1]) / e.length)))
+            .collect()
     }
 
     /// The wall's push on every node of state `x` (magnitude, N; the

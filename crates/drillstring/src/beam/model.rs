@@ -44,6 +44,8 @@ struct BeamElement {
     w: f64,
     /// Mass per length of the steel, kg/m.
     mass: f64,
+    /// Section modulus I/c of the outer fibre, m³.
+    section_modulus: f64,
     /// Hole curvature vector over the element, 1/m.
     curvature: Vec3,
     tool_joint: bool,
@@ -205,9 +207,22 @@ impl StiffStringModel {
                 (true, Some(tj)) => c.spec.material.youngs_modulus * std::f64::consts::PI / 64.0 * (tj.od.powi(4) - tj.id.powi(4)),
                 _ => c.ei,
             };
+            let od = match (tool_joint, c.spec.tool_joint) {
+                (true, Some(tj)) => tj.od,
+                _ => c.spec.od,
+            };
+            let section_modulus = 2.0 * ei / (c.spec.material.youngs_modulus * od);
             let top = traj.point_at(w[0], Side::Below)?.curvature;
             let bottom = traj.point_at(w[1], Side::Above)?.curvature;
-            elements.push(BeamElement { length: w[1] - w[0], ei, w: e.w_buoyed, mass: e.w_air / crate::GRAVITY, curvature: (top + bottom) * 0.5, tool_joint });
+            elements.push(BeamElement {
+                length: w[1] - w[0],
+                ei,
+                w: e.w_buoyed,
+                mass: e.w_air / crate::GRAVITY,
+                section_modulus,
+                curvature: (top + bottom) * 0.5,
+                tool_joint,
+            });
         }
         // Nodes: geometry, the rotation-minimising frame carried from node
         // to node by double reflection (Wang et al. 2008), and the clearance
@@ -346,6 +361,16 @@ impl StiffStringModel {
     /// Rotational friction factor at each beam node.
     pub fn node_mu_rotational(&self) -> Vec<f64> {
         self.nodes.iter().map(|n| n.mu_rotational).collect()
+    }
+
+    /// Section modulus I/c of each beam element's outer fibre, m³.
+    pub fn element_section_modulus(&self) -> Vec<f64> {
+        self.elements.iter().map(|e| e.section_modulus).collect()
+    }
+
+    /// MD of each beam element's middle, m.
+    pub fn element_md(&self) -> Vec<f64> {
+        self.nodes.windows(2).map(|w| 0.5 * (w[0].md + w[1].md)).collect()
     }
 
     /// Steel mass per length of each beam element, kg/m.

@@ -13,6 +13,7 @@
 //! under its PI controller from rest.
 
 use super::drilling::split_friction;
+use super::fatigue::{rainflow, SnCurve};
 use super::line::{explicit_step, Friction, NodeLoads, State};
 use super::string_chain::{string_chains, StringChains};
 use super::top_drive::TopDrive;
@@ -37,6 +38,60 @@ pub struct FullParameters {
     pub static_speed: f64,
     /// Step of the lateral integration, s.
     pub lateral_step: f64,
+    /// The S–N curve of the pipe's fatigue (on the bending stress range).
+    pub sn_curve: SnCurve,
+}
+
+/// Fatigue of a beam element over the second half of a run: the bending
+/// stress at a point of the pipe's outer fibre turning with it,
+/// σ = (M₁ cos φ + M₂ sin φ)/Z (φ the pipe's rotation, Z = I/c),
+/// rainflow-counted, Miner's damage on the S–N curve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodeFatigue {
+    /// MD of the element's middle, m.
+    pub md: f64,
+    /// Largest stress range counted, Pa.
+    pub largest_range: f64,
+    /// Miner's damage over the counted time.
+    pub damage: f64,
+    /// Life at that damage rate, s (infinite without damage).
+    pub life: f64,
+}
+
+/// A node's stress history reduced to its reversals (peaks and valleys)
+/// as it comes.
+struct Reversals {
+    points: Vec<f64>,
+    last: f64,
+    direction: f64,
+}
+
+impl Reversals {
+    fn new() -> Reversals {
+        Reversals { points: Vec::new(), last: f64::NAN, direction: 0.0 }
+    }
+
+    fn push(&mut self, v: f64) {
+        if self.last.is_nan() {
+            self.points.push(v);
+        } else {
+            let step = v - self.last;
+            if step != 0.0 {
+                if self.direction * step < 0.0 {
+                    self.points.push(self.last);
+                }
+                self.direction = step.signum();
+            }
+        }
+        self.last = v;
+    }
+
+    fn finish(mut self) -> Vec<f64> {
+        if !self.last.is_nan() {
+            self.points.push(self.last);
+        }
+        self.points
+    }
 }
 
 /// The set points of an off-bottom run.
@@ -80,6 +135,8 @@ pub struct FullRun {
     pub chain_step: f64,
     /// Newton iterations of all lateral steps.
     pub lateral_iterations: usize,
+    /// Fatigue of each beam element over the second half of the run.
+    pub fatigue: Vec<NodeFatigue>,
 }
 
 /// The full model of a meshed string.
@@ -185,6 +242,11 @@ impl FullModel {
         let mut iterations = 0;
         let (mut block, mut normal) = (0.0, vec![0.0; n]);
         let clearance: Vec<f64> = hanging.clearance.clone();
+        let section = self.beam.element_section_modulus();
+        // Each element turns with the chain node nearest its middle.
+        let turning: Vec<Option<usize>> = (0..section.len()).map(|e| self.nearest[e].or(self.nearest[e + 1])).collect();
+        let mut reversals: Vec<Reversals> = (0..section.len()).map(|_| Reversals::new()).collect();
+        let counted_from = 0.5 * duration;
         for step in 0..lateral_steps {
             // The wall's normal forces of the last lateral step, at the chain nodes.
             normal.iter_mut().for_each(|v| *v = 0.0);
@@ -240,6 +302,12 @@ impl FullModel {
             let problem = self.beam.lateral_problem(&tension_at_beam(&a), &still);
             iterations += advance(&mut lateral, &problem, p.lateral_step, &tangential, 0);
             wall_beam = lateral.wall_forces(&problem);
+            if t.time >= counted_from {
+                for (j, (m, z)) in lateral.moments(&problem).iter().zip(&section).enumerate() {
+                    let phi = turning[j].map_or(0.0, |k| t.u[k + 1]);
+                    reversals[j].push((m[0] * phi.cos() + m[1] * phi.sin()) / z);
+                }
+            }
             if step % every == 0 || step + 1 == lateral_steps {
                 let offsets = lateral.offsets();
                 let largest = offsets.iter().zip(&clearance).map(|(o, c)| if *c > 0.0 { o[0].hypot(o[1]) / c } else { 0.0 }).fold(0.0, f64::max);
@@ -258,6 +326,19 @@ impl FullModel {
                 return bad(format!("the integration blew up at {:.3} s", t.time));
             }
         }
-        Ok(FullRun { samples, wall_force: self.beam.node_md().into_iter().zip(wall_beam).collect(), chain_step: dt, lateral_iterations: iterations })
+        let counted = t.time - counted_from;
+        let fatigue = self
+            .beam
+            .element_md()
+            .into_iter()
+            .zip(reversals)
+            .map(|(md, r)| {
+                let cycles = rainflow(&r.finish());
+                let damage = p.sn_curve.damage(&cycles);
+                let largest_range = cycles.iter().map(|c| c.range).fold(0.0, f64::max);
+                NodeFatigue { md, largest_range, damage, life: if damage > 0.0 { counted / damage } else { f64::INFINITY } }
+            })
+            .collect();
+        Ok(FullRun { samples, wall_force: self.beam.node_md().into_iter().zip(wall_beam).collect(), chain_step: dt, lateral_iterations: iterations, fatigue })
     }
 }
