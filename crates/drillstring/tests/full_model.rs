@@ -13,6 +13,36 @@ const SN: SnCurve = SnCurve { m: 3.0, c: 1e12 * 1e18, endurance: 0.0 };
 use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::prelude::*;
 
+/// The full model's settings of these tests: fluid damping 5 N·s/m² axial
+/// and 0.2 N·m·s/m torsional, lateral damping half of critical for a 30 m
+/// span, static = kinetic friction regularised below 5 cm/s, 5 ms lateral
+/// steps, chain elements of at least 5 m.
+const PARAMETERS: FullParameters = FullParameters {
+    axial_damping: 5.0,
+    torsional_damping: 0.2,
+    lateral_damping_ratio: 0.5,
+    static_ratio: 1.0,
+    static_speed: 0.05,
+    lateral_step: 0.005,
+    sn_curve: SN,
+};
+
+/// Rotates the string of `mesh` off bottom at 120 rpm from hanging still
+/// (PI top drive of 1,000 kg·m², 5 rad/s, torque limit `limit` N·m) for
+/// `duration` s, a sample every `output_step` s.
+fn spin(traj: &dyn wellpath::Trajectory, mesh: &Mesh, limit: f64, duration: f64, output_step: f64) -> drillstring::dynamics::full::FullRun {
+    let model = FullModel::new(traj, mesh, 5.0, &PARAMETERS).unwrap();
+    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, limit) };
+    model.run(&controls, duration, output_step, &mut |_| {}).unwrap()
+}
+
+/// Mean surface torque (N·m) and hookload (N) of the samples from `from` s on.
+fn tail_means(run: &drillstring::dynamics::full::FullRun, from: f64) -> (f64, f64) {
+    let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= from).collect();
+    let n = tail.len() as f64;
+    (tail.iter().map(|s| s.surface_torque).sum::<f64>() / n, tail.iter().map(|s| s.hookload).sum::<f64>() / n)
+}
+
 #[test]
 fn rotating_off_bottom_settles_to_the_stiff_string() {
     // Jointed 5-in pipe (6.625-in tool joints, 9.4 m joints) through a
@@ -25,23 +55,10 @@ fn rotating_off_bottom_settles_to_the_stiff_string() {
     let (traj, string, hole, fluid) = jointed_test_well();
     let l = 1900.0;
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let parameters = FullParameters {
-        axial_damping: 5.0,
-        torsional_damping: 0.2,
-        lateral_damping_ratio: 0.5,
-        static_ratio: 1.0,
-        static_speed: 0.05,
-        lateral_step: 0.005,
-        sn_curve: SN,
-    };
-    let model = FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap();
-    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5) };
     let started = std::time::Instant::now();
-    let run = model.run(&controls, 30.0, 0.05, &mut |_| {}).unwrap();
+    let run = spin(&traj, &mesh, 1e5, 30.0, 0.05);
     let wall = started.elapsed().as_secs_f64();
-    let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= 25.0).collect();
-    let mean = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / tail.len() as f64;
-    let (torque, hookload) = (mean(&|s| s.surface_torque), mean(&|s| s.hookload));
+    let (torque, hookload) = tail_means(&run, 25.0);
     let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&LoadCase::rotate_off_bottom(120.0), &StiffOptions::default()).unwrap();
     // The fluid damping adds c Ω L to the dynamic torque.
     let fluid_torque = 0.2 * 4.0 * std::f64::consts::PI * l;
@@ -49,7 +66,7 @@ fn rotating_off_bottom_settles_to_the_stiff_string() {
         "full model: torque {torque:.0} N·m (stiff {:.0} + fluid {fluid_torque:.0}), hookload {hookload:.0} N (stiff {:.0}), bit {:.1} rpm, {} lateral iterations, {wall:.1} s for 30 s",
         stiff.surface_torque,
         stiff.hookload,
-        tail.last().unwrap().bit_rpm,
+        run.samples.last().unwrap().bit_rpm,
         run.lateral_iterations
     );
     assert!(rel(torque, stiff.surface_torque + fluid_torque) < 0.02);
@@ -70,21 +87,8 @@ fn rotating_off_bottom_on_the_extended_reach_example_settles_to_the_stiff_string
     let (traj, string, hole, fluid) = er::er_well();
     let bit = 22_840.0 * wellpath::units::FT;
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let parameters = FullParameters {
-        axial_damping: 5.0,
-        torsional_damping: 0.2,
-        lateral_damping_ratio: 0.5,
-        static_ratio: 1.0,
-        static_speed: 0.05,
-        lateral_step: 0.005,
-        sn_curve: SN,
-    };
-    let model = FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap();
-    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 2e5) };
-    let run = model.run(&controls, 40.0, 0.1, &mut |_| {}).unwrap();
-    let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= 35.0).collect();
-    let mean = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / tail.len() as f64;
-    let (torque, hookload) = (mean(&|s| s.surface_torque), mean(&|s| s.hookload));
+    let run = spin(&traj, &mesh, 2e5, 40.0, 0.1);
+    let (torque, hookload) = tail_means(&run, 35.0);
     let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&LoadCase::rotate_off_bottom(120.0), &StiffOptions::default()).unwrap();
     let fluid_torque = 0.2 * 4.0 * std::f64::consts::PI * mesh.nodes.last().unwrap().md;
     eprintln!(
@@ -109,18 +113,7 @@ fn rotating_bending_fatigue_in_a_build_meets_the_closed_form() {
     let traj = wellpath::MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (300.0, 0.0, 0.0), (900.0, 60.0, 0.0), (3000.0, 60.0, 0.0)]));
     let (string, hole, fluid) = (dp_string(3000.0), open_hole(3000.0, 0.25), Fluid::uniform(1198.0));
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, 3000.0, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let parameters = FullParameters {
-        axial_damping: 5.0,
-        torsional_damping: 0.2,
-        lateral_damping_ratio: 0.5,
-        static_ratio: 1.0,
-        static_speed: 0.05,
-        lateral_step: 0.005,
-        sn_curve: SN,
-    };
-    let model = FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap();
-    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5) };
-    let run = model.run(&controls, 40.0, 0.1, &mut |_| {}).unwrap();
+    let run = spin(&traj, &mesh, 1e5, 40.0, 0.1);
     let last = run.samples.iter().filter(|s| s.time >= 20.0).map(|s| s.bit_rpm).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     let kappa = 3f64.to_radians() / 30.0;
     let range = 2.0 * 206.8e9 * kappa * 0.0635;
