@@ -31,13 +31,6 @@ fn benches(c: &mut Criterion) {
     large.sample_size(10);
     large.bench_function("mesh_7000m_1m_from_1e6_stations", |b| b.iter(|| Mesh::build(&dense, &string, &hole, &fluid, bit, &MeshOptions::default()).unwrap()));
     large.finish();
-    // Issue 7 (in progress): the stiff string, one operation, 1 m mesh plus
-    // tool-joint segments.
-    let stiff = drillstring::beam::StiffStringModel::new(&traj, &mesh).unwrap();
-    let mut g = c.benchmark_group("stiff");
-    g.sample_size(10);
-    g.bench_function("stiff_string_rotating_off_bottom_7000m", |b| b.iter(|| stiff.solve(&rob, &drillstring::beam::StiffOptions::default()).unwrap()));
-    g.finish();
     let sched = Schedule {
         bit_depths: schedule::depths(10.0, bit).unwrap(),
         friction: [0.1, 0.15, 0.2, 0.25, 0.3].iter().map(|&m| FrictionOverride { cased: m, open: m + 0.05 }).collect(),

@@ -1,25 +1,27 @@
-//! A banded matrix and its LU factorisation with partial pivoting (the
-//! layout of LAPACK's `gbtrf`: room for the fill-in that row exchanges add
-//! above the band). The beam's systems have a half-bandwidth of a few
-//! unknowns over hundreds of thousands of rows; a dense matrix is out.
+//! A banded matrix and its LU factorisation with threshold partial
+//! pivoting (the layout of LAPACK's `gbtrf`: room for the fill-in that row
+//! exchanges add above the band). The beam's systems have a half-bandwidth
+//! of a few unknowns over tens of thousands of rows; a dense matrix is out.
+//! The bandwidths are type parameters, so that the short runs of the inner
+//! loops have lengths the compiler knows and unrolls.
 
-/// An n × n matrix with `kl` sub- and `ku` super-diagonals.
+/// An n × n matrix with `KL` sub- and `KU` super-diagonals.
 #[derive(Debug, Clone)]
-pub struct Banded {
+pub struct Banded<const KL: usize, const KU: usize> {
     n: usize,
-    kl: usize,
-    ku: usize,
-    /// Row stride of the storage: `2 kl + ku + 1` (the extra `kl` for fill-in).
-    ld: usize,
-    /// Column-major band storage: entry (i, j) at `j * ld + (kl + ku + i − j)`.
+    /// Column-major band storage: entry (i, j) at `j * LD + (KL + KU + i − j)`.
     data: Vec<f64>,
 }
 
-impl Banded {
+impl<const KL: usize, const KU: usize> Banded<KL, KU> {
+    /// Diagonals of U with room for fill-in.
+    const KV: usize = KL + KU;
+    /// Row stride of the storage (the extra `KL` for fill-in).
+    const LD: usize = 2 * KL + KU + 1;
+
     /// A zero matrix.
-    pub fn zeros(n: usize, kl: usize, ku: usize) -> Self {
-        let ld = 2 * kl + ku + 1;
-        Banded { n, kl, ku, ld, data: vec![0.0; ld * n] }
+    pub fn zeros(n: usize) -> Self {
+        Banded { n, data: vec![0.0; Self::LD * n] }
     }
 
     /// Size.
@@ -32,23 +34,33 @@ impl Banded {
         self.data.iter_mut().for_each(|x| *x = 0.0);
     }
 
+    /// Copies `other`'s entries into this matrix (same size), keeping the storage.
+    pub fn copy_from(&mut self, other: &Self) {
+        self.n = other.n;
+        self.data.clone_from(&other.data);
+    }
+
     #[inline]
-    fn index(&self, i: usize, j: usize) -> usize {
-        j * self.ld + (self.kl + self.ku + i - j)
+    fn index(i: usize, j: usize) -> usize {
+        j * Self::LD + (Self::KV + i - j)
+    }
+
+    #[inline]
+    fn in_band(i: usize, j: usize) -> bool {
+        i + KU >= j && j + KL >= i
     }
 
     /// Adds `v` to entry (i, j), which must lie inside the band.
     #[inline]
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
-        debug_assert!(i + self.ku >= j && j + self.kl >= i, "({i}, {j}) outside the band");
-        let k = self.index(i, j);
-        self.data[k] += v;
+        debug_assert!(Self::in_band(i, j), "({i}, {j}) outside the band");
+        self.data[Self::index(i, j)] += v;
     }
 
     /// Entry (i, j) (zero outside the band).
     pub fn get(&self, i: usize, j: usize) -> f64 {
-        if i + self.ku >= j && j + self.kl >= i {
-            self.data[self.index(i, j)]
+        if Self::in_band(i, j) {
+            self.data[Self::index(i, j)]
         } else {
             0.0
         }
@@ -57,20 +69,17 @@ impl Banded {
     /// Makes unknown `i` a prescribed zero: clears its row and column and
     /// puts `diagonal` on the diagonal (so a right-hand side of zero keeps it zero).
     pub fn fix(&mut self, i: usize, diagonal: f64) {
-        let lo = i.saturating_sub(self.kl.max(self.ku));
-        let hi = (i + self.kl.max(self.ku)).min(self.n - 1);
+        let lo = i.saturating_sub(KL.max(KU));
+        let hi = (i + KL.max(KU)).min(self.n - 1);
         for j in lo..=hi {
-            if i + self.ku >= j && j + self.kl >= i {
-                let k = self.index(i, j);
-                self.data[k] = 0.0;
+            if Self::in_band(i, j) {
+                self.data[Self::index(i, j)] = 0.0;
             }
-            if j + self.ku >= i && i + self.kl >= j {
-                let k = self.index(j, i);
-                self.data[k] = 0.0;
+            if Self::in_band(j, i) {
+                self.data[Self::index(j, i)] = 0.0;
             }
         }
-        let k = self.index(i, i);
-        self.data[k] = diagonal;
+        self.data[Self::index(i, i)] = diagonal;
     }
 
     /// Multiplies every entry by `factor`.
@@ -81,120 +90,146 @@ impl Banded {
     /// y = A x.
     pub fn mul(&self, x: &[f64]) -> Vec<f64> {
         // Column by column: each column's band is contiguous in the storage.
-        let (n, kl, ku, kv) = (self.n, self.kl, self.ku, self.kl + self.ku);
+        let n = self.n;
         let mut y = vec![0.0; n];
         for (j, &xj) in x.iter().enumerate().take(n) {
-            if xj == 0.0 {
-                continue;
-            }
-            let first = j.saturating_sub(ku);
-            let last = (j + kl).min(n - 1);
-            let start = j * self.ld + kv + first - j;
-            let column = &self.data[start..start + (last - first + 1)];
-            for (yi, a) in y[first..=last].iter_mut().zip(column) {
-                *yi += a * xj;
-            }
+            // Above the diagonal, the diagonal, below it.
+            let first = j.saturating_sub(KU);
+            let last = (j + KL).min(n - 1);
+            let diagonal = j * Self::LD + Self::KV;
+            subtract_scaled::<KU>(&mut y[first..j], &self.data[diagonal - (j - first)..diagonal], -xj);
+            y[j] += self.data[diagonal] * xj;
+            subtract_scaled::<KL>(&mut y[j + 1..=last], &self.data[diagonal + 1..diagonal + 1 + last - j], -xj);
         }
         y
     }
 
-    /// Factorises in place (partial pivoting); None when a pivot vanishes
-    /// (the matrix is singular to working precision).
-    pub fn factor(mut self) -> Option<BandedLu> {
-        let (n, kl, ku) = (self.n, self.kl, self.ku);
-        let kv = kl + ku;
+    /// Factorises in place with threshold partial pivoting: the diagonal
+    /// is kept as the pivot while it is at least [`PIVOT_THRESHOLD`] of the
+    /// column's largest entry below it (the beam's systems are nearly
+    /// symmetric with strong diagonals, so rows are seldom exchanged and
+    /// the fill-in above the band, with its work, seldom appears); None
+    /// when a pivot vanishes (the matrix is singular to working precision).
+    pub fn factor(mut self) -> Option<BandedLu<KL, KU>> {
+        let n = self.n;
+        let (ld, kv) = (Self::LD, Self::KV);
         let mut pivots = Vec::with_capacity(n);
-        let scale = self.data.iter().fold(0.0f64, |m, &x| m.max(x.abs())).max(f64::MIN_POSITIVE);
+        // The last column each row reaches: its band, widened by exchanges.
+        let mut reach: Vec<usize> = (0..n).map(|i| (i + KU).min(n - 1)).collect();
+        let mut upper = KU.min(n.saturating_sub(1));
+        // Singularity is judged against the largest pivot so far.
+        let mut scale = f64::MIN_POSITIVE;
         for j in 0..n {
-            // Largest entry of column j on and below the diagonal.
-            let last = (j + kl).min(n - 1);
-            let mut p = j;
-            let mut best = self.data[self.index(j, j)].abs();
-            for i in j + 1..=last {
-                let v = self.data[self.index(i, j)].abs();
-                if v > best {
-                    best = v;
-                    p = i;
+            let last = (j + KL).min(n - 1);
+            let rows = last - j;
+            let below = j * ld + kv + 1;
+            // Largest entry of column j below the diagonal.
+            let diagonal = self.data[below - 1].abs();
+            let (mut p, mut best) = (j, 0.0f64);
+            for (r, v) in self.data[below..below + rows].iter().enumerate() {
+                if v.abs() > best {
+                    best = v.abs();
+                    p = j + 1 + r;
                 }
+            }
+            if diagonal >= PIVOT_THRESHOLD * best {
+                p = j;
             }
             pivots.push(p);
+            let pivot = if p == j { diagonal } else { best };
             // A vanishing (or NaN) pivot: singular to working precision.
-            if best.is_nan() || best <= 1e-14 * scale {
+            if pivot.is_nan() || pivot <= 1e-14 * scale {
                 return None;
             }
-            // Fill-in reaches column j + kv at most.
-            let right = (j + kv).min(n - 1);
+            scale = scale.max(pivot);
             if p != j {
+                reach.swap(j, p);
+                let right = reach[j].max(reach[p]);
                 for c in j..=right {
-                    let (a, b) = (self.index(j, c), self.index(p, c));
-                    self.data.swap(a, b);
+                    self.data.swap(Self::index(j, c), Self::index(p, c));
                 }
             }
-            let d = self.data[self.index(j, j)];
-            for i in j + 1..=last {
-                let k = self.index(i, j);
-                self.data[k] /= d;
+            let right = reach[j];
+            upper = upper.max(right - j);
+            let inverse = 1.0 / self.data[below - 1];
+            self.data[below..below + rows].iter_mut().for_each(|l| *l *= inverse);
+            // Row j's reach passes to the rows it updates (a no-op without exchanges).
+            for r in &mut reach[j + 1..=last] {
+                *r = (*r).max(right);
             }
             // Column j's multipliers (rows j + 1 … last) update each column
             // c to its right: contiguous runs in the storage.
-            let rows = last - j;
             if rows > 0 {
-                let (left, right_part) = self.data.split_at_mut((j + 1) * self.ld);
-                let multipliers = &left[j * self.ld + kv + 1..j * self.ld + kv + 1 + rows];
+                let (left, right_part) = self.data.split_at_mut((j + 1) * ld);
+                let multipliers = &left[below..below + rows];
                 for c in j + 1..=right {
-                    let base = (c - j - 1) * self.ld;
-                    let u = right_part[base + kv + j - c];
-                    if u != 0.0 {
-                        let start = base + kv + j + 1 - c;
-                        for (a, l) in right_part[start..start + rows].iter_mut().zip(multipliers) {
-                            *a -= l * u;
-                        }
-                    }
+                    let base = (c - j - 1) * ld + kv + j - c;
+                    let u = right_part[base];
+                    subtract_scaled::<KL>(&mut right_part[base + 1..base + 1 + rows], multipliers, u);
                 }
             }
         }
-        Some(BandedLu { a: self, pivots })
+        Some(BandedLu { a: self, pivots, upper })
+    }
+}
+
+/// Share of a column's largest entry below the diagonal that the diagonal
+/// must reach to stay the pivot (threshold partial pivoting: the growth of
+/// the factors stays bounded by 1 + 1/threshold a column).
+const PIVOT_THRESHOLD: f64 = 0.1;
+
+/// y −= s x over the shorter of the two: the inner loop of the
+/// factorisation, the solves and the product. Runs of `R` (a bandwidth:
+/// the length of the band's runs everywhere but at its ends) take a path
+/// with the length known, which the compiler unrolls.
+#[inline(always)]
+fn subtract_scaled<const R: usize>(y: &mut [f64], x: &[f64], s: f64) {
+    match (<&mut [f64; R]>::try_from(&mut *y), <&[f64; R]>::try_from(x)) {
+        (Ok(y), Ok(x)) => {
+            for (a, b) in y.iter_mut().zip(x) {
+                *a -= b * s;
+            }
+        }
+        _ => {
+            for (a, b) in y.iter_mut().zip(x) {
+                *a -= b * s;
+            }
+        }
     }
 }
 
 /// The LU factors of a banded matrix.
 #[derive(Debug, Clone)]
-pub struct BandedLu {
-    a: Banded,
+pub struct BandedLu<const KL: usize, const KU: usize> {
+    a: Banded<KL, KU>,
     pivots: Vec<usize>,
+    /// Super-diagonals of U in use (the band's, plus any fill-in).
+    upper: usize,
 }
 
-impl BandedLu {
+impl<const KL: usize, const KU: usize> BandedLu<KL, KU> {
     /// Solves A x = b in place.
     pub fn solve(&self, b: &mut [f64]) {
-        let a = &self.a;
-        let (n, kl, kv, ld) = (a.n, a.kl, a.kl + a.ku, a.ld);
+        let (n, ld, kv, upper) = (self.a.n, Banded::<KL, KU>::LD, Banded::<KL, KU>::KV, self.upper);
+        let data = &self.a.data;
         // L: the multipliers of column j sit contiguously below its diagonal.
         for j in 0..n {
             let p = self.pivots[j];
             if p != j {
                 b.swap(j, p);
             }
-            let rows = (j + kl).min(n - 1) - j;
+            let rows = (j + KL).min(n - 1) - j;
             let bj = b[j];
-            if rows > 0 && bj != 0.0 {
-                let start = j * ld + kv + 1;
-                for (bi, l) in b[j + 1..=j + rows].iter_mut().zip(&a.data[start..start + rows]) {
-                    *bi -= l * bj;
-                }
-            }
+            let start = j * ld + kv + 1;
+            subtract_scaled::<KL>(&mut b[j + 1..j + 1 + rows], &data[start..start + rows], bj);
         }
         // U: column j's entries above the diagonal, also contiguous.
         for j in (0..n).rev() {
-            b[j] /= a.data[j * ld + kv];
-            let first = j.saturating_sub(kv);
+            b[j] /= data[j * ld + kv];
+            let first = j.saturating_sub(upper);
             let bj = b[j];
-            if bj != 0.0 && first < j {
-                let start = j * ld + kv + first - j;
-                for (bi, u) in b[first..j].iter_mut().zip(&a.data[start..start + (j - first)]) {
-                    *bi -= u * bj;
-                }
-            }
+            let start = j * ld + kv + first - j;
+            subtract_scaled::<KU>(&mut b[first..j], &data[start..start + (j - first)], bj);
         }
     }
 }
@@ -208,7 +243,7 @@ mod tests {
         // A random banded matrix with a zero diagonal entry (pivoting needed)
         // against its own product: x → A x → solve → x.
         let (n, kl, ku) = (40, 3, 2);
-        let mut a = Banded::zeros(n, kl, ku);
+        let mut a = Banded::<3, 2>::zeros(n);
         let mut seed = 7u64;
         let mut rnd = || {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -229,8 +264,37 @@ mod tests {
     }
 
     #[test]
+    fn solves_with_many_row_exchanges_and_with_none() {
+        // Weak diagonals force exchanges (and fill-in above the band) at
+        // most columns; strong ones none. Both against x → A x → solve → x.
+        for diagonal in [0.01, 10.0] {
+            let (n, kl, ku) = (300, 5, 4);
+            let mut a = Banded::<5, 4>::zeros(n);
+            let mut seed = 11u64;
+            let mut rnd = || {
+                seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            };
+            for i in 0..n {
+                for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
+                    let v = rnd();
+                    a.add(i, j, if i == j { diagonal * (1.0 + v) } else { v });
+                }
+            }
+            let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos()).collect();
+            let mut b = a.mul(&x);
+            let lu = a.factor().expect("non-singular");
+            let exchanges = lu.pivots.iter().enumerate().filter(|(j, p)| *j != **p).count();
+            assert_eq!(exchanges == 0, diagonal > 1.0, "{exchanges} exchanges at diagonal {diagonal}");
+            lu.solve(&mut b);
+            let err = x.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+            assert!(err < 1e-9, "max error {err} at diagonal {diagonal}");
+        }
+    }
+
+    #[test]
     fn singular_matrix_is_refused() {
-        let mut a = Banded::zeros(3, 1, 1);
+        let mut a = Banded::<1, 1>::zeros(3);
         a.add(0, 0, 1.0);
         a.add(1, 1, 0.0);
         a.add(2, 2, 1.0);

@@ -6,7 +6,7 @@
 //! within each step, mass-proportional damping. The reference the direct
 //! Newton route is checked against (`docs/stiff-string.md`).
 
-use super::banded::BandedLu;
+use super::lateral::Factors;
 use super::lateral::{LateralOptions, LateralProblem, LateralSolution, LateralSystem, Wall, DOF};
 
 /// Settings of the time integration.
@@ -81,7 +81,7 @@ pub struct LateralStepper {
     width: Vec<f64>,
     tol: f64,
     /// The last factorised tangent, kept for modified Newton.
-    factored: Option<BandedLu>,
+    factored: Option<Factors>,
     /// Keep the factorisation between iterations and steps (modified
     /// Newton) instead of factorising at every iteration.
     modified_newton: bool,

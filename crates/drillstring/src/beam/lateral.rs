@@ -21,7 +21,7 @@
 //! largest penetration and whether it converged. Derivation:
 //! `docs/stiff-string.md`.
 
-use super::banded::Banded;
+use super::banded::{Banded, BandedLu};
 
 /// One element between nodes i and i + 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -175,6 +175,12 @@ pub(super) const DOF: usize = 4;
 /// second); the wall couples u₁ and u₂ of a node, 2 apart.
 const HALF_BANDWIDTH: usize = DOF + 1;
 
+/// The lateral system's matrix.
+pub(super) type Matrix = Banded<HALF_BANDWIDTH, HALF_BANDWIDTH>;
+
+/// The LU factors of a [`Matrix`].
+pub(super) type Factors = BandedLu<HALF_BANDWIDTH, HALF_BANDWIDTH>;
+
 /// Steps by which the wall is stiffened to its final penalty (×10 each).
 const STIFFENING_STAGES: usize = 4;
 
@@ -225,9 +231,9 @@ impl LateralProblem {
 
     /// Stiffness (bending, geometric, and a faint spring to the axis at
     /// every node) and the load vector, without the wall or the supports.
-    pub(super) fn assemble(&self) -> (Banded, Vec<f64>) {
+    pub(super) fn assemble(&self) -> (Matrix, Vec<f64>) {
         let n = self.nodes() * DOF;
-        let mut k = Banded::zeros(n, HALF_BANDWIDTH, HALF_BANDWIDTH);
+        let mut k = Matrix::zeros(n);
         let mut f = vec![0.0; n];
         for (e_idx, e) in self.elements.iter().enumerate() {
             for plane in 0..2 {
@@ -443,7 +449,7 @@ impl LateralProblem {
     /// r = f + f_wall(x) − K x, zero on the `held` rows, and the potential
     /// energy of the conservative part, J: ½ xᵀK x − fᵀx plus the wall's
     /// stored energy (the rotating pipe's friction is left out).
-    pub(super) fn residual(&self, k: &Banded, f: &[f64], wall: &Wall, x: &[f64], held: &[usize]) -> (Vec<f64>, f64) {
+    pub(super) fn residual(&self, k: &Matrix, f: &[f64], wall: &Wall, x: &[f64], held: &[usize]) -> (Vec<f64>, f64) {
         self.residual_with(&k.mul(x), f, wall, x, held)
     }
 
@@ -475,7 +481,7 @@ impl LateralProblem {
     }
 
     /// Adds the wall's tangent (−∂f_wall/∂x at `x`) to `t`.
-    pub(super) fn add_wall_tangent(&self, wall: &Wall, x: &[f64], t: &mut Banded) {
+    pub(super) fn add_wall_tangent(&self, wall: &Wall, x: &[f64], t: &mut Matrix) {
         for i in 0..self.nodes() {
             if let Some(c) = self.contact(wall, x, i) {
                 // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ) = [a b; b c];
@@ -505,7 +511,7 @@ impl LateralProblem {
     #[allow(clippy::too_many_arguments)]
     fn relax(
         &self,
-        k: &Banded,
+        k: &Matrix,
         f: &[f64],
         wall: &Wall,
         held: &[usize],
@@ -616,7 +622,7 @@ struct Contact {
 /// wall, the wall's penalty and smoothing per node, the residual tolerance
 /// (N) and the state (u₁, θ₁, u₂, θ₂ per node).
 pub(super) struct LateralSystem {
-    pub(super) k: Banded,
+    pub(super) k: Matrix,
     pub(super) f: Vec<f64>,
     pub(super) penalty: Vec<f64>,
     pub(super) width: Vec<f64>,

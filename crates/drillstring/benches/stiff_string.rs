@@ -1,0 +1,65 @@
+//! Benchmarks of issue 7 on the seed-001 extended-reach well (7,010 m at a
+//! 1 m mesh plus tool-joint segments, about 11,500 beam nodes): the banded
+//! factorisation and solve at the lateral system's size, and one
+//! stiff-string solve of each kind of operation (rotating off bottom, pick
+//! up, rotary drilling).
+#![allow(missing_docs)] // criterion_group! generates undocumented functions.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use drillstring::beam::banded::Banded;
+use drillstring::beam::{StiffOptions, StiffStringModel};
+use drillstring::prelude::*;
+use wellpath::units::FT;
+
+#[path = "../tests/common/er.rs"]
+mod er;
+use er::er_well;
+
+/// A matrix with the lateral system's band (half-bandwidth 5) and a strong
+/// diagonal, n unknowns.
+fn beam_like(n: usize) -> Banded<5, 5> {
+    let mut a = Banded::<5, 5>::zeros(n);
+    for i in 0..n {
+        for j in i.saturating_sub(5)..=(i + 5).min(n - 1) {
+            let v = ((i * 31 + j * 17) % 13) as f64 - 6.0;
+            a.add(i, j, if i == j { 100.0 + v } else { v });
+        }
+    }
+    a
+}
+
+fn benches(c: &mut Criterion) {
+    let n = 46_000;
+    let a = beam_like(n);
+    let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
+    let lu = a.clone().factor().unwrap();
+    let mut g = c.benchmark_group("banded");
+    g.bench_function("factor_46000_half_bandwidth_5", |bench| bench.iter(|| a.clone().factor().unwrap()));
+    g.bench_function("solve_46000_half_bandwidth_5", |bench| {
+        bench.iter(|| {
+            let mut x = b.clone();
+            lu.solve(&mut x);
+            x
+        })
+    });
+    g.bench_function("multiply_46000_half_bandwidth_5", |bench| bench.iter(|| a.mul(&b)));
+    g.finish();
+
+    let (traj, string, hole, fluid) = er_well();
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, 22_840.0 * FT, &MeshOptions::default()).unwrap();
+    let stiff = StiffStringModel::new(&traj, &mesh).unwrap();
+    let options = StiffOptions::default();
+    let mut g = c.benchmark_group("stiff");
+    g.sample_size(10);
+    for (name, load) in [
+        ("rotating_off_bottom_7000m", LoadCase::rotate_off_bottom(120.0)),
+        ("pick_up_7000m", LoadCase::trip_out(0.3)),
+        ("rotary_drilling_7000m", LoadCase::rotary_drilling(222e3, 6.8e3, 120.0, 0.005)),
+    ] {
+        g.bench_function(name, |bench| bench.iter(|| stiff.solve(&load, &options).unwrap().hookload));
+    }
+    g.finish();
+}
+
+criterion_group!(stiff_string, benches);
+criterion_main!(stiff_string);
