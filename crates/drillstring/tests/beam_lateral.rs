@@ -4,7 +4,7 @@
 
 mod common;
 use common::bha::{lubinski_woods, stabilised_collar};
-use drillstring::beam::{LateralElement, LateralOptions, LateralProblem};
+use drillstring::beam::{LateralElement, LateralOptions, LateralProblem, NodeState};
 use std::f64::consts::PI;
 
 const E: f64 = 206.8e9;
@@ -234,7 +234,7 @@ fn compressed_pipe_buckles_laterally_near_dawson_paslay() {
     // of F.
     let pipe = InclinedPipe::new();
     let (c, f_dp) = (pipe.clearance, pipe.f_dp);
-    let mut start: Option<Vec<[f64; 2]>> = None;
+    let mut start: Option<Vec<NodeState>> = None;
     let mut onset = None;
     // From no compression, then every 5 % from 0.6 F.
     let loads = [0.0, 0.3].into_iter().chain((0..15).map(|k| 0.6 + 0.05 * k as f64));
@@ -247,7 +247,7 @@ fn compressed_pipe_buckles_laterally_near_dawson_paslay() {
         if onset.is_none() && side > 0.1 * c {
             onset = Some(p);
         }
-        start = Some(sol.offset.clone());
+        start = Some(sol.states());
     }
     let onset = onset.expect("the pipe buckles below 1.3 F");
     assert!((onset / f_dp - 1.0).abs() <= 0.1, "lateral buckling at {:.2} × Dawson–Paslay", onset / f_dp);
@@ -293,7 +293,7 @@ fn helical_range_mean_wall_force_follows_r_f2_over_4ei() {
     // stage allowed).
     let pipe = InclinedPipe::new();
     let (c, h, n, f_dp) = (pipe.clearance, pipe.h, pipe.n, pipe.f_dp);
-    let mut start: Option<Vec<[f64; 2]>> = None;
+    let mut start: Option<Vec<NodeState>> = None;
     let options = LateralOptions { max_iterations: 20000, ..LateralOptions::default() };
     for fraction in [0.0, 1.0, 2.0, 3.0, 3.5, 4.0, 5.0, 6.0] {
         let p = f_dp * fraction;
@@ -318,6 +318,6 @@ fn helical_range_mean_wall_force_follows_r_f2_over_4ei() {
         } else if fraction >= 2.0 {
             assert!(turns < 1.0 && mean < 0.7 * helix, "P = {fraction} F_dp: {turns:.1} turns, {mean:.0} vs {helix:.0} N/m");
         }
-        start = Some(sol.offset.clone());
+        start = Some(sol.states());
     }
 }

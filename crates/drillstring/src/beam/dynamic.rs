@@ -6,8 +6,7 @@
 //! within each step, mass-proportional damping. The reference the direct
 //! Newton route is checked against (`docs/stiff-string.md`).
 
-use super::lateral::Factors;
-use super::lateral::{LateralOptions, LateralProblem, LateralSolution, LateralSystem, Wall, DOF};
+use super::lateral::{Factors, LateralOptions, LateralProblem, LateralSolution, LateralSystem, NodeState, Wall, DOF};
 
 /// Settings of the time integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -125,7 +124,7 @@ impl LateralStepper {
     /// `mass_per_length` kg/m per element, damping `damping` 1/s (times the
     /// mass), high-frequency dissipation `rho_inf`, the wall and tolerance
     /// of `options`; the accelerations consistent with the forces there.
-    pub fn new(problem: &LateralProblem, start: Option<&[[f64; 2]]>, mass_per_length: &[f64], damping: f64, rho_inf: f64, options: &LateralOptions) -> Self {
+    pub fn new(problem: &LateralProblem, start: Option<&[NodeState]>, mass_per_length: &[f64], damping: f64, rho_inf: f64, options: &LateralOptions) -> Self {
         let n = problem.nodes() * DOF;
         let sys = problem.prepare(start, options);
         let mut mass = vec![0.0; n];
@@ -172,16 +171,7 @@ impl LateralStepper {
         rho_inf: f64,
         options: &LateralOptions,
     ) -> Self {
-        let mut stepper = LateralStepper::new(problem, Some(&solution.offset), mass_per_length, damping, rho_inf, options);
-        for (i, s) in solution.slope.iter().enumerate() {
-            stepper.x[i * DOF + 1] = s[0];
-            stepper.x[i * DOF + 3] = s[1];
-        }
-        let (k, f) = problem.assemble();
-        let wall = Wall { penalty: &stepper.penalty, width: &stepper.width };
-        let (r, _) = problem.residual(&k, &f, &wall, &stepper.x, &problem.centred_ends());
-        stepper.a = r.iter().zip(&stepper.mass).map(|(r, m)| if *m > 0.0 { r / m } else { 0.0 }).collect();
-        stepper
+        LateralStepper::new(problem, Some(&solution.states()), mass_per_length, damping, rho_inf, options)
     }
 
     /// One step of `dt` s under `problem` (same nodes and wall as at the
@@ -361,7 +351,7 @@ impl LateralProblem {
     /// first bending frequency of a REFERENCE_SPAN span of the median
     /// section (critical for it), the step a quarter of that frequency's
     /// period over 2π. The solution's residual is the static one at the end.
-    pub fn settle(&self, start: Option<&[[f64; 2]]>, mass_per_length: &[f64], options: &DynamicOptions) -> (LateralSolution, DynamicReport) {
+    pub fn settle(&self, start: Option<&[NodeState]>, mass_per_length: &[f64], options: &DynamicOptions) -> (LateralSolution, DynamicReport) {
         let omega = reference_frequency(self, mass_per_length);
         let damping = 2.0 * omega;
         let dt = 0.25 / omega;

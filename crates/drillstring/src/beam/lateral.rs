@@ -95,6 +95,13 @@ pub struct LateralSolution {
     pub converged: bool,
 }
 
+impl LateralSolution {
+    /// Each node's state (offsets and slopes): a start for a neighbouring solve.
+    pub fn states(&self) -> Vec<NodeState> {
+        self.offset.iter().zip(&self.slope).map(|(u, t)| [u[0], t[0], u[1], t[1]]).collect()
+    }
+}
+
 /// The wall's push (N) and its derivative (N/m) at penetration `gap` (m):
 /// `k (g − δ/2)` beyond δ, `k g² / (2δ)` over 0 < g < δ, nothing before — a
 /// penalty whose stiffness grows smoothly from zero, so that Newton does not
@@ -170,6 +177,9 @@ fn element_system(e: &LateralElement, plane: usize) -> ([[f64; 4]; 4], [f64; 4])
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
 pub(super) const DOF: usize = 4;
 
+/// One node's unknowns (u₁ m, θ₁, u₂ m, θ₂): what a solve may start from.
+pub type NodeState = [f64; DOF];
+
 /// Half-bandwidth of the system: an element couples a plane's (u, θ) at
 /// its two nodes, DOF + 1 apart at most (u₁ at the first node to θ₁ at the
 /// second); the wall couples u₁ and u₂ of a node, 2 apart.
@@ -193,19 +203,27 @@ const PSEUDO_TIME_START: f64 = 1.0;
 /// the penetration it adds is nothing beside a clearance).
 const WALL_ONSET: f64 = 1e-3;
 
+/// Deepest a start may reach into the wall, as the penetration at which
+/// the wall pushes with this many of the largest nodal loads.
+const START_PENETRATION: f64 = 10.0;
+
 /// Residual, relative to the largest nodal load, to which the stages of a
 /// softer wall are solved (they only find which nodes touch).
 const STAGE_TOLERANCE: f64 = 1e-6;
 
 /// Newton steps tried with the final wall from a given start before the
 /// staged solve takes over.
-const WARM_ATTEMPT: usize = 30;
+const WARM_ATTEMPT: usize = 15;
 
 /// Growth of the squared residual allowed to a step that lowers the energy.
 const RESIDUAL_GROWTH: f64 = 4.0;
 
 /// Halvings of a step before the pseudo-time step is cut instead.
 const LINE_SEARCH_HALVINGS: usize = 8;
+
+/// Pseudo-time step below which a stage gives up (every step was cut:
+/// no progress is left to make from here).
+const PSEUDO_TIME_FLOOR: f64 = 1e-8;
 
 /// Pseudo-time step beyond which the step is plain Newton.
 const PSEUDO_TIME_NEWTON: f64 = 1e12;
@@ -262,7 +280,7 @@ impl LateralProblem {
     /// pipe laid straight on its largest diameters (at each node the
     /// smallest clearance within GUESS_SPAN: tool joints hold the body off
     /// the wall); the ends on the axis.
-    fn guess(&self) -> Vec<[f64; 2]> {
+    fn guess(&self) -> Vec<NodeState> {
         let nodes = self.nodes();
         let mut s_at = Vec::with_capacity(nodes);
         s_at.push(0.0);
@@ -289,38 +307,38 @@ impl LateralProblem {
                 }
                 let norm = load[0].hypot(load[1]);
                 if norm > 0.0 && i > 0 && i + 1 < nodes {
-                    [reach * load[0] / norm, reach * load[1] / norm]
+                    [reach * load[0] / norm, 0.0, reach * load[1] / norm, 0.0]
                 } else {
-                    [0.0, 0.0]
+                    [0.0; DOF]
                 }
             })
             .collect()
     }
 
-    /// Solves for the offsets, starting from `start` (m per node) or, when
+    /// Solves for the offsets, starting from `start` (each node's state) or, when
     /// None, from [`LateralProblem::guess`]. The two end nodes are held on the
     /// hole's axis, moment-free. See [`LateralProblem::relax`] for the
     /// method; a given start is taken to be near: Newton with the final wall
     /// from it first (a few steps when its contacts are right), the staged
     /// solve from the same start if that does not converge.
-    pub fn solve(&self, start: Option<&[[f64; 2]]>, options: &LateralOptions) -> LateralSolution {
+    pub fn solve(&self, start: Option<&[NodeState]>, options: &LateralOptions) -> LateralSolution {
         let mut sys = self.prepare(start, options);
         let held = self.centred_ends();
         let wall = Wall { penalty: &sys.penalty, width: &sys.width };
         let mut iterations = 0;
-        if start.is_some() {
-            // A start near the answer: the final wall at once, Newton's
-            // step first; the staged solve from the same start if it fails.
-            let x0 = sys.x.clone();
-            let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, 0, PSEUDO_TIME_NEWTON, sys.tol, options.max_iterations.min(WARM_ATTEMPT));
+        // A start near the answer: the final wall at once, Newton's step
+        // first; the staged solve from the same start if that fails.
+        let warm: &[(usize, f64, usize)] = if start.is_some() { &[(0, PSEUDO_TIME_NEWTON, WARM_ATTEMPT)] } else { &[] };
+        let x0 = sys.x.clone();
+        for &(stages, dt, budget) in warm.iter().chain(&[(STIFFENING_STAGES, PSEUDO_TIME_START, usize::MAX)]) {
+            sys.x.clone_from(&x0);
+            let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, dt, sys.tol, options.max_iterations.min(budget));
             iterations += its;
-            if res <= sys.tol {
+            if res <= sys.tol || stages == STIFFENING_STAGES {
                 return self.finish(&sys, iterations, res);
             }
-            sys.x = x0;
         }
-        let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, STIFFENING_STAGES, PSEUDO_TIME_START, sys.tol, options.max_iterations);
-        self.finish(&sys, iterations + its, res)
+        unreachable!("the staged solve ends the attempts")
     }
 
     /// The unknowns held at the ends: the offsets of the first and last nodes.
@@ -330,7 +348,7 @@ impl LateralProblem {
     }
 
     /// The system (stiffness, loads, wall) and the starting state.
-    pub(super) fn prepare(&self, start: Option<&[[f64; 2]]>, options: &LateralOptions) -> LateralSystem {
+    pub(super) fn prepare(&self, start: Option<&[NodeState]>, options: &LateralOptions) -> LateralSystem {
         let nodes = self.nodes();
         let (k, f) = self.assemble();
         let penalty = self.penalties(options);
@@ -343,11 +361,22 @@ impl LateralProblem {
             }
         };
         let mut x = vec![0.0; nodes * DOF];
-        for (i, u) in start.iter().enumerate().take(nodes) {
-            x[i * DOF] = u[0];
-            x[i * DOF + 2] = u[1];
+        for (state, given) in x.chunks_exact_mut(DOF).zip(start) {
+            state.copy_from_slice(given);
         }
         let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
+        // A start from another model may reach into the wall (an
+        // interpolated curve cutting a bend): there the stiff wall would
+        // push with the penalty times a millimetre. Such nodes start at
+        // the depth at which the wall pushes with a few nodal loads.
+        for (i, state) in x.chunks_exact_mut(DOF).enumerate() {
+            let norm = state[0].hypot(state[2]);
+            let deepest = self.clearance[i] + START_PENETRATION * load_scale / penalty[i];
+            if norm > deepest {
+                state[0] *= deepest / norm;
+                state[2] *= deepest / norm;
+            }
+        }
         // The wall's smoothing width, per node (see WALL_ONSET).
         let width: Vec<f64> = penalty.iter().map(|&k| WALL_ONSET * load_scale / k).collect();
         // A nodal force of about (K_ii + k) c cannot be resolved finer than
@@ -538,7 +567,7 @@ impl LateralProblem {
             let (mut r, mut e0) = self.residual_with(&kx, f, &stage_wall, x, held);
             res = norm_inf(&r);
             let stage_start = iterations;
-            while res > stage_tol && iterations - stage_start < max_iterations {
+            while res > stage_tol && iterations - stage_start < max_iterations && dt > PSEUDO_TIME_FLOOR {
                 iterations += 1;
                 let mut jac = k.clone();
                 self.add_wall_tangent(&stage_wall, x, &mut jac);

@@ -11,5 +11,5 @@ pub mod lateral;
 pub mod model;
 
 pub use dynamic::{reference_frequency, DynamicOptions, DynamicReport, LateralStepper, StepReport, Tangential};
-pub use lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution};
+pub use lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState};
 pub use model::{Route, SolverReport, StiffNode, StiffOptions, StiffResult, StiffStringModel};

@@ -4,7 +4,7 @@
 //! force and torque by the wall's friction, iterated to a fixed point.
 
 use super::dynamic::DynamicOptions;
-use super::lateral::{LateralElement, LateralOptions, LateralProblem};
+use super::lateral::{LateralElement, LateralOptions, LateralProblem, NodeState};
 use crate::error::ModelError;
 use crate::mesh::Mesh;
 use crate::soft_string::LoadCase;
@@ -55,6 +55,15 @@ struct BeamElement {
 /// when the lateral solve fails under it.
 const MIN_LOAD_SHARE: f64 = 1.0 / 64.0;
 
+/// Largest node spacing of the coarse model that starts a cold solve, m
+/// (about three nodes a joint of pipe: the tool joints' ends and one
+/// between).
+const COARSE_SPACING: f64 = 4.0;
+
+/// Newton iterations a stage of the coarse model's lateral solve may take
+/// (it saves time only when it goes through at once).
+const COARSE_STAGE_BUDGET: usize = 60;
+
 /// Sweeps of the soft-string march that give the first tension.
 const SOFT_START_SWEEPS: usize = 3;
 
@@ -93,8 +102,10 @@ pub struct StiffNode {
     /// Radial clearance of the largest diameter at the node, m.
     pub clearance: f64,
     /// The offset in the hole's rotation-minimising frame (as the lateral
-    /// solve has it), m: what a neighbouring solve starts from.
+    /// solve has it), m: with the slope, what a neighbouring solve starts from.
     pub frame_offset: [f64; 2],
+    /// The slope of that offset along the hole.
+    pub frame_slope: [f64; 2],
     /// Force of the wall on the node, N.
     pub wall_force: f64,
     /// Effective tension, N.
@@ -122,6 +133,9 @@ pub struct SolverReport {
     pub converged: bool,
     /// Time steps of all lateral solves (time-integration route; 0 for the direct one).
     pub time_steps: usize,
+    /// Newton iterations (or time steps) of the coarse model's solve that
+    /// gave the start (0 when a neighbouring solution did, or none).
+    pub coarse_iterations: usize,
 }
 
 /// How the lateral statics are solved.
@@ -158,6 +172,9 @@ pub struct StiffStringModel {
     connections: Vec<(f64, f64)>,
     nodes: Vec<BeamNode>,
     elements: Vec<BeamElement>,
+    /// The same beam on fewer nodes, whose solution starts a cold solve
+    /// (see [`StiffStringModel::coarsened`]).
+    coarse: Option<Box<StiffStringModel>>,
 }
 
 impl StiffStringModel {
@@ -279,13 +296,57 @@ impl StiffStringModel {
                 mu_rotational: mu_r,
             });
         }
-        Ok(StiffStringModel { connections, nodes, elements })
+        let mut model = StiffStringModel { connections, nodes, elements, coarse: None };
+        model.coarse = model.coarsened(COARSE_SPACING).map(Box::new);
+        Ok(model)
     }
 
-    /// `previous`'s offsets in the hole's frame at this model's nodes,
-    /// linear in MD between its nodes; zero beyond its ends and at this
-    /// model's two held ends.
-    fn interpolated_offsets(&self, previous: &StiffResult) -> Vec<[f64; 2]> {
+    /// The beam on a subset of its nodes, for a first solve that starts the
+    /// full one (nested iteration: the cold solve's many globalised Newton
+    /// steps are taken on the small system, the full system starts near its
+    /// answer and takes a few). Kept: the ends, every node where the
+    /// section, the weight or the tool-joint flag of the elements changes
+    /// (so the coarse beam has the tool joints with their length and
+    /// stiffness), every node where the clearance or friction changes, and
+    /// along a uniform run nodes at most `spacing` (m) apart. Each coarse
+    /// element takes its run's properties and the length-weighted mean of
+    /// its hole curvature. None when that would not halve the nodes.
+    fn coarsened(&self, spacing: f64) -> Option<StiffStringModel> {
+        let n = self.nodes.len();
+        let mut keep = vec![0usize];
+        for i in 1..n - 1 {
+            let (a, b) = (&self.elements[i - 1], &self.elements[i]);
+            let section = a.ei != b.ei || a.w != b.w || a.mass != b.mass || a.tool_joint != b.tool_joint || a.section_modulus != b.section_modulus;
+            let (before, node, after) = (&self.nodes[i - 1], &self.nodes[i], &self.nodes[i + 1]);
+            let hole = |p: &BeamNode| (p.clearance, p.contact_radius, p.mu_axial, p.mu_rotational);
+            let wall = hole(before) != hole(node) || hole(after) != hole(node);
+            let last = &self.nodes[keep[keep.len() - 1]];
+            if section || wall || after.md - last.md > spacing {
+                keep.push(i);
+            }
+        }
+        keep.push(n - 1);
+        if 2 * keep.len() > n {
+            return None;
+        }
+        let elements = keep
+            .windows(2)
+            .map(|w| {
+                let run = &self.elements[w[0]..w[1]];
+                let length: f64 = run.iter().map(|e| e.length).sum();
+                let curvature = run.iter().fold(Vec3::new(0.0, 0.0, 0.0), |c, e| c + e.curvature * e.length) * (1.0 / length);
+                BeamElement { length, curvature, ..run[0] }
+            })
+            .collect();
+        let nodes = keep.iter().map(|&i| self.nodes[i]).collect();
+        Some(StiffStringModel { connections: self.connections.clone(), nodes, elements, coarse: None })
+    }
+
+    /// `previous`'s offsets and slopes in the hole's frame at this model's
+    /// nodes: between two of its nodes the cubic (Hermite) those determine,
+    /// which is the shape of its beam element there; zero beyond its ends
+    /// and at this model's two held ends.
+    fn interpolated_states(&self, previous: &StiffResult) -> Vec<NodeState> {
         let p = &previous.nodes;
         let last = self.nodes.len() - 1;
         self.nodes
@@ -294,11 +355,24 @@ impl StiffStringModel {
             .map(|(i, node)| {
                 let k = p.partition_point(|q| q.md <= node.md);
                 if i == 0 || i == last || k == 0 || k >= p.len() {
-                    return [0.0, 0.0];
+                    return [0.0; 4];
                 }
                 let (a, b) = (&p[k - 1], &p[k]);
-                let s = if b.md > a.md { (node.md - a.md) / (b.md - a.md) } else { 0.0 };
-                [a.frame_offset[0] + s * (b.frame_offset[0] - a.frame_offset[0]), a.frame_offset[1] + s * (b.frame_offset[1] - a.frame_offset[1])]
+                let h = b.md - a.md;
+                if h <= 0.0 {
+                    return [a.frame_offset[0], a.frame_slope[0], a.frame_offset[1], a.frame_slope[1]];
+                }
+                let t = (node.md - a.md) / h;
+                let (t2, t3) = (t * t, t * t * t);
+                // Hermite shape functions and their derivatives in t.
+                let value = [2.0 * t3 - 3.0 * t2 + 1.0, (t3 - 2.0 * t2 + t) * h, 3.0 * t2 - 2.0 * t3, (t3 - t2) * h];
+                let slope = [(6.0 * t2 - 6.0 * t) / h, 3.0 * t2 - 4.0 * t + 1.0, (6.0 * t - 6.0 * t2) / h, 3.0 * t2 - 2.0 * t];
+                let plane = |q: usize| {
+                    let ends = [a.frame_offset[q], a.frame_slope[q], b.frame_offset[q], b.frame_slope[q]];
+                    (ends.iter().zip(&value).map(|(e, n)| e * n).sum::<f64>(), ends.iter().zip(&slope).map(|(e, n)| e * n).sum::<f64>())
+                };
+                let ((u1, t1), (u2, t2)) = (plane(0), plane(1));
+                [u1, t1, u2, t2]
             })
             .collect()
     }
@@ -399,7 +473,37 @@ impl StiffStringModel {
     /// interpolated by MD; nodes outside its span start from the guess's
     /// held ends on the axis.
     pub fn solve_from(&self, load: &LoadCase, options: &StiffOptions, route: Route, previous: Option<&StiffResult>) -> Result<StiffResult, ModelError> {
+        self.solve_started(load, options, route, previous, false)
+    }
+
+    /// [`StiffStringModel::solve_from`]; with `first_failure_ends`, the
+    /// first lateral solve that fails ends it (no continuation in the axial
+    /// load: the coarse model's attempt, which only saves time when it
+    /// goes through at once).
+    fn solve_started(
+        &self,
+        load: &LoadCase,
+        options: &StiffOptions,
+        route: Route,
+        previous: Option<&StiffResult>,
+        first_failure_ends: bool,
+    ) -> Result<StiffResult, ModelError> {
         load.validate()?;
+        // Without a neighbouring solution, the coarse model's (when it
+        // solves) starts a direct solve (the time-integration route, the
+        // reference, starts from the guess at rest).
+        let coarse = match (previous, &self.coarse, route) {
+            (None, Some(coarse), Route::Direct) => {
+                let quick = StiffOptions {
+                    lateral: LateralOptions { max_iterations: options.lateral.max_iterations.min(COARSE_STAGE_BUDGET), ..options.lateral },
+                    ..*options
+                };
+                coarse.solve_started(load, &quick, route, None, true).ok()
+            }
+            _ => None,
+        };
+        let coarse_iterations = coarse.as_ref().map_or(0, |c| c.solver.lateral_iterations + c.solver.coarse_iterations);
+        let previous = previous.or(coarse.as_ref());
         let mass: Vec<f64> = self.elements.iter().map(|e| e.mass).collect();
         let n = self.nodes.len();
         // Frictionless start: the weight below each node.
@@ -438,8 +542,18 @@ impl StiffStringModel {
                 .collect();
             march(&wall, &mut tension, &mut torque);
         }
+        // The coarse solution's tension, where there is one, is nearer.
+        if let Some(coarse) = &coarse {
+            let c = &coarse.nodes;
+            for (t, node) in tension.iter_mut().zip(&self.nodes) {
+                let k = c.partition_point(|q| q.md <= node.md).clamp(1, c.len() - 1);
+                let (a, b) = (&c[k - 1], &c[k]);
+                let s = if b.md > a.md { ((node.md - a.md) / (b.md - a.md)).clamp(0.0, 1.0) } else { 0.0 };
+                *t = a.effective_tension + s * (b.effective_tension - a.effective_tension);
+            }
+        }
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
-        let mut start: Option<Vec<[f64; 2]>> = previous.map(|p| self.interpolated_offsets(p));
+        let mut start: Option<Vec<NodeState>> = previous.map(|p| self.interpolated_states(p));
         let mut report = SolverReport {
             outer_iterations: 0,
             lateral_iterations: 0,
@@ -448,6 +562,7 @@ impl StiffStringModel {
             max_penetration: 0.0,
             converged: false,
             time_steps: 0,
+            coarse_iterations,
         };
         let mut solution = None;
         // The tension of the last converged lateral solve (at first the
@@ -472,7 +587,7 @@ impl StiffStringModel {
             report.residual = sol.residual;
             report.max_penetration = sol.max_penetration;
             if !sol.converged {
-                if share < MIN_LOAD_SHARE {
+                if share < MIN_LOAD_SHARE || first_failure_ends {
                     solution = Some(sol);
                     break;
                 }
@@ -500,7 +615,7 @@ impl StiffStringModel {
             }
             report.axial_change = t_new.iter().zip(&tension).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
             torque = m_new;
-            start = Some(sol.offset.clone());
+            start = Some(sol.states());
             let done = report.axial_change <= options.tolerance * scale;
             solution = Some(sol);
             if done {
@@ -546,6 +661,7 @@ impl StiffStringModel {
                     in_contact: f > 0.0,
                     clearance: node.clearance,
                     frame_offset: sol.offset[k],
+                    frame_slope: sol.slope[k],
                     wall_force: f,
                     effective_tension: tension[k],
                     torque: torque[k],
