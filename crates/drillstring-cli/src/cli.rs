@@ -111,6 +111,15 @@ pub struct SimulateArgs {
     /// Step of the full model's lateral integration, s.
     #[arg(long, default_value_t = 0.005)]
     pub lateral_step: f64,
+    /// Fatigue (full model): the S–N curve's exponent m in σᵐ N = C.
+    #[arg(long, default_value_t = 3.0)]
+    pub sn_m: f64,
+    /// Fatigue (full model): the S–N curve's C, with σ in MPa (MPaᵐ).
+    #[arg(long, default_value_t = 1e12)]
+    pub sn_c_mpa: f64,
+    /// Fatigue (full model): the endurance limit, MPa of stress range (ranges below it do no damage).
+    #[arg(long, default_value_t = 0.0)]
+    pub endurance_mpa: f64,
     /// Integrator (off bottom; on bottom the explicit one).
     #[arg(long, value_enum, default_value_t = Integrator::Explicit)]
     pub integrator: Integrator,
@@ -190,6 +199,21 @@ pub struct DynamicsArgs {
     /// Motor torque limit, N·m (default three times the soft-string torque).
     #[arg(long)]
     pub torque_limit: Option<f64>,
+    /// Speed controller of the top drive.
+    #[arg(long, value_enum, default_value_t = Controller::Stiff)]
+    pub controller: Controller,
+    /// Soft torque's integral rate k_i/k_p, 1/s (well below the string's first torsional frequency).
+    #[arg(long, default_value_t = 0.5)]
+    pub soft_torque_rate: f64,
+}
+
+/// A top-drive speed controller.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Controller {
+    /// PI with both poles of the top drive's own loop at --bandwidth.
+    Stiff,
+    /// Soft torque: k_p the top pipe's torsional impedance ρcJ (waves arriving at the top absorbed), k_i = k_p × --soft-torque-rate.
+    SoftTorque,
 }
 
 /// The bit–rock law and the rock under the bit.

@@ -848,6 +848,13 @@ fn simulate_rotates_the_string_off_bottom() {
         let torque = 0.5 * (h["surface_torque_max_n_m"].as_f64().unwrap() + h["surface_torque_min_n_m"].as_f64().unwrap());
         assert!((torque / surface - 1.0).abs() < 1e-3 && h["stick_slip_index"].as_f64().unwrap() < 0.05, "{integrator}: {h}");
     }
+    // Soft torque (k_p the pipe's impedance, integral rate 0.5 /s) holds
+    // the same steady state: the bit at the set speed, the same torque (1 %).
+    let soft = run_sim(&["--controller", "soft-torque"]);
+    let h = &soft["second_half"];
+    let torque = 0.5 * (h["surface_torque_max_n_m"].as_f64().unwrap() + h["surface_torque_min_n_m"].as_f64().unwrap());
+    assert!(h["stick_slip_index"].as_f64().unwrap() < 0.05 && (h["bit_rpm_mean"].as_f64().unwrap() - 30.0).abs() < 0.3, "soft torque: {h}");
+    assert!((torque / surface - 1.0).abs() < 0.01, "soft torque: {torque} vs {surface}");
     let slipping = run_sim(&["--static-ratio", "1.5", "--static-speed", "35"]);
     let half = &slipping["second_half"];
     assert!(half["stick_slip_index"].as_f64().unwrap() > 0.5 && half["bit_rpm_min"].as_f64().unwrap() <= 0.01, "{half}");
@@ -969,7 +976,12 @@ fn simulate_full_model_settles_to_the_stiff_string() {
     let td: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let stiff = td["stiff_operations"].as_array().unwrap().iter().find(|o| o["kind"] == "rotate_off_bottom").unwrap()["surface_torque_n_m"].as_f64().unwrap();
     let out_dir = dir.join("simulate");
-    let out = run(&["simulate", case.to_str().unwrap(), "--model", "full", "--rpm", "60", "--duration", "20", "--json", "--out", out_dir.to_str().unwrap()]);
+    let sn = ["--sn-m", "5", "--sn-c-mpa", "1e16", "--endurance-mpa", "2"];
+    let out = run(&[
+        &["simulate", case.to_str().unwrap(), "--model", "full", "--rpm", "60", "--duration", "20", "--json", "--out", out_dir.to_str().unwrap()],
+        &sn[..],
+    ]
+    .concat());
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     for f in ["simulate.csv", "simulate_wall_force.csv", "simulate_fatigue.csv", "simulate.json", "simulate_time.png", "simulate_wall_force.svg"] {
         assert!(out_dir.join(f).exists(), "{f}");
@@ -980,6 +992,11 @@ fn simulate_full_model_settles_to_the_stiff_string() {
     let expected = stiff + 0.2 * 2.0 * std::f64::consts::PI * 2000.0;
     assert!(half["stick_slip_index"].as_f64().unwrap() < 0.05, "{half}");
     assert!((torque / expected - 1.0).abs() < 0.03, "full {torque} vs stiff {stiff} + fluid: {expected}");
+    // The S–N curve of the arguments, in Pa: C = 10¹⁶ MPa⁵ = 10⁴⁶ Pa⁵.
+    let curve = &j["fatigue"]["sn_curve"];
+    assert!(curve["m"] == 5.0 && (curve["c_pa_m"].as_f64().unwrap() / 1e46 - 1.0).abs() < 1e-12 && curve["endurance_pa"] == 2e6, "{curve}");
+    let bad = run(&["simulate", case.to_str().unwrap(), "--model", "full", "--sn-m", "0"]);
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--sn-m"));
     let hot = j["fatigue"]["hot_spots"].as_array().unwrap();
     assert!(!hot.is_empty() && hot.windows(2).all(|w| w[0]["damage"].as_f64() >= w[1]["damage"].as_f64()), "{hot:?}");
 }

@@ -3,7 +3,7 @@
 //! on-bottom model of a case at one WOB, and lists of set points.
 
 use crate::case::Case;
-use crate::cli::{BitArgs, BitLawKind, DynamicsArgs};
+use crate::cli::{BitArgs, BitLawKind, Controller, DynamicsArgs};
 use crate::units::{parse, Quantity};
 use anyhow::Result;
 use drillstring::dynamics::bit_rock::BitLaw;
@@ -33,6 +33,9 @@ pub fn check(d: &DynamicsArgs) -> Result<()> {
         if !(v.is_finite() && v > 0.0) {
             anyhow::bail!("--{name} must be a positive number, got {v}");
         }
+    }
+    if !(d.soft_torque_rate.is_finite() && d.soft_torque_rate >= 0.0) {
+        anyhow::bail!("--soft-torque-rate must be a non-negative number, got {}", d.soft_torque_rate);
     }
     if let Some(t) = d.torque_limit {
         if !(t.is_finite() && t > 0.0) {
@@ -108,19 +111,27 @@ pub fn drilling_at(case: &Case, mesh: &Mesh, wob: f64, rpm: f64, d: &DynamicsArg
     Ok((Drilling::on_mesh(mesh, &soft, law, &parameters, chain_length(d)).map_err(named)?, soft))
 }
 
-/// The rig's set-up: the top drive of the arguments (torque limit by
-/// default three times `torque` N·m), the hook's mass from the case's block
-/// weight (20 t when it gives none).
-pub fn controls(case: &Case, d: &DynamicsArgs, rpm: f64, wob: f64, perturbation: f64, torque: f64) -> Controls {
+/// The top drive of the arguments on `mesh`'s string, its motor limited
+/// to --torque-limit (by default three times `torque` N·m). Soft torque
+/// takes k_p as the torsional impedance ρcJ = J √(Gρ) of the top component.
+pub fn top_drive(d: &DynamicsArgs, mesh: &Mesh, torque: f64) -> TopDrive {
     let limit = d.torque_limit.unwrap_or(3.0 * torque.abs().max(1e3));
-    let block = case.soft.block_weight / drillstring::GRAVITY;
-    Controls {
-        rpm,
-        wob,
-        top_drive: TopDrive::stiff(d.top_drive_inertia, d.bandwidth, limit),
-        hook_mass: if block > 0.0 { block } else { DEFAULT_HOOK_MASS },
-        perturbation,
+    match d.controller {
+        Controller::Stiff => TopDrive::stiff(d.top_drive_inertia, d.bandwidth, limit),
+        Controller::SoftTorque => {
+            let spec = &mesh.components[mesh.elements.first().map_or(0, |e| e.component)].spec;
+            let j = std::f64::consts::PI / 32.0 * (spec.od.powi(4) - spec.id.powi(4));
+            let impedance = j * (spec.material.shear_modulus * spec.material.density).sqrt();
+            TopDrive::soft_torque(d.top_drive_inertia, impedance, d.soft_torque_rate, limit)
+        }
     }
+}
+
+/// The rig's set-up: the top drive of the arguments (see [`top_drive`]),
+/// the hook's mass from the case's block weight (20 t when it gives none).
+pub fn controls(case: &Case, mesh: &Mesh, d: &DynamicsArgs, rpm: f64, wob: f64, perturbation: f64, torque: f64) -> Controls {
+    let block = case.soft.block_weight / drillstring::GRAVITY;
+    Controls { rpm, wob, top_drive: top_drive(d, mesh, torque), hook_mass: if block > 0.0 { block } else { DEFAULT_HOOK_MASS }, perturbation }
 }
 
 /// Set points: "first:last:step" or a list "a,b,c", each followed by a unit

@@ -24,7 +24,6 @@ use crate::units::Quantity;
 use anyhow::Result;
 use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, NodeLoads, State, WilsonTheta};
 use drillstring::dynamics::string_chain::string_chains;
-use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::{LoadCase, SoftStringModel};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -65,8 +64,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         })
         .collect();
     let set = a.rpm / 60.0 * std::f64::consts::TAU;
-    let limit = a_d.torque_limit.unwrap_or(3.0 * soft.nodes[0].torque.abs().max(1e3));
-    let mut td = TopDrive::stiff(a_d.top_drive_inertia, a_d.bandwidth, limit);
+    let mut td = shared::top_drive(a_d, &mesh, soft.nodes[0].torque);
     let mut s = State::at_rest(&line);
     let (dt, mut implicit): (f64, Option<Box<dyn ImplicitScheme>>) = match a.integrator {
         Integrator::Explicit => (line.stable_step(), None),
@@ -234,7 +232,7 @@ fn on_bottom(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         anyhow::bail!("--perturbation must be at least 0 and below 1, got {}", a.perturbation);
     }
     let (model, soft) = shared::drilling_at(case, mesh, wob, a.rpm, &a.dynamics, &a.bit)?;
-    let controls = shared::controls(case, &a.dynamics, a.rpm, wob, a.perturbation, soft.surface_torque_n_m);
+    let controls = shared::controls(case, mesh, &a.dynamics, a.rpm, wob, a.perturbation, soft.surface_torque_n_m);
     let bar = progress_bar((a.duration * 1e3).ceil() as u64, a.output.json);
     let started = std::time::Instant::now();
     let mut tick = |t: f64| {

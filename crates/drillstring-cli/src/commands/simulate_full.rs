@@ -15,7 +15,6 @@ use crate::plot::{self, Chart, Series, Style};
 use anyhow::Result;
 use drillstring::dynamics::fatigue::SnCurve;
 use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
-use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::{LoadCase, SoftStringModel};
 use serde_json::json;
@@ -26,6 +25,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         anyhow::bail!("--lateral-step must be positive and not above --output-step, got {}", a.lateral_step);
     }
     let d_args = &a.dynamics;
+    let sn_curve = sn_curve(a)?;
     let parameters = FullParameters {
         axial_damping: d_args.axial_damping,
         torsional_damping: d_args.damping,
@@ -33,14 +33,13 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         static_ratio: d_args.static_ratio,
         static_speed: d_args.static_speed / 60.0 * std::f64::consts::TAU * mean_contact_radius(mesh),
         lateral_step: a.lateral_step,
-        sn_curve: SN_CURVE,
+        sn_curve,
     };
     let named = |e: drillstring::error::ModelError| anyhow::anyhow!("{}: {e}", case.file);
     let model = FullModel::new(case.trajectory.as_dyn(), mesh, shared::chain_length(d_args), &parameters).map_err(named)?;
     // The motor's limit by default three times the soft string's torque.
     let soft = SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(named)?;
-    let limit = d_args.torque_limit.unwrap_or(3.0 * soft.surface_torque_n_m.abs().max(1e3));
-    let controls = FullControls { rpm: a.rpm, block_speed: 0.0, top_drive: TopDrive::stiff(d_args.top_drive_inertia, d_args.bandwidth, limit) };
+    let controls = FullControls { rpm: a.rpm, block_speed: 0.0, top_drive: shared::top_drive(d_args, mesh, soft.surface_torque_n_m) };
     let bar = progress_bar((a.duration * 1e3).ceil() as u64, a.output.json);
     let started = std::time::Instant::now();
     let mut tick = |t: f64| {
@@ -104,7 +103,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         "second_half": {"surface_torque_mean_n_m": mean(&|s| s.surface_torque), "hookload_mean_n": mean(&|s| s.hookload),
             "wall_force_mean_n": mean(&|s| s.wall_force), "bit_rpm_min": bit_min, "bit_rpm_max": bit_max, "bit_rpm_mean": bit_mean,
             "stick_slip_index": if bit_mean > 0.0 { (bit_max - bit_min) / (2.0 * bit_mean) } else { f64::NAN }},
-        "fatigue": {"sn_curve": {"m": SN_CURVE.m, "c_pa_m": SN_CURVE.c, "endurance_pa": SN_CURVE.endurance}, "counted_s": 0.5 * a.duration, "hot_spots": hot_spots},
+        "fatigue": {"sn_curve": {"m": sn_curve.m, "c_pa_m": sn_curve.c, "endurance_pa": sn_curve.endurance}, "counted_s": 0.5 * a.duration, "hot_spots": hot_spots},
     });
     write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
     let d = Display::new(a.output.units);
@@ -162,10 +161,25 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     Ok(())
 }
 
-/// The S–N curve of the fatigue report: σ³ N = 10¹² MPa³ on the stress
-/// range, no endurance limit (a steel curve in the form DNV-RP-C203 uses;
-/// an assumption to replace with the pipe's own).
-const SN_CURVE: SnCurve = SnCurve { m: 3.0, c: 1e12 * 1e18, endurance: 0.0 };
+/// The S–N curve of the arguments, σᵐ N = C on the stress range (by
+/// default σ³ N = 10¹² MPa³ and no endurance limit: a steel curve of the
+/// form DNV-RP-C203 uses, an assumption to replace with the pipe's own), in Pa.
+fn sn_curve(a: &SimulateArgs) -> Result<SnCurve> {
+    if !(a.sn_m.is_finite() && a.sn_m > 0.0) {
+        anyhow::bail!("--sn-m must be a positive number, got {}", a.sn_m);
+    }
+    if !(a.sn_c_mpa.is_finite() && a.sn_c_mpa > 0.0) {
+        anyhow::bail!("--sn-c-mpa must be a positive number, got {}", a.sn_c_mpa);
+    }
+    if !(a.endurance_mpa.is_finite() && a.endurance_mpa >= 0.0) {
+        anyhow::bail!("--endurance-mpa must be a non-negative number, got {}", a.endurance_mpa);
+    }
+    let c = a.sn_c_mpa * 1e6f64.powf(a.sn_m);
+    if !c.is_finite() {
+        anyhow::bail!("--sn-c-mpa {} with --sn-m {} overflows in Pa", a.sn_c_mpa, a.sn_m);
+    }
+    Ok(SnCurve { m: a.sn_m, c, endurance: a.endurance_mpa * 1e6 })
+}
 
 /// Hot spots listed in the summary.
 const HOT_SPOTS: usize = 5;

@@ -42,7 +42,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         torque = torque.max(soft.surface_torque_n_m.abs());
         models.push((w, model));
     }
-    let base = shared::controls(&case, &a.dynamics, middle, wobs[0], a.perturbation, torque);
+    let base = shared::controls(&case, &mesh, &a.dynamics, middle, wobs[0], a.perturbation, torque);
     let limits = SweepLimits { stick_slip: a.max_stick_slip, wob_fluctuation: a.max_wob_fluctuation };
     let started = std::time::Instant::now();
     let map = sweep(&models, &rpms, &base, a.duration, &limits).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
