@@ -105,6 +105,9 @@ pub struct SimulateArgs {
     /// Interval of the written time series, s.
     #[arg(long, default_value_t = 0.05)]
     pub output_step: f64,
+    /// Also write the time series as an Arrow IPC file (simulate.arrow: columnar, binary, for long runs).
+    #[arg(long)]
+    pub arrow: bool,
     /// Model off bottom: the reduced torsional chain, or the full model (the chains with the stiff string's lateral beam in time, wall contact).
     #[arg(long, value_enum, default_value_t = DynamicsModel::Reduced)]
     pub model: DynamicsModel,

@@ -850,7 +850,20 @@ fn simulate_rotates_the_string_off_bottom() {
     }
     // Soft torque (k_p the pipe's impedance, integral rate 0.5 /s) holds
     // the same steady state: the bit at the set speed, the same torque (1 %).
-    let soft = run_sim(&["--controller", "soft-torque"]);
+    let soft = run_sim(&["--controller", "soft-torque", "--arrow"]);
+    // --arrow: the same series as an Arrow IPC file, the CSV's columns and
+    // rows (values to the CSV's rounding, 5 × 10⁻⁴ rpm).
+    let out_dir = dir.join("3");
+    let csv_text = std::fs::read_to_string(out_dir.join("simulate.csv")).unwrap();
+    let header: Vec<&str> = csv_text.lines().next().unwrap().split(',').collect();
+    let bit_rpm: Vec<f64> = csv_text.lines().skip(1).map(|l| l.split(',').nth(2).unwrap().parse().unwrap()).collect();
+    let reader = arrow_ipc::reader::FileReader::try_new(std::fs::File::open(out_dir.join("simulate.arrow")).unwrap(), None).unwrap();
+    let names: Vec<String> = reader.schema().fields().iter().map(|f| f.name().clone()).collect();
+    assert_eq!(names, header);
+    let batches: Vec<_> = reader.map(|b| b.unwrap()).collect();
+    let column: Vec<f64> = batches.iter().flat_map(|b| b.column(2).as_any().downcast_ref::<arrow_array::Float64Array>().unwrap().values().to_vec()).collect();
+    assert_eq!(column.len(), bit_rpm.len());
+    assert!(column.iter().zip(&bit_rpm).all(|(a, b)| (a - b).abs() <= 5e-4), "arrow and CSV differ");
     let h = &soft["second_half"];
     let torque = 0.5 * (h["surface_torque_max_n_m"].as_f64().unwrap() + h["surface_torque_min_n_m"].as_f64().unwrap());
     assert!(h["stick_slip_index"].as_f64().unwrap() < 0.05 && (h["bit_rpm_mean"].as_f64().unwrap() - 30.0).abs() < 0.3, "soft torque: {h}");

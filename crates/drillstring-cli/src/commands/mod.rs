@@ -16,6 +16,7 @@ mod drilling;
 mod import_witsml;
 mod ingest;
 mod interpret;
+mod series;
 mod simulate;
 mod simulate_full;
 mod simulate_trip;

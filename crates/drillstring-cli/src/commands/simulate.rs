@@ -15,6 +15,7 @@
 //! Writes the time series, the along-string envelope, a summary and plots.
 
 use super::drilling as shared;
+use super::series::TimeSeries;
 use super::{case_model_mesh, load_case, out_dir, without_nulls, write_file, write_streamed};
 use crate::case::Case;
 use crate::cli::{DynamicsModel, Integrator, SimulateArgs};
@@ -119,13 +120,9 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let wall = started.elapsed().as_secs_f64();
     let factor = a.duration / wall.max(1e-9);
     out_dir(&a.output.out)?;
-    write_streamed(&a.output.out.join("simulate.csv"), |w| {
-        writeln!(w, "time_s,top_rpm,bit_rpm,surface_torque_n_m,motor_torque_n_m")?;
-        for r in &rows {
-            writeln!(w, "{},{},{},{},{}", cell(r[0], 4), cell(r[1], 3), cell(r[2], 3), cell(r[3], 1), cell(r[4], 1))?;
-        }
-        Ok(())
-    })?;
+    let mut series = TimeSeries::new(&[("time_s", 4), ("top_rpm", 3), ("bit_rpm", 3), ("surface_torque_n_m", 1), ("motor_torque_n_m", 1)]);
+    rows.iter().for_each(|r| series.push(r));
+    series.write(&a.output.out, "simulate", a.arrow)?;
     let md: Vec<f64> = std::iter::once(0.0).chain(chains.md.iter().copied()).collect();
     write_streamed(&a.output.out.join("simulate_envelope.csv"), |w| {
         writeln!(w, "md_m,torque_min_n_m,torque_max_n_m,torque_mean_n_m")?;
@@ -248,25 +245,21 @@ fn on_bottom(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     let wall = started.elapsed().as_secs_f64();
     let factor = a.duration / wall.max(1e-9);
     out_dir(&a.output.out)?;
-    write_streamed(&a.output.out.join("simulate.csv"), |w| {
-        writeln!(w, "time_s,hookload_n,surface_torque_n_m,wob_n,bit_torque_n_m,top_rpm,bit_rpm,bit_axial_speed_m_s,drilled_m")?;
-        for r in &run.samples {
-            writeln!(
-                w,
-                "{},{},{},{},{},{},{},{},{}",
-                cell(r.time, 4),
-                cell(r.hookload, 1),
-                cell(r.surface_torque, 1),
-                cell(r.wob, 1),
-                cell(r.bit_torque, 1),
-                cell(r.top_rpm, 3),
-                cell(r.bit_rpm, 3),
-                cell(r.bit_speed, 6),
-                cell(r.drilled, 5)
-            )?;
-        }
-        Ok(())
-    })?;
+    let mut series = TimeSeries::new(&[
+        ("time_s", 4),
+        ("hookload_n", 1),
+        ("surface_torque_n_m", 1),
+        ("wob_n", 1),
+        ("bit_torque_n_m", 1),
+        ("top_rpm", 3),
+        ("bit_rpm", 3),
+        ("bit_axial_speed_m_s", 6),
+        ("drilled_m", 5),
+    ]);
+    for r in &run.samples {
+        series.push(&[r.time, r.hookload, r.surface_torque, r.wob, r.bit_torque, r.top_rpm, r.bit_rpm, r.bit_speed, r.drilled]);
+    }
+    series.write(&a.output.out, "simulate", a.arrow)?;
     let env = &run.envelope;
     write_streamed(&a.output.out.join("simulate_envelope.csv"), |w| {
         writeln!(w, "md_m,tension_min_n,tension_max_n,tension_mean_n,torque_min_n_m,torque_max_n_m,torque_mean_n_m")?;

@@ -6,6 +6,7 @@
 //! at the end, a summary and plots.
 
 use super::drilling as shared;
+use super::series::TimeSeries;
 use super::simulate::progress_bar;
 use super::{out_dir, without_nulls, write_file, write_streamed};
 use crate::case::Case;
@@ -54,22 +55,19 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     }
     let wall_s = started.elapsed().as_secs_f64();
     out_dir(&a.output.out)?;
-    write_streamed(&a.output.out.join("simulate.csv"), |w| {
-        writeln!(w, "time_s,hookload_n,surface_torque_n_m,top_rpm,bit_rpm,wall_force_n,largest_offset_share")?;
-        for r in &run.samples {
-            let row = [
-                cell(r.time, 4),
-                cell(r.hookload, 1),
-                cell(r.surface_torque, 1),
-                cell(r.top_rpm, 3),
-                cell(r.bit_rpm, 3),
-                cell(r.wall_force, 1),
-                cell(r.largest_offset, 4),
-            ];
-            writeln!(w, "{}", row.map(|c| c.to_string()).join(","))?;
-        }
-        Ok(())
-    })?;
+    let mut series = TimeSeries::new(&[
+        ("time_s", 4),
+        ("hookload_n", 1),
+        ("surface_torque_n_m", 1),
+        ("top_rpm", 3),
+        ("bit_rpm", 3),
+        ("wall_force_n", 1),
+        ("largest_offset_share", 4),
+    ]);
+    for r in &run.samples {
+        series.push(&[r.time, r.hookload, r.surface_torque, r.top_rpm, r.bit_rpm, r.wall_force, r.largest_offset]);
+    }
+    series.write(&a.output.out, "simulate", a.arrow)?;
     write_streamed(&a.output.out.join("simulate_wall_force.csv"), |w| {
         writeln!(w, "md_m,wall_force_n")?;
         for (md, f) in &run.wall_force {

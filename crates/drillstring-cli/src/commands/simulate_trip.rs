@@ -6,8 +6,9 @@
 //! instant; `dynamics::trip_pressure`).
 
 use super::drilling as shared;
+use super::series::TimeSeries;
 use super::simulate::progress_bar;
-use super::{out_dir, without_nulls, write_file, write_streamed};
+use super::{out_dir, without_nulls, write_file};
 use crate::case::Case;
 use crate::cli::SimulateArgs;
 use crate::display::{cell, Display};
@@ -22,7 +23,6 @@ use drillstring::dynamics::trip_pressure::{trip_pressure, PipeEnd, Segment};
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::{LoadCase, SoftStringModel};
 use serde_json::json;
-use std::io::Write;
 
 pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     let stand = parse(&a.stand, Quantity::Length).map_err(|m| anyhow::anyhow!("--stand: {m}"))?;
@@ -104,13 +104,9 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     let wall_s = started.elapsed().as_secs_f64();
     let steady = trip_pressure(&segments, &vec![speed; n], end);
     out_dir(&a.output.out)?;
-    write_streamed(&a.output.out.join("simulate.csv"), |w| {
-        writeln!(w, "time_s,block_speed_m_s,bit_speed_m_s,hookload_n,surge_pa,bhp_pa")?;
-        for r in &rows {
-            writeln!(w, "{},{},{},{},{},{}", cell(r[0], 4), cell(r[1], 5), cell(r[2], 5), cell(r[3], 1), cell(r[4], 1), cell(r[5], 1))?;
-        }
-        Ok(())
-    })?;
+    let mut series = TimeSeries::new(&[("time_s", 4), ("block_speed_m_s", 5), ("bit_speed_m_s", 5), ("hookload_n", 1), ("surge_pa", 1), ("bhp_pa", 1)]);
+    rows.iter().for_each(|r| series.push(r));
+    series.write(&a.output.out, "simulate", a.arrow)?;
     let extreme = |col: usize, f: fn(f64, f64) -> f64, start: f64| rows.iter().map(|r| r[col]).fold(start, f);
     let emw = |p: f64| if bit_tvd > 0.0 { p / (drillstring::GRAVITY * bit_tvd) } else { f64::NAN };
     let (bhp_min, bhp_max) = (extreme(5, f64::min, f64::INFINITY), extreme(5, f64::max, f64::NEG_INFINITY));
