@@ -108,9 +108,11 @@ pub struct StiffSchedule {
 
 /// Runs every operation at every depth for every friction pair on the stiff
 /// string (direct route), `block_weight` N added to hookloads. Each
-/// (friction, operation) chain marches the depths in order, each solve
-/// started from the last depth's offsets (by MD); chains run in parallel.
-/// `progress` is called once per finished solve.
+/// (operation, depth) pair is one task, run in parallel: the first friction
+/// pair is solved cold (from the coarse beam), each further pair started
+/// from the last one's solution on the same beam (same hole, same string:
+/// only the friction differs, so the contacts barely move). `progress` is
+/// called once per finished solve.
 #[allow(clippy::too_many_arguments)]
 pub fn run_stiff(
     traj: &dyn Trajectory,
@@ -127,15 +129,15 @@ pub fn run_stiff(
         op.validate()?;
     }
     let frictions: Vec<Option<FrictionOverride>> = if schedule.friction.is_empty() { vec![None] } else { schedule.friction.iter().map(|f| Some(*f)).collect() };
-    let chains: Vec<(usize, usize)> = (0..frictions.len()).flat_map(|f| (0..schedule.operations.len()).map(move |o| (f, o))).collect();
+    let tasks: Vec<(usize, f64)> = schedule.bit_depths.iter().flat_map(|&d| (0..schedule.operations.len()).map(move |o| (o, d))).collect();
     let options = StiffOptions { block_weight, ..StiffOptions::default() };
-    let chain = |&(f, o): &(usize, usize)| -> Result<StiffSchedule, ModelError> {
+    let task = |&(o, d): &(usize, f64)| -> Result<StiffSchedule, ModelError> {
         let load = &schedule.operations[o];
         let mut out = StiffSchedule::default();
         let mut previous: Option<StiffResult> = None;
-        for &d in &schedule.bit_depths {
-            let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
-            if let Some(fr) = frictions[f] {
+        let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
+        for (f, friction) in frictions.iter().enumerate() {
+            if let Some(fr) = friction {
                 for e in &mut mesh.elements {
                     let m = if e.cased { fr.cased } else { fr.open };
                     (e.mu_axial, e.mu_rotational) = (m, m);
@@ -168,7 +170,7 @@ pub fn run_stiff(
         }
         Ok(out)
     };
-    let results: Vec<StiffSchedule> = chains.par_iter().map(chain).collect::<Result<_, _>>()?;
+    let results: Vec<StiffSchedule> = tasks.par_iter().map(task).collect::<Result<_, _>>()?;
     let mut all = StiffSchedule::default();
     for r in results {
         all.points.extend(r.points);

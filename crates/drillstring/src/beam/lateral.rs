@@ -378,7 +378,11 @@ impl LateralProblem {
             }
         }
         // The wall's smoothing width, per node (see WALL_ONSET).
-        let width: Vec<f64> = penalty.iter().map(|&k| WALL_ONSET * load_scale / k).collect();
+        // A node without clearance — a gauge bit or stabiliser — is
+        // centred by the wall: a linear spring k u, without the onset
+        // (width 0), whose direction cannot flip about the axis as the
+        // push k (|u| − δ/2) along u/|u| would.
+        let width: Vec<f64> = penalty.iter().zip(&self.clearance).map(|(&k, &c)| if c <= 0.0 { 0.0 } else { WALL_ONSET * load_scale / k }).collect();
         // A nodal force of about (K_ii + k) c cannot be resolved finer than
         // its round-off: the tolerance never goes below 1000 ε times the
         // largest (short, stiff elements under compression reach it).
@@ -466,10 +470,11 @@ impl LateralProblem {
         // Offsets are millimetres to metres: no overflow to guard against.
         let norm = (u1 * u1 + u2 * u2).sqrt();
         let (push, stiffness) = wall_law(norm - self.clearance[i], wall.penalty[i], wall.width[i]);
-        (push > 0.0 && norm > 0.0).then(|| Contact {
+        let centring = wall.width[i] == 0.0 && self.clearance[i] <= 0.0;
+        (centring || (push > 0.0 && norm > 0.0)).then(|| Contact {
             push,
-            stiffness,
-            normal: [u1 / norm, u2 / norm],
+            stiffness: if centring { wall.penalty[i] } else { stiffness },
+            normal: if norm > 0.0 { [u1 / norm, u2 / norm] } else { [1.0, 0.0] },
             offset: norm,
             friction: self.rotation_friction.get(i).copied().unwrap_or(0.0),
         })
@@ -513,17 +518,41 @@ impl LateralProblem {
     pub(super) fn add_wall_tangent(&self, wall: &Wall, x: &[f64], t: &mut Matrix) {
         for i in 0..self.nodes() {
             if let Some(c) = self.contact(wall, x, i) {
-                // d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ) = [a b; b c];
-                // the friction's is μ R times it, R = [0 1; −1 0].
-                let ([n1, n2], mu) = (c.normal, c.friction);
-                let s = c.push / c.offset;
-                let (a, b, d) = (c.stiffness * n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (c.stiffness - s), c.stiffness * n2 * n2 + s * (1.0 - n2 * n2));
+                let (a, b, d) = c.normal_tangent();
+                let mu = c.friction;
                 t.add(i * DOF, i * DOF, a - mu * b);
                 t.add(i * DOF, i * DOF + 2, b - mu * d);
                 t.add(i * DOF + 2, i * DOF, b + mu * a);
                 t.add(i * DOF + 2, i * DOF + 2, d + mu * b);
             }
         }
+    }
+
+    /// True when every run of compressed elements carries less than the
+    /// Euler load π² EI / L² of the whole run (L its length, EI its
+    /// softest section's): such a run cannot buckle, whatever the wall,
+    /// so the conservative tangent stays positive definite.
+    fn compression_below_euler(&self) -> bool {
+        let euler = |run: &[LateralElement]| {
+            let length: f64 = run.iter().map(|e| e.length).sum();
+            let load = run.iter().fold(0.0f64, |m, e| m.max(-e.tension));
+            let ei = run.iter().fold(f64::INFINITY, |m, e| m.min(e.ei));
+            load < std::f64::consts::PI.powi(2) * ei / (length * length)
+        };
+        self.elements.split(|e| e.tension >= 0.0).filter(|run| !run.is_empty()).all(euler)
+    }
+
+    /// Δxᵀ J_f Δx of the rotating pipe's friction tangent J_f = −μ R M at
+    /// `x` (M the normal push's tangent, R = [0 1; −1 0]), N·m.
+    fn friction_form(&self, wall: &Wall, x: &[f64], dx: &[f64]) -> f64 {
+        (0..self.nodes())
+            .filter_map(|i| self.contact(wall, x, i).filter(|c| c.friction != 0.0).map(|c| (i, c)))
+            .map(|(i, c)| {
+                let (a, b, d) = c.normal_tangent();
+                let (v1, v2) = (dx[i * DOF], dx[i * DOF + 2]);
+                -c.friction * (b * v1 * v1 + (d - a) * v1 * v2 - b * v2 * v2)
+            })
+            .sum()
     }
 
     /// Newton's method from `x` with the `held` unknowns kept as they are,
@@ -558,6 +587,7 @@ impl LateralProblem {
         let mut iterations = 0;
         let mut res = f64::INFINITY;
         let mut dt = dt_start;
+        let stable_column = self.compression_below_euler();
         for stage in (0..=stages).rev() {
             let soft = 10f64.powi(-(stage as i32));
             let stage_penalty: Vec<f64> = wall.penalty.iter().map(|p| p * soft).collect();
@@ -588,7 +618,17 @@ impl LateralProblem {
                 lu.solve(&mut dx);
                 // The step must descend the energy (r = −∇Π): a tangent
                 // made indefinite by compression is regularised further.
-                let descent: f64 = r.iter().zip(&dx).map(|(a, b)| a * b).sum();
+                // The curvature judged is the conservative part's,
+                // ΔxᵀJΔx = rᵀΔx less the rotating pipe's friction tangent:
+                // that one alone (its symmetric part μ k/2 off the diagonal
+                // outweighs the wall's circumferential stiffness F/|u|)
+                // would turn a good step of pipe in tension away. Only
+                // where no compressed run could buckle: elsewhere the
+                // whole rᵀΔx is kept (that was found the better guide
+                // where compression and friction mix, on bottom).
+
+                let descent: f64 =
+                    r.iter().zip(&dx).map(|(a, b)| a * b).sum::<f64>() - if stable_column { self.friction_form(&stage_wall, x, &dx) } else { 0.0 };
                 if descent.is_nan() || descent <= 0.0 {
                     dt *= 0.1;
                     continue;
@@ -645,6 +685,17 @@ struct Contact {
     offset: f64,
     /// Tangential friction factor of rotating pipe.
     friction: f64,
+}
+
+impl Contact {
+    /// d(F(g) n)/du = F′ n nᵀ + F/|u| (I − n nᵀ) = [a b; b d], N/m; the
+    /// friction's tangent is μ R times it, R = [0 1; −1 0].
+    fn normal_tangent(&self) -> (f64, f64, f64) {
+        let [n1, n2] = self.normal;
+        // On the axis of a centring node F/|u| is its spring.
+        let s = if self.offset > 0.0 { self.push / self.offset } else { self.stiffness };
+        (self.stiffness * n1 * n1 + s * (1.0 - n1 * n1), n1 * n2 * (self.stiffness - s), self.stiffness * n2 * n2 + s * (1.0 - n2 * n2))
+    }
 }
 
 /// A lateral problem set up for solving: stiffness and loads without the

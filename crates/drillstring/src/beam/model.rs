@@ -344,8 +344,9 @@ impl StiffStringModel {
 
     /// `previous`'s offsets and slopes in the hole's frame at this model's
     /// nodes: between two of its nodes the cubic (Hermite) those determine,
-    /// which is the shape of its beam element there; zero beyond its ends
-    /// and at this model's two held ends.
+    /// which is the shape of its beam element there; zero beyond its ends;
+    /// at this model's two held ends the offsets are zero and the slopes
+    /// kept (the ends are free to turn).
     fn interpolated_states(&self, previous: &StiffResult) -> Vec<NodeState> {
         let p = &previous.nodes;
         let last = self.nodes.len() - 1;
@@ -354,8 +355,12 @@ impl StiffStringModel {
             .enumerate()
             .map(|(i, node)| {
                 let k = p.partition_point(|q| q.md <= node.md);
-                if i == 0 || i == last || k == 0 || k >= p.len() {
-                    return [0.0; 4];
+                if k == 0 || k >= p.len() {
+                    // Beyond its span; its bottom node itself (with its slope) when on it.
+                    return match p.last() {
+                        Some(a) if k == p.len() && a.md >= node.md - 1e-9 => [0.0, a.frame_slope[0], 0.0, a.frame_slope[1]],
+                        _ => [0.0; 4],
+                    };
                 }
                 let (a, b) = (&p[k - 1], &p[k]);
                 let h = b.md - a.md;
@@ -372,7 +377,9 @@ impl StiffStringModel {
                     (ends.iter().zip(&value).map(|(e, n)| e * n).sum::<f64>(), ends.iter().zip(&slope).map(|(e, n)| e * n).sum::<f64>())
                 };
                 let ((u1, t1), (u2, t2)) = (plane(0), plane(1));
-                [u1, t1, u2, t2]
+                // The held ends stay on the axis, free to turn.
+                let held = i == 0 || i == last;
+                [if held { 0.0 } else { u1 }, t1, if held { 0.0 } else { u2 }, t2]
             })
             .collect()
     }
@@ -551,6 +558,12 @@ impl StiffStringModel {
                 let s = if b.md > a.md { ((node.md - a.md) / (b.md - a.md)).clamp(0.0, 1.0) } else { 0.0 };
                 *t = a.effective_tension + s * (b.effective_tension - a.effective_tension);
             }
+        }
+        // A solution on this same beam (another friction factor, say) is
+        // nearer still: its wall forces marched with this case's friction.
+        if let Some(p) = previous.filter(|p| p.nodes.len() == n && p.nodes.iter().zip(&self.nodes).all(|(a, b)| a.md == b.md)) {
+            let wall: Vec<f64> = p.nodes.iter().map(|q| q.wall_force).collect();
+            march(&wall, &mut tension, &mut torque);
         }
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
         let mut start: Option<Vec<NodeState>> = previous.map(|p| self.interpolated_states(p));
