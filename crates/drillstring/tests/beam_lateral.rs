@@ -321,3 +321,35 @@ fn helical_range_mean_wall_force_follows_r_f2_over_4ei() {
         start = Some(sol.states());
     }
 }
+
+#[test]
+fn rotating_pipe_restarted_from_a_neighbouring_friction_ends_where_a_cold_solve_does() {
+    // The climbing pipe above in tension, with a gauge stabiliser (no
+    // clearance) 20 m from the bit end: solved cold at μ = 0.25, then at
+    // μ = 0.30 from that answer (as a stiff broomstick's next friction pair
+    // is). Every contact moves round the wall (atan 0.30 − atan 0.25 =
+    // 2.7°, 2 mm) and the contacts stay the same; the warm solve must end
+    // where a cold one does, to 10⁻⁶ of the clearance. (It is no quicker
+    // here, 36 Newton steps to 23: a 2 mm move along a 44 mm wall reaches
+    // 40 µm into it on the linear step, and the line search cuts it; see
+    // docs/stiff-string.md.)
+    let ei = E * inertia(5.0 * INCH, 4.276 * INCH);
+    let (w, h, n) = (250.0, 1.0, 100);
+    let c = (8.5 - 5.0) * INCH / 2.0;
+    let mut clearance = vec![c; n + 1];
+    clearance[n - 20] = 0.0;
+    let problem = |mu: f64| LateralProblem {
+        elements: (0..n).map(|_| LateralElement { length: h, ei, tension: 1e4, lateral_weight: [-w, 0.0], curvature: [0.0, 0.0] }).collect(),
+        clearance: clearance.clone(),
+        rotation_friction: vec![mu; n + 1],
+    };
+    let options = LateralOptions::default();
+    let first = problem(0.25).solve(None, &options);
+    assert!(first.converged, "cold μ = 0.25: residual {}", first.residual);
+    let warm = problem(0.30).solve(Some(&first.states()), &options);
+    let cold = problem(0.30).solve(None, &options);
+    assert!(warm.converged && cold.converged, "μ = 0.30: residuals {} (warm), {} (cold)", warm.residual, cold.residual);
+    for (i, (a, b)) in warm.offset.iter().zip(&cold.offset).enumerate() {
+        assert!((a[0] - b[0]).hypot(a[1] - b[1]) < 1e-6 * c, "node {i}: warm {a:?} vs cold {b:?}");
+    }
+}
