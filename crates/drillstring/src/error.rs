@@ -41,6 +41,17 @@ pub enum ModelError {
         /// How it locked.
         message: String,
     },
+    /// A solver stopped without converging; the message carries its report
+    /// (iterations, residual, penetration).
+    #[error("{item}: {message}")]
+    NotConverged {
+        /// The solve.
+        item: String,
+        /// Its report.
+        message: String,
+        /// Iterations it took (all of its inner solves), for the caller's report.
+        iterations: usize,
+    },
     /// The string does not reach from the bit to surface.
     #[error("string of length {string_m:.2} m cannot reach from bit depth {bit_m:.2} m to surface")]
     StringTooShort {

@@ -157,7 +157,7 @@ pub fn run_stiff(
                     Some(s)
                 }
                 Err(ModelError::Locked { .. }) => Some(Summary { top_tension: f64::NAN, hookload: f64::NAN, surface_torque: f64::NAN, wob: 0.0, locked: true }),
-                Err(ModelError::Invalid { message, .. }) => {
+                Err(ModelError::NotConverged { message, .. }) => {
                     out.failures.push((d, f, o, message));
                     None
                 }

@@ -26,7 +26,19 @@ fn check_limp_limit(traj: &dyn wellpath::Trajectory, l: f64, label: &str) {
         assert!(rel(r.hookload, soft.hookload_n) < 0.01, "{label} {}: stiff {} vs soft {}", load.name, r.hookload, soft.hookload_n);
         if soft.surface_torque_n_m > 1.0 {
             let climbing = soft.surface_torque_n_m / (1.0f64 + 0.25 * 0.25).sqrt();
+            assert!(r.solver.wall_climbing);
             assert!(rel(r.surface_torque, climbing) < 0.01, "{label} {}: torque {} vs {climbing}", load.name, r.surface_torque);
+            // Without the climb the normal force is the whole lateral load:
+            // the soft string's torque.
+            let plain = stiff.solve(&load, &StiffOptions { wall_climbing: false, ..StiffOptions::default() }).unwrap();
+            assert!(!plain.solver.wall_climbing);
+            assert!(
+                rel(plain.surface_torque, soft.surface_torque_n_m) < 0.01,
+                "{label} {}: torque without the climb {} vs soft {}",
+                load.name,
+                plain.surface_torque,
+                soft.surface_torque_n_m
+            );
         }
     }
 }
@@ -182,4 +194,31 @@ fn whole_model_bha_follows_the_beam_closed_forms() {
         assert!(rel(bit - touching.md, l_ref) < 0.02, "WOB {wob}: tangency {} m vs {l_ref} m", bit - touching.md);
         assert!(rel(r.bit_side_force, r_ref) < 0.02, "WOB {wob}: bit side force {} N vs {r_ref} N", r.bit_side_force);
     }
+}
+
+#[test]
+fn buckled_rotating_pipe_without_a_static_climb_is_solved_without_it() {
+    // A near-vertical 1,000 m hole (1° at the bottom), 5-in pipe over 60 m
+    // of 6.5-in collars (about 72 kN buoyed), drilling with 150 kN WOB at
+    // 120 rpm: the lowest 80 kN of compression sits in the pipe, ten times
+    // its buckling load in a vertical hole, and it buckles. Its wall force
+    // is its own bending's and turns with it, so the tangential friction of
+    // rotating pipe has nothing fixed to balance (the pipe would whirl): no
+    // static balance with the climb. The solve falls back to the lateral
+    // balance without it and says so; the answer is the one asked for with
+    // the climb off (to 10⁻⁹ of the hookload), and the pipe is buckled
+    // (more than ten of its nodes on the wall).
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (300.0, 0.0, 0.0), (1000.0, 1.0, 45.0)]));
+    let collar = ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 0.1651, 0.0714, 60.0, 1428.0);
+    let pipe = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 940.0, DP_WEIGHT);
+    let string = DrillString::new(vec![collar, pipe]).unwrap();
+    let mesh = Mesh::build(&traj, &string, &open_hole(1000.0, 0.25), &Fluid::uniform(1198.0), 1000.0, &MeshOptions::default()).unwrap();
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let load = LoadCase::rotary_drilling(150e3, 3e3, 120.0, 0.005);
+    let r = model.solve(&load, &StiffOptions::default()).unwrap();
+    let plain = model.solve(&load, &StiffOptions { wall_climbing: false, ..StiffOptions::default() }).unwrap();
+    assert!(r.solver.converged && !r.solver.wall_climbing, "{:?}", r.solver);
+    assert!(rel(r.hookload, plain.hookload) < 1e-9, "{} vs {}", r.hookload, plain.hookload);
+    let touching = r.nodes.iter().filter(|n| n.in_contact && n.md < 800.0).count();
+    assert!(touching > 10, "{touching} nodes of the pipe touch the wall");
 }

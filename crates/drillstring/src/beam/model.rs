@@ -79,11 +79,16 @@ pub struct StiffOptions {
     pub max_iterations: usize,
     /// Travelling-block weight added to the hookload, N.
     pub block_weight: f64,
+    /// The rotating pipe's tangential wall friction in the lateral balance,
+    /// which makes it climb the wall (default true). Off, the wall's normal
+    /// force carries the whole lateral load (the soft string's assumption);
+    /// friction still acts on the axial force and torque.
+    pub wall_climbing: bool,
 }
 
 impl Default for StiffOptions {
     fn default() -> Self {
-        StiffOptions { lateral: LateralOptions::default(), tolerance: 1e-8, max_iterations: 100, block_weight: 0.0 }
+        StiffOptions { lateral: LateralOptions::default(), tolerance: 1e-8, max_iterations: 100, block_weight: 0.0, wall_climbing: true }
     }
 }
 
@@ -136,6 +141,13 @@ pub struct SolverReport {
     /// Newton iterations (or time steps) of the coarse model's solve that
     /// gave the start (0 when a neighbouring solution did, or none).
     pub coarse_iterations: usize,
+    /// Solves of the continuation in the weight on bit (0 when the full
+    /// WOB was solved at once); the iterations of all of them, and of the
+    /// first attempt, are in `lateral_iterations`.
+    pub wob_steps: usize,
+    /// The rotating pipe's climb up the wall was in the lateral balance
+    /// (false when left out, by the options or after a solve with it failed).
+    pub wall_climbing: bool,
 }
 
 /// How the lateral statics are solved.
@@ -394,11 +406,15 @@ impl StiffStringModel {
         self.elements.is_empty()
     }
 
-    /// The lateral problem of `load` under the node tensions `tension`.
-    fn lateral(&self, load: &LoadCase, tension: &[f64]) -> LateralProblem {
+    /// The lateral problem of `load` under the node tensions `tension`,
+    /// with the rotating pipe's climb up the wall when `climbing`.
+    fn lateral(&self, load: &LoadCase, tension: &[f64], climbing: bool) -> LateralProblem {
         // Rotating pipe: the rotational friction's share of the sliding velocity.
-        let share: Vec<f64> =
-            self.nodes.iter().map(|n| if n.contact_radius > 0.0 { load.friction_split(n.contact_radius).1 / n.contact_radius } else { 0.0 }).collect();
+        let share: Vec<f64> = self
+            .nodes
+            .iter()
+            .map(|n| if climbing && n.contact_radius > 0.0 { load.friction_split(n.contact_radius).1 / n.contact_radius } else { 0.0 })
+            .collect();
         self.lateral_problem(tension, &share)
     }
 
@@ -479,8 +495,81 @@ impl StiffStringModel {
     /// last bit depth of a trip schedule): its offsets in the hole's frame,
     /// interpolated by MD; nodes outside its span start from the guess's
     /// held ends on the axis.
+    ///
+    /// A direct solve that does not converge is tried again: for rotating
+    /// pipe, without its climb up the wall (buckled pipe presses on the
+    /// wall with its own bending, which turns with it: the tangential
+    /// friction of that push has nothing fixed to balance it — the pipe
+    /// would whirl — and a static balance with it need not exist); on
+    /// bottom, if that fails too, by [`StiffStringModel::solve_wob_continued`].
+    /// The report says which (`wall_climbing`, `wob_steps`), and counts the
+    /// iterations of every attempt.
     pub fn solve_from(&self, load: &LoadCase, options: &StiffOptions, route: Route, previous: Option<&StiffResult>) -> Result<StiffResult, ModelError> {
-        self.solve_started(load, options, route, previous, false)
+        let rotating = load.rpm != 0.0 && options.wall_climbing && route == Route::Direct;
+        // With the climb, the first failing lateral solve ends the attempt
+        // (the continuation in the axial change rarely rescues it, and costs most).
+        let (mut messages, mut spent) = match self.solve_started(load, options, route, previous, rotating) {
+            Err(ModelError::NotConverged { message, iterations, .. }) if route == Route::Direct => (vec![message], iterations),
+            other => return other,
+        };
+        let plain = StiffOptions { wall_climbing: false, ..*options };
+        let options = if rotating { &plain } else { options };
+        let attempts: [(bool, bool); 2] = [(rotating, false), (load.wob > 0.0, true)];
+        for (_, continued) in attempts.into_iter().filter(|a| a.0) {
+            let attempt = if continued { self.solve_wob_continued(load, options, previous) } else { self.solve_started(load, options, route, previous, false) };
+            match attempt {
+                Ok(mut r) => {
+                    r.solver.lateral_iterations += spent;
+                    return Ok(r);
+                }
+                Err(ModelError::NotConverged { message, iterations, .. }) => {
+                    spent += iterations;
+                    messages.push(message);
+                }
+                Err(e) => return Err(e),
+            }
+        }
+        Err(ModelError::NotConverged { item: "stiff-string solve".into(), message: messages.join("; then "), iterations: spent })
+    }
+
+    /// Solves an on-bottom case (direct route) by continuation in the
+    /// weight on bit: the WOB (and the bit torque with it) raised from half
+    /// of itself in steps, each solve started from the last. Pipe in the
+    /// lateral buckles under the WOB; the jump from a start without it to
+    /// the buckled shape is what a direct solve can fail on. A step whose
+    /// solve fails (its first lateral solve, without the halving of the
+    /// axial change) is halved, down to 1/64 of the WOB; a step that goes
+    /// through is doubled.
+    pub fn solve_wob_continued(&self, load: &LoadCase, options: &StiffOptions, previous: Option<&StiffResult>) -> Result<StiffResult, ModelError> {
+        let mut reached: Option<StiffResult> = None;
+        let (mut share, mut step, mut steps, mut spent) = (0.0f64, 0.5f64, 0, 0);
+        while step >= MIN_LOAD_SHARE {
+            let next = (share + step).min(1.0);
+            let partial = LoadCase { wob: load.wob * next, bit_torque: load.bit_torque * next, ..load.clone() };
+            steps += 1;
+            match self.solve_started(&partial, options, Route::Direct, reached.as_ref().or(previous), true) {
+                Ok(mut r) if next >= 1.0 => {
+                    r.solver.wob_steps = steps;
+                    r.solver.lateral_iterations += spent;
+                    return Ok(r);
+                }
+                Ok(r) => {
+                    spent += r.solver.lateral_iterations + r.solver.coarse_iterations;
+                    (share, reached) = (next, Some(r));
+                    step *= 2.0;
+                }
+                Err(ModelError::NotConverged { iterations, .. }) => {
+                    spent += iterations;
+                    step *= 0.5;
+                }
+                Err(e) => return Err(e),
+            }
+        }
+        Err(ModelError::NotConverged {
+            iterations: spent,
+            item: "stiff-string solve".into(),
+            message: format!("the continuation in the weight on bit reached {:.0} % of it in {steps} solves", 100.0 * share),
+        })
     }
 
     /// [`StiffStringModel::solve_from`]; with `first_failure_ends`, the
@@ -576,6 +665,8 @@ impl StiffStringModel {
             converged: false,
             time_steps: 0,
             coarse_iterations,
+            wob_steps: 0,
+            wall_climbing: options.wall_climbing,
         };
         let mut solution = None;
         // The tension of the last converged lateral solve (at first the
@@ -587,7 +678,7 @@ impl StiffStringModel {
         let mut share = 1.0;
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
-            let problem = self.lateral(load, &tension);
+            let problem = self.lateral(load, &tension, options.wall_climbing);
             let sol = match route {
                 Route::Direct => problem.solve(start.as_deref(), &options.lateral),
                 Route::TimeIntegration(dynamic) => {
@@ -644,7 +735,8 @@ impl StiffStringModel {
         }
         let sol = solution.expect("at least one outer iteration runs");
         if !report.converged {
-            return Err(ModelError::Invalid {
+            return Err(ModelError::NotConverged {
+                iterations: report.lateral_iterations + report.coarse_iterations,
                 item: "stiff-string solve".into(),
                 message: format!(
                     "did not converge after {} outer and {} lateral iterations: lateral residual {:.3e} N, axial change {:.3e} N, penetration {:.3e} m",
