@@ -104,6 +104,9 @@ pub struct StiffSchedule {
     pub points: Vec<SchedulePoint>,
     /// Solves that did not converge.
     pub failures: Vec<(f64, usize, usize, String)>,
+    /// Rotating solves that fell back to less of the climb up the wall
+    /// than asked for (bit depth, friction pair, operation, where it climbed).
+    pub reduced_climb: Vec<(f64, usize, usize, crate::beam::WallClimbing)>,
 }
 
 /// Runs every operation at every depth for every friction pair on the stiff
@@ -146,6 +149,9 @@ pub fn run_stiff(
             let model = StiffStringModel::new(traj, &mesh)?;
             let summary = match model.solve_from(load, &options, Route::Direct, previous.as_ref()) {
                 Ok(r) => {
+                    if r.solver.wall_climbing != options.wall_climbing {
+                        out.reduced_climb.push((d, f, o, r.solver.wall_climbing));
+                    }
                     let s = Summary {
                         top_tension: r.hookload - block_weight,
                         hookload: r.hookload,
@@ -175,6 +181,7 @@ pub fn run_stiff(
     for r in results {
         all.points.extend(r.points);
         all.failures.extend(r.failures);
+        all.reduced_climb.extend(r.reduced_climb);
     }
     all.points.sort_by(|a, b| a.bit_depth.total_cmp(&b.bit_depth).then(a.friction.cmp(&b.friction)).then(a.operation.cmp(&b.operation)));
     Ok(all)

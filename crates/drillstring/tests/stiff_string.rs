@@ -3,7 +3,7 @@
 
 mod common;
 use common::*;
-use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffResult, StiffStringModel};
+use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffResult, StiffStringModel, WallClimbing};
 use drillstring::prelude::*;
 use wellpath::MinCurve;
 
@@ -26,12 +26,12 @@ fn check_limp_limit(traj: &dyn wellpath::Trajectory, l: f64, label: &str) {
         assert!(rel(r.hookload, soft.hookload_n) < 0.01, "{label} {}: stiff {} vs soft {}", load.name, r.hookload, soft.hookload_n);
         if soft.surface_torque_n_m > 1.0 {
             let climbing = soft.surface_torque_n_m / (1.0f64 + 0.25 * 0.25).sqrt();
-            assert!(r.solver.wall_climbing);
+            assert_eq!(r.solver.wall_climbing, WallClimbing::Everywhere);
             assert!(rel(r.surface_torque, climbing) < 0.01, "{label} {}: torque {} vs {climbing}", load.name, r.surface_torque);
             // Without the climb the normal force is the whole lateral load:
             // the soft string's torque.
-            let plain = stiff.solve(&load, &StiffOptions { wall_climbing: false, ..StiffOptions::default() }).unwrap();
-            assert!(!plain.solver.wall_climbing);
+            let plain = stiff.solve(&load, &StiffOptions { wall_climbing: WallClimbing::Nowhere, ..StiffOptions::default() }).unwrap();
+            assert_eq!(plain.solver.wall_climbing, WallClimbing::Nowhere);
             assert!(
                 rel(plain.surface_torque, soft.surface_torque_n_m) < 0.01,
                 "{label} {}: torque without the climb {} vs soft {}",
@@ -205,9 +205,10 @@ fn buckled_rotating_pipe_without_a_static_climb_is_solved_without_it() {
     // is its own bending's and turns with it, so the tangential friction of
     // rotating pipe has nothing fixed to balance (the pipe would whirl): no
     // static balance with the climb. The solve falls back to the lateral
-    // balance without it and says so; the answer is the one asked for with
-    // the climb off (to 10⁻⁹ of the hookload), and the pipe is buckled
-    // (more than ten of its nodes on the wall).
+    // balance with the climb only where the pipe is not buckled, or without
+    // it, and says which; the answer is the one asked for with that choice
+    // (to 10⁻⁹ on hookload and torque), and the pipe is buckled (more than
+    // ten of its nodes on the wall).
     let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (300.0, 0.0, 0.0), (1000.0, 1.0, 45.0)]));
     let collar = ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 0.1651, 0.0714, 60.0, 1428.0);
     let pipe = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 940.0, DP_WEIGHT);
@@ -216,9 +217,10 @@ fn buckled_rotating_pipe_without_a_static_climb_is_solved_without_it() {
     let model = StiffStringModel::new(&traj, &mesh).unwrap();
     let load = LoadCase::rotary_drilling(150e3, 3e3, 120.0, 0.005);
     let r = model.solve(&load, &StiffOptions::default()).unwrap();
-    let plain = model.solve(&load, &StiffOptions { wall_climbing: false, ..StiffOptions::default() }).unwrap();
-    assert!(r.solver.converged && !r.solver.wall_climbing, "{:?}", r.solver);
-    assert!(rel(r.hookload, plain.hookload) < 1e-9, "{} vs {}", r.hookload, plain.hookload);
+    assert!(r.solver.converged && r.solver.wall_climbing != WallClimbing::Everywhere, "{:?}", r.solver);
+    let asked = model.solve(&load, &StiffOptions { wall_climbing: r.solver.wall_climbing, ..StiffOptions::default() }).unwrap();
+    assert!(rel(r.hookload, asked.hookload) < 1e-9, "{} vs {}", r.hookload, asked.hookload);
+    assert!(rel(r.surface_torque, asked.surface_torque) < 1e-9, "{} vs {}", r.surface_torque, asked.surface_torque);
     let touching = r.nodes.iter().filter(|n| n.in_contact && n.md < 800.0).count();
     assert!(touching > 10, "{touching} nodes of the pipe touch the wall");
 }

@@ -54,21 +54,34 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         }
     };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.map_or(0, usize::from)).build()?;
-    let (points, failures) = pool
+    let (points, failures, reduced_climb) = pool
         .install(|| {
             if stiff {
                 schedule::run_stiff(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, case.soft.block_weight, &sched, &tick)
-                    .map(|s| (s.points, s.failures))
+                    .map(|s| (s.points, s.failures, s.reduced_climb))
             } else {
-                schedule::run(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, &case.soft, &sched, &tick).map(|p| (p, Vec::new()))
+                schedule::run(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, &case.mesh, &case.soft, &sched, &tick)
+                    .map(|p| (p, Vec::new(), Vec::new()))
             }
         })
         .map_err(|e| anyhow::anyhow!("{}: broomstick: {e}", case.file))?;
     if let Some(pb) = bar {
         pb.finish_and_clear();
     }
+    let mut warnings = case.warnings.clone();
     for (depth, _, o, message) in &failures {
-        eprintln!("warning: {}: stiff string at bit depth {depth:.1} m, {}: not solved ({message}); point left out", case.file, ops[*o].name);
+        warnings.push(format!("stiff string at bit depth {depth:.1} m, {}: not solved ({message}); point left out", ops[*o].name));
+    }
+    for (depth, fi, o, climb) in &reduced_climb {
+        let pair = &sched.friction.get(*fi).map_or(String::new(), |p| format!(", friction {:.2}/{:.2}", p.cased, p.open));
+        warnings.push(format!(
+            "stiff string at bit depth {depth:.1} m, {}{pair}: no static balance with the climb up the wall everywhere; solved with it {}",
+            ops[*o].name,
+            climb.name()
+        ));
+    }
+    for w in &warnings[case.warnings.len()..] {
+        eprintln!("warning: {}: {w}", case.file);
     }
     let d = Display::new(a.output.units);
     let (l, f, t) = (d.length.0, d.force.0, d.torque.0);
@@ -76,7 +89,7 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         "title": case.title,
         "buckling_clearance": case.soft.clearance.name(),
         "model": if stiff { "stiff" } else { "soft" },
-        "warnings": case.warnings,
+        "warnings": warnings,
         "points": points.iter().map(|p| json!({
             "bit_depth_m": p.bit_depth, "operation": ops[p.operation].name, "kind": ops[p.operation].kind.name(),
             "friction_cased": b.friction[p.friction].cased, "friction_open": b.friction[p.friction].open,

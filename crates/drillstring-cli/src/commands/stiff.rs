@@ -46,7 +46,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
                 "lateral_iterations": r.solver.lateral_iterations,
                 "coarse_iterations": r.solver.coarse_iterations,
                 "wob_continuation_steps": r.solver.wob_steps,
-                "wall_climbing": r.solver.wall_climbing,
+                "wall_climbing": r.solver.wall_climbing.name(),
                 "residual_n": r.solver.residual,
                 "axial_change_n": r.solver.axial_change,
                 "max_penetration_m": r.solver.max_penetration,

@@ -79,16 +79,41 @@ pub struct StiffOptions {
     pub max_iterations: usize,
     /// Travelling-block weight added to the hookload, N.
     pub block_weight: f64,
-    /// The rotating pipe's tangential wall friction in the lateral balance,
-    /// which makes it climb the wall (default true). Off, the wall's normal
-    /// force carries the whole lateral load (the soft string's assumption);
-    /// friction still acts on the axial force and torque.
-    pub wall_climbing: bool,
+    /// Where the rotating pipe's tangential wall friction, which makes it
+    /// climb the wall, is in the lateral balance (default everywhere).
+    pub wall_climbing: WallClimbing,
+}
+
+/// Where rotating pipe climbs the wall in the lateral balance. Without the
+/// climb the wall's normal force carries the whole lateral load (the soft
+/// string's assumption); friction acts on the axial force and torque
+/// either way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WallClimbing {
+    /// At every contact.
+    Everywhere,
+    /// Where the pipe is not buckled (its compression below the sinusoidal
+    /// load of Dawson–Paslay): buckled pipe presses with its own bending,
+    /// which turns with it, and the friction of that push has no static balance.
+    WhereUnbuckled,
+    /// Nowhere.
+    Nowhere,
+}
+
+impl WallClimbing {
+    /// The name used in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            WallClimbing::Everywhere => "everywhere",
+            WallClimbing::WhereUnbuckled => "where unbuckled",
+            WallClimbing::Nowhere => "nowhere",
+        }
+    }
 }
 
 impl Default for StiffOptions {
     fn default() -> Self {
-        StiffOptions { lateral: LateralOptions::default(), tolerance: 1e-8, max_iterations: 100, block_weight: 0.0, wall_climbing: true }
+        StiffOptions { lateral: LateralOptions::default(), tolerance: 1e-8, max_iterations: 100, block_weight: 0.0, wall_climbing: WallClimbing::Everywhere }
     }
 }
 
@@ -145,9 +170,9 @@ pub struct SolverReport {
     /// WOB was solved at once); the iterations of all of them, and of the
     /// first attempt, are in `lateral_iterations`.
     pub wob_steps: usize,
-    /// The rotating pipe's climb up the wall was in the lateral balance
-    /// (false when left out, by the options or after a solve with it failed).
-    pub wall_climbing: bool,
+    /// Where the rotating pipe's climb up the wall was in the lateral
+    /// balance (less than asked for after a solve with it failed).
+    pub wall_climbing: WallClimbing,
 }
 
 /// How the lateral statics are solved.
@@ -407,15 +432,56 @@ impl StiffStringModel {
     }
 
     /// The lateral problem of `load` under the node tensions `tension`,
-    /// with the rotating pipe's climb up the wall when `climbing`.
-    fn lateral(&self, load: &LoadCase, tension: &[f64], climbing: bool) -> LateralProblem {
+    /// with the rotating pipe's climb up the wall where `climbing` keeps it.
+    fn lateral(&self, load: &LoadCase, tension: &[f64], climbing: WallClimbing) -> LateralProblem {
+        let buckled = self.sinusoidally_buckled(tension);
         // Rotating pipe: the rotational friction's share of the sliding velocity.
         let share: Vec<f64> = self
             .nodes
             .iter()
-            .map(|n| if climbing && n.contact_radius > 0.0 { load.friction_split(n.contact_radius).1 / n.contact_radius } else { 0.0 })
+            .zip(&buckled)
+            .map(|(n, &b)| {
+                let climbs = match climbing {
+                    WallClimbing::Everywhere => true,
+                    WallClimbing::WhereUnbuckled => !b,
+                    WallClimbing::Nowhere => false,
+                };
+                if climbs && n.contact_radius > 0.0 {
+                    load.friction_split(n.contact_radius).1 / n.contact_radius
+                } else {
+                    0.0
+                }
+            })
             .collect();
         self.lateral_problem(tension, &share)
+    }
+
+    /// Whether each node's compression under `tension` (N) exceeds the
+    /// sinusoidal buckling load 2 √(EI w sin θ / r) (Dawson–Paslay) of
+    /// either element next to it, r the larger radial clearance of the
+    /// element's nodes (a node without clearance never buckles).
+    fn sinusoidally_buckled(&self, tension: &[f64]) -> Vec<bool> {
+        let critical: Vec<f64> = self
+            .elements
+            .iter()
+            .enumerate()
+            .map(|(k, e)| {
+                let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
+                let r = a.clearance.max(b.clearance);
+                let sin_inc = 0.5 * (Vec3::DOWN.reject(a.tangent).norm() + Vec3::DOWN.reject(b.tangent).norm());
+                if r > 0.0 {
+                    2.0 * (e.ei * e.w.max(0.0) * sin_inc / r).sqrt()
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .collect();
+        (0..self.nodes.len())
+            .map(|k| {
+                let below = [k.checked_sub(1).map(|j| critical[j]), critical.get(k).copied()].into_iter().flatten().fold(f64::INFINITY, f64::min);
+                -tension[k] > below
+            })
+            .collect()
     }
 
     /// The lateral problem under the node tensions `tension` (N) with the
@@ -497,26 +563,39 @@ impl StiffStringModel {
     /// held ends on the axis.
     ///
     /// A direct solve that does not converge is tried again: for rotating
-    /// pipe, without its climb up the wall (buckled pipe presses on the
-    /// wall with its own bending, which turns with it: the tangential
-    /// friction of that push has nothing fixed to balance it — the pipe
-    /// would whirl — and a static balance with it need not exist); on
-    /// bottom, if that fails too, by [`StiffStringModel::solve_wob_continued`].
-    /// The report says which (`wall_climbing`, `wob_steps`), and counts the
-    /// iterations of every attempt.
+    /// pipe, with the climb up the wall kept only where the pipe is not
+    /// buckled, then without it (buckled pipe presses on the wall with its
+    /// own bending, which turns with it: the tangential friction of that
+    /// push has nothing fixed to balance it — the pipe would whirl — and a
+    /// static balance with it need not exist); on bottom, if that fails
+    /// too, by [`StiffStringModel::solve_wob_continued`]. Attempts with the
+    /// climb stop at their first failing lateral solve. The report says
+    /// which (`wall_climbing`, `wob_steps`), and counts the iterations of
+    /// every attempt.
     pub fn solve_from(&self, load: &LoadCase, options: &StiffOptions, route: Route, previous: Option<&StiffResult>) -> Result<StiffResult, ModelError> {
-        let rotating = load.rpm != 0.0 && options.wall_climbing && route == Route::Direct;
-        // With the climb, the first failing lateral solve ends the attempt
-        // (the continuation in the axial change rarely rescues it, and costs most).
-        let (mut messages, mut spent) = match self.solve_started(load, options, route, previous, rotating) {
+        let rotating = load.rpm != 0.0 && route == Route::Direct;
+        let climbs = |o: &StiffOptions| rotating && o.wall_climbing != WallClimbing::Nowhere;
+        let (mut messages, mut spent) = match self.solve_started(load, options, route, previous, climbs(options)) {
             Err(ModelError::NotConverged { message, iterations, .. }) if route == Route::Direct => (vec![message], iterations),
             other => return other,
         };
-        let plain = StiffOptions { wall_climbing: false, ..*options };
-        let options = if rotating { &plain } else { options };
-        let attempts: [(bool, bool); 2] = [(rotating, false), (load.wob > 0.0, true)];
-        for (_, continued) in attempts.into_iter().filter(|a| a.0) {
-            let attempt = if continued { self.solve_wob_continued(load, options, previous) } else { self.solve_started(load, options, route, previous, false) };
+        let mut attempts: Vec<(StiffOptions, bool)> = Vec::new();
+        if rotating && options.wall_climbing == WallClimbing::Everywhere {
+            attempts.push((StiffOptions { wall_climbing: WallClimbing::WhereUnbuckled, ..*options }, false));
+        }
+        let plain = StiffOptions { wall_climbing: if rotating { WallClimbing::Nowhere } else { options.wall_climbing }, ..*options };
+        if plain != *options {
+            attempts.push((plain, false));
+        }
+        if load.wob > 0.0 {
+            attempts.push((plain, true));
+        }
+        for (attempt_options, continued) in attempts {
+            let attempt = if continued {
+                self.solve_wob_continued(load, &attempt_options, previous)
+            } else {
+                self.solve_started(load, &attempt_options, route, previous, climbs(&attempt_options))
+            };
             match attempt {
                 Ok(mut r) => {
                     r.solver.lateral_iterations += spent;
