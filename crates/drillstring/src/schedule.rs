@@ -109,13 +109,18 @@ pub struct StiffSchedule {
     pub reduced_climb: Vec<(f64, usize, usize, crate::beam::WallClimbing)>,
 }
 
+/// A stiff-string point found locked.
+const LOCKED: Summary = Summary { top_tension: f64::NAN, hookload: f64::NAN, surface_torque: f64::NAN, wob: 0.0, locked: true };
+
 /// Runs every operation at every depth for every friction pair on the stiff
 /// string (direct route), `block_weight` N added to hookloads. Each
 /// (operation, depth) pair is one task, run in parallel: the first friction
 /// pair is solved cold (from the coarse beam), each further pair started
 /// from the last one's solution on the same beam (same hole, same string:
-/// only the friction differs, so the contacts barely move). `progress` is
-/// called once per finished solve.
+/// only the friction differs, so the contacts barely move). Moving down
+/// (trip in, reaming, drilling), a pair with no lower factors than one
+/// found locked at the same depth is locked without a solve (the drag
+/// grows with the friction). `progress` is called once per finished point.
 #[allow(clippy::too_many_arguments)]
 pub fn run_stiff(
     traj: &dyn Trajectory,
@@ -139,7 +144,17 @@ pub fn run_stiff(
         let mut out = StiffSchedule::default();
         let mut previous: Option<StiffResult> = None;
         let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
+        // Moving down, the drag grows with the friction: a string locked
+        // under one pair is locked under every pair with no lower factor.
+        let mut locked_at: Option<FrictionOverride> = None;
         for (f, friction) in frictions.iter().enumerate() {
+            if let (Some(lock), Some(fr)) = (locked_at, friction) {
+                if load.axial_speed < 0.0 && fr.cased >= lock.cased && fr.open >= lock.open {
+                    out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary: LOCKED });
+                    progress();
+                    continue;
+                }
+            }
             if let Some(fr) = friction {
                 for e in &mut mesh.elements {
                     let m = if e.cased { fr.cased } else { fr.open };
@@ -162,7 +177,10 @@ pub fn run_stiff(
                     previous = Some(r);
                     Some(s)
                 }
-                Err(ModelError::Locked { .. }) => Some(Summary { top_tension: f64::NAN, hookload: f64::NAN, surface_torque: f64::NAN, wob: 0.0, locked: true }),
+                Err(ModelError::Locked { .. }) => {
+                    locked_at = *friction;
+                    Some(LOCKED)
+                }
                 Err(ModelError::NotConverged { message, .. }) => {
                     out.failures.push((d, f, o, message));
                     None

@@ -43,3 +43,35 @@ fn schedule_is_deterministic_and_equals_direct_solves() {
         assert_eq!(p.summary.locked, direct.lockup.is_some());
     }
 }
+
+#[test]
+fn stiff_schedule_takes_a_lock_up_to_every_higher_friction_pair() {
+    // Plain 5-in pipe through a 5°/30 m build to horizontal at 500 m, then
+    // 1,500 m of lateral; tripped in at 0.3 m/s with friction 0.10/0.10,
+    // 0.50/0.60 and 0.60/0.70. The lowest pair moves (a hookload), the
+    // middle one locks (drag about 0.6 × 250 N/m × 1,500 m against 130 kN
+    // of vertical weight), and the highest is then taken as locked without
+    // a solve: a direct solve of it locks too (the premise, that the drag
+    // grows with the friction, checked here).
+    use drillstring::beam::{Route, StiffOptions, StiffStringModel};
+    let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 2540.0, 30.0).unwrap();
+    let traj = MinCurve::new(&survey);
+    let string = dp_string(2540.0);
+    let hole = open_hole(2540.0, 0.3);
+    let fluid = Fluid::uniform(1150.0);
+    let pairs = vec![FrictionOverride { cased: 0.1, open: 0.1 }, FrictionOverride { cased: 0.5, open: 0.6 }, FrictionOverride { cased: 0.6, open: 0.7 }];
+    let sched = Schedule { bit_depths: vec![2500.0], friction: pairs.clone(), operations: vec![LoadCase::trip_in(0.3)] };
+    let mo = MeshOptions::default();
+    let result = schedule::run_stiff(&traj, &string, &hole, &fluid, &mo, 0.0, &sched, &|| {}).unwrap();
+    assert!(result.failures.is_empty(), "{:?}", result.failures);
+    let locked: Vec<bool> = result.points.iter().map(|p| p.summary.locked).collect();
+    assert_eq!(locked, [false, true, true]);
+    assert!(result.points[0].summary.hookload > 0.0);
+    let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, 2500.0, &mo).unwrap();
+    for e in &mut mesh.elements {
+        (e.mu_axial, e.mu_rotational) = (0.7, 0.7);
+    }
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let direct = model.solve_from(&LoadCase::trip_in(0.3), &StiffOptions::default(), Route::Direct, None);
+    assert!(matches!(direct, Err(ModelError::Locked { .. })), "{direct:?}");
+}
