@@ -75,9 +75,15 @@ pub struct SimulateArgs {
     /// Top-drive set speed, rev/min.
     #[arg(long, default_value_t = 60.0)]
     pub rpm: f64,
-    /// Drill on bottom (axial and torsional chains, the bit–rock law) instead of rotating off bottom.
+    /// Drill on bottom (the bit–rock law; the reduced model from its steady state, the full model slacked off from hanging) instead of rotating off bottom.
     #[arg(long)]
     pub on_bottom: bool,
+    /// Full model on bottom: the time from the start (the string rotating off bottom) to the slack-off onto the bit, s.
+    #[arg(long, default_value_t = 5.0)]
+    pub slack_off_from_s: f64,
+    /// Full model on bottom: the time over which the hook slacks off from the hanging weight to the set WOB, s.
+    #[arg(long, default_value_t = 5.0)]
+    pub slack_off_s: f64,
     /// Set weight on bit on bottom, with its unit.
     #[arg(long, default_value = "20 klbf")]
     pub wob: String,
@@ -108,7 +114,7 @@ pub struct SimulateArgs {
     /// Also write the time series as an Arrow IPC file (simulate.arrow: columnar, binary, for long runs).
     #[arg(long)]
     pub arrow: bool,
-    /// Model off bottom: the reduced torsional chain, or the full model (the chains with the stiff string's lateral beam in time, wall contact).
+    /// Model: the reduced chains (off bottom the torsional chain), or the full model (the chains with the stiff string's lateral beam in time, wall contact), off or on bottom.
     #[arg(long, value_enum, default_value_t = DynamicsModel::Reduced)]
     pub model: DynamicsModel,
     /// Step of the full model's lateral integration, s.

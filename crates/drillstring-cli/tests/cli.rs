@@ -1013,3 +1013,37 @@ fn simulate_full_model_settles_to_the_stiff_string() {
     let hot = j["fatigue"]["hot_spots"].as_array().unwrap();
     assert!(!hot.is_empty() && hot.windows(2).all(|w| w[0]["damage"].as_f64() >= w[1]["damage"].as_f64()), "{hot:?}");
 }
+
+#[test]
+fn simulate_full_model_drills_on_bottom_like_the_reduced_model() {
+    // `simulate --model full --on-bottom` on the small J-well: hanging
+    // still, slacked off from 2 s over 5 s to 10 klbf at 120 rpm with the
+    // depth-of-cut law, 20 s. Over the second half its mean WOB, ROP and
+    // hookload (with the hook's weight) are the reduced on-bottom model's
+    // within 1 % (both settle to the set WOB less the fluid's drag; the
+    // torque differs by the wall forces: the beam's against the soft
+    // string's); its time series carries WOB, torque on bit and hole
+    // drilled; a negative slack-off time is refused.
+    let dir = tmp("full-on-bottom");
+    let case = data("small.toml");
+    let common = ["--on-bottom", "--wob", "10 klbf", "--rpm", "120", "--duration", "20", "--bit-law", "depth-of-cut", "--json", "--no-plots"];
+    let summary = |extra: &[&str], out: &str| -> serde_json::Value {
+        let out_dir = dir.join(out);
+        let args = [&["simulate", case.to_str().unwrap()][..], &common[..], extra, &["--out", out_dir.to_str().unwrap()][..]].concat();
+        let out = run(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let full = summary(&["--model", "full", "--slack-off-from-s", "2", "--slack-off-s", "5"], "full");
+    let reduced = summary(&[], "reduced");
+    let get = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k} in {v}"));
+    let (f, r) = (&full["on_bottom"], &reduced["second_half"]);
+    assert!((get(f, "wob_mean_n") / get(r, "wob_mean_n") - 1.0).abs() < 0.01, "{f} vs {r}");
+    assert!((get(f, "rop_mean_m_s") / get(r, "rop_mean_m_s") - 1.0).abs() < 0.01, "{f} vs {r}");
+    assert!((get(&full["second_half"], "hookload_mean_n") / get(r, "hookload_mean_n") - 1.0).abs() < 0.01, "{full} vs {r}");
+    let header = std::fs::read_to_string(dir.join("full").join("simulate.csv")).unwrap();
+    let header = header.lines().next().unwrap();
+    assert!(header.contains("wob_n") && header.contains("bit_torque_n_m") && header.contains("drilled_m"), "{header}");
+    let bad = run(&["simulate", case.to_str().unwrap(), "--model", "full", "--on-bottom", "--slack-off-s", "-1"]);
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--slack-off-s"));
+}

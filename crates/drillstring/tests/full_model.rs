@@ -5,8 +5,9 @@
 mod common;
 use common::*;
 use drillstring::beam::{StiffOptions, StiffStringModel};
+use drillstring::dynamics::bit_rock::BitLaw;
 use drillstring::dynamics::fatigue::SnCurve;
-use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
+use drillstring::dynamics::full::{FullControls, FullModel, FullOnBottom, FullParameters};
 
 /// API RP 7G-like S–N curve for steel drill pipe in mud (m = 3, C = 10¹² MPa³ in Pa³), no endurance limit.
 const SN: SnCurve = SnCurve { m: 3.0, c: 1e12 * 1e18, endurance: 0.0 };
@@ -32,15 +33,13 @@ const PARAMETERS: FullParameters = FullParameters {
 /// `duration` s, a sample every `output_step` s.
 fn spin(traj: &dyn wellpath::Trajectory, mesh: &Mesh, limit: f64, duration: f64, output_step: f64) -> drillstring::dynamics::full::FullRun {
     let model = FullModel::new(traj, mesh, 5.0, &PARAMETERS).unwrap();
-    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, limit) };
+    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, limit), on_bottom: None };
     model.run(&controls, duration, output_step, &mut |_| {}).unwrap()
 }
 
 /// Mean surface torque (N·m) and hookload (N) of the samples from `from` s on.
 fn tail_means(run: &drillstring::dynamics::full::FullRun, from: f64) -> (f64, f64) {
-    let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= from).collect();
-    let n = tail.len() as f64;
-    (tail.iter().map(|s| s.surface_torque).sum::<f64>() / n, tail.iter().map(|s| s.hookload).sum::<f64>() / n)
+    tail_means_of(&run.samples.iter().filter(|s| s.time >= from).collect::<Vec<_>>())
 }
 
 #[test]
@@ -135,4 +134,73 @@ fn rotating_bending_fatigue_in_a_build_meets_the_closed_form() {
         assert!(rel(f.damage, expected) < 0.05, "{f:?} vs {expected}");
     }
     assert!((300.0..=900.0).contains(&hot.md), "{hot:?}");
+}
+
+#[test]
+fn drilling_on_bottom_settles_to_the_stiff_string_and_the_bit_law() {
+    // The two-route test's 1,900 m well with 90 m of 6.5-in collars under
+    // its jointed 5-in pipe, 5 m mesh, hanging still: the top drive starts
+    // to 120 rpm, and from 5 s the hook (20 t) is slacked off over 5 s
+    // onto the bit to a set 40 kN; the depth-of-cut law (a 0.108 m, ε 150
+    // MPa, ζ 0.6, wear flats 5 kN at μγ 0.5), rock 1 GN/m. Over the last
+    // 5 s of 25 s: the hookload is the line's pull (weight less the set
+    // WOB) plus the hook's weight within 0.5 % (the hook's balance); the
+    // ROP and the torque on bit are the law's at the mean WOB within 1 %;
+    // against the stiff string's direct solve for rotary drilling at that
+    // WOB, bit torque and ROP: the surface torque within 2 % of its own
+    // plus the fluid's c Ω L, the hookload within 2 % of its own plus the
+    // hook's weight; the WOB within 1 % of the set one less the fluid's
+    // drag and the wall's friction on the sinking string, Σ μ N v/√(v² +
+    // (Ω r)²) over the beam's final wall forces (the stiff string's own
+    // gives the same within 1 N).
+    let (traj, _, hole, fluid) = jointed_test_well();
+    let mut pipe = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 1900.0, DP_WEIGHT);
+    pipe.joint_length = Some(9.4);
+    pipe.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
+    let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 0.1651, 0.0714, 90.0, 1330.0), pipe]).unwrap();
+    let l = 1900.0;
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
+    let model = FullModel::new(&traj, &mesh, 5.0, &PARAMETERS).unwrap();
+    let law = BitLaw::DepthOfCut { radius: 0.108, energy: 150e6, zeta: 0.6, contact_weight: 5e3, contact_friction: 0.5 };
+    let (set, hook_mass) = (40e3, 20e3);
+    let bottom = FullOnBottom { bit: law, wob: set, rock_stiffness: 1e9, hook_mass, delay: 5.0, ramp: 5.0 };
+    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: Some(bottom) };
+    let run = model.run(&controls, 25.0, 0.05, &mut |_| {}).unwrap();
+    let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= 20.0).collect();
+    let mean = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / tail.len() as f64;
+    let (wob, bit_torque) = (mean(&|s| s.wob), mean(&|s| s.bit_torque));
+    let (first, last) = (tail[0], tail[tail.len() - 1]);
+    let rop = (last.drilled - first.drilled) / (last.time - first.time);
+    let omega = 4.0 * std::f64::consts::PI;
+    let drag = PARAMETERS.axial_damping * l * law.rate_of_penetration(wob, omega);
+    let (torque, hookload) = tail_means_of(&tail);
+    let load = LoadCase::rotary_drilling(wob, law.torque(wob, omega), 120.0, law.rate_of_penetration(wob, omega));
+    let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&load, &StiffOptions::default()).unwrap();
+    let fluid_torque = PARAMETERS.torsional_damping * omega * l;
+    let hook_weight = hook_mass * drillstring::GRAVITY;
+    let weight: f64 = model.chains.gravity.iter().sum();
+    let radius = model.beam.node_contact_radius();
+    let sliding = |n: f64, r: f64| 0.25 * n * rop / rop.hypot(omega * r);
+    let wall_drag: f64 = run.wall_force.iter().zip(&radius).map(|(&(_, n), &r)| sliding(n, r)).sum();
+    let stiff_drag: f64 = stiff.nodes.iter().zip(&radius).map(|(q, &r)| sliding(q.wall_force, r)).sum();
+    eprintln!("wall drag {wall_drag:.0} N (stiff {stiff_drag:.0}); weight {weight:.0} N");
+    eprintln!(
+        "full model on bottom: WOB {wob:.0} N (set {set:.0} less fluid drag {drag:.0} and wall drag {wall_drag:.0}), ROP {rop:.5} m/s (law {:.5}), bit torque {bit_torque:.0} N·m (law {:.0}), surface torque {torque:.0} N·m (stiff {:.0} + fluid {fluid_torque:.0}), hookload {hookload:.0} N (stiff {:.0} + hook {hook_weight:.0})",
+        law.rate_of_penetration(wob, omega),
+        law.torque(wob, omega),
+        stiff.surface_torque,
+        stiff.hookload
+    );
+    assert!(rel(hookload, weight - set + hook_weight) < 0.005);
+    assert!(rel(wob, set - drag - wall_drag) < 0.01);
+    assert!(rel(rop, law.rate_of_penetration(wob, omega)) < 0.01);
+    assert!(rel(bit_torque, law.torque(wob, omega)) < 0.01);
+    assert!(rel(torque, stiff.surface_torque + fluid_torque) < 0.02);
+    assert!(rel(hookload, stiff.hookload + hook_weight) < 0.02);
+}
+
+/// Mean surface torque (N·m) and hookload (N) of `samples`.
+fn tail_means_of(samples: &[&drillstring::dynamics::full::FullSample]) -> (f64, f64) {
+    let n = samples.len() as f64;
+    (samples.iter().map(|s| s.surface_torque).sum::<f64>() / n, samples.iter().map(|s| s.hookload).sum::<f64>() / n)
 }

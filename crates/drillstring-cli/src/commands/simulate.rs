@@ -41,7 +41,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     shared::check(&a.dynamics)?;
     case_model_mesh(&case)?;
     let mesh = shared::mesh(&case, &a.dynamics)?;
-    if a.on_bottom {
+    if a.on_bottom && a.model != DynamicsModel::Full {
         return on_bottom(a, &case, &mesh);
     }
     if a.trip {

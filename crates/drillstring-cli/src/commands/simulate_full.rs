@@ -1,9 +1,11 @@
-//! `drillstring simulate CASE --model full`: the full model off bottom
+//! `drillstring simulate CASE --model full`: the full model
 //! (`dynamics::full`: the axial and torsional chains with the stiff
 //! string's lateral beam in time, wall contact, the tangential friction of
 //! rotating pipe), the string hanging still and the top drive started from
-//! rest to `--rpm`. Writes the time series, the wall force along the string
-//! at the end, a summary and plots.
+//! rest to `--rpm`; with `--on-bottom` the hook slacked off onto the bit
+//! (the bit–rock law) to `--wob` from `--slack-off-from-s` over
+//! `--slack-off-s`. Writes the time
+//! series, the wall force along the string at the end, a summary and plots.
 
 use super::drilling as shared;
 use super::series::TimeSeries;
@@ -13,9 +15,10 @@ use crate::case::Case;
 use crate::cli::SimulateArgs;
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
+use crate::units::Quantity;
 use anyhow::Result;
 use drillstring::dynamics::fatigue::SnCurve;
-use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
+use drillstring::dynamics::full::{FullControls, FullModel, FullOnBottom, FullParameters};
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::{LoadCase, SoftStringModel};
 use serde_json::json;
@@ -38,9 +41,33 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     };
     let named = |e: drillstring::error::ModelError| anyhow::anyhow!("{}: {e}", case.file);
     let model = FullModel::new(case.trajectory.as_dyn(), mesh, shared::chain_length(d_args), &parameters).map_err(named)?;
-    // The motor's limit by default three times the soft string's torque.
-    let soft = SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(named)?;
-    let controls = FullControls { rpm: a.rpm, block_speed: 0.0, top_drive: shared::top_drive(d_args, mesh, soft.surface_torque_n_m) };
+    // The motor's limit by default three times the soft string's torque
+    // (drilling, on bottom).
+    let (on_bottom, torque) = if a.on_bottom {
+        let wob = crate::units::parse(&a.wob, Quantity::Force).map_err(|m| anyhow::anyhow!("--wob: {m}"))?;
+        if wob.is_nan() || wob <= 0.0 {
+            anyhow::bail!("--wob must be positive, got '{}'", a.wob);
+        }
+        for (v, name) in [(a.slack_off_from_s, "slack-off-from-s"), (a.slack_off_s, "slack-off-s")] {
+            if !(v.is_finite() && v >= 0.0) {
+                anyhow::bail!("--{name} must be a non-negative number, got {v}");
+            }
+        }
+        let (drilling, soft) = shared::drilling_at(case, mesh, wob, a.rpm, d_args, &a.bit)?;
+        let hook_mass = shared::controls(case, mesh, d_args, a.rpm, wob, 0.0, soft.surface_torque_n_m).hook_mass;
+        let bit = FullOnBottom {
+            bit: drilling.bit,
+            wob,
+            rock_stiffness: drilling.parameters.rock_stiffness,
+            hook_mass,
+            delay: a.slack_off_from_s,
+            ramp: a.slack_off_s,
+        };
+        (Some(bit), soft.surface_torque_n_m)
+    } else {
+        (None, SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(named)?.surface_torque_n_m)
+    };
+    let controls = FullControls { rpm: a.rpm, block_speed: 0.0, top_drive: shared::top_drive(d_args, mesh, torque), on_bottom };
     let bar = progress_bar((a.duration * 1e3).ceil() as u64, a.output.json);
     let started = std::time::Instant::now();
     let mut tick = |t: f64| {
@@ -55,17 +82,15 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     }
     let wall_s = started.elapsed().as_secs_f64();
     out_dir(&a.output.out)?;
-    let mut series = TimeSeries::new(&[
-        ("time_s", 4),
-        ("hookload_n", 1),
-        ("surface_torque_n_m", 1),
-        ("top_rpm", 3),
-        ("bit_rpm", 3),
-        ("wall_force_n", 1),
-        ("largest_offset_share", 4),
-    ]);
+    let mut columns =
+        vec![("time_s", 4), ("hookload_n", 1), ("surface_torque_n_m", 1), ("top_rpm", 3), ("bit_rpm", 3), ("wall_force_n", 1), ("largest_offset_share", 4)];
+    if on_bottom.is_some() {
+        columns.extend([("wob_n", 1), ("bit_torque_n_m", 1), ("drilled_m", 5)]);
+    }
+    let mut series = TimeSeries::new(&columns);
     for r in &run.samples {
-        series.push(&[r.time, r.hookload, r.surface_torque, r.top_rpm, r.bit_rpm, r.wall_force, r.largest_offset]);
+        let row = [r.time, r.hookload, r.surface_torque, r.top_rpm, r.bit_rpm, r.wall_force, r.largest_offset, r.wob, r.bit_torque, r.drilled];
+        series.push(&row[..columns.len()]);
     }
     series.write(&a.output.out, "simulate", a.arrow)?;
     write_streamed(&a.output.out.join("simulate_wall_force.csv"), |w| {
@@ -93,11 +118,18 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     let mean = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64| half.iter().map(|s| f(s)).sum::<f64>() / half.len().max(1) as f64;
     let (bit_min, bit_max) = half.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| (lo.min(s.bit_rpm), hi.max(s.bit_rpm)));
     let bit_mean = mean(&|s| s.bit_rpm);
+    let span = half.last().zip(half.first()).map_or(0.0, |(l, f)| l.time - f.time);
+    let wob_mean = mean(&|s| s.wob);
+    let drilling = on_bottom.map(|b| {
+        json!({"set_wob_n": b.wob, "slack_off_from_s": b.delay, "slack_off_s": b.ramp, "wob_mean_n": wob_mean, "wob_std_n": mean(&|s| (s.wob - wob_mean).powi(2)).sqrt(),
+            "bit_torque_mean_n_m": mean(&|s| s.bit_torque),
+            "rop_mean_m_s": if span > 0.0 { half.last().zip(half.first()).map_or(0.0, |(l, f)| (l.drilled - f.drilled) / span) } else { 0.0 }})
+    });
     let summary = json!({
         "case": case.title, "model": "full: axial and torsional chains with the stiff string's lateral beam in time",
         "integrator": "chains explicit, lateral implicit generalised-α", "chain_elements": model.chains.torsion.len(),
         "chain_step_s": run.chain_step, "lateral_step_s": a.lateral_step, "lateral_iterations": run.lateral_iterations,
-        "duration_s": a.duration, "wall_s": wall_s, "real_time_factor": a.duration / wall_s.max(1e-9), "set_rpm": a.rpm,
+        "duration_s": a.duration, "wall_s": wall_s, "real_time_factor": a.duration / wall_s.max(1e-9), "set_rpm": a.rpm, "on_bottom": drilling,
         "second_half": {"surface_torque_mean_n_m": mean(&|s| s.surface_torque), "hookload_mean_n": mean(&|s| s.hookload),
             "wall_force_mean_n": mean(&|s| s.wall_force), "bit_rpm_min": bit_min, "bit_rpm_max": bit_max, "bit_rpm_mean": bit_mean,
             "stick_slip_index": if bit_mean > 0.0 { (bit_max - bit_min) / (2.0 * bit_mean) } else { f64::NAN }},
@@ -138,10 +170,11 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         outln!("{}", serde_json::to_string_pretty(&without_nulls(summary))?);
     } else {
         outln!(
-            "{}: full model ({} chain elements, lateral beam {} nodes), rotating off bottom at {} rpm, {} s simulated in {wall_s:.1} s ({:.1}× real time)",
+            "{}: full model ({} chain elements, lateral beam {} nodes), {} at {} rpm, {} s simulated in {wall_s:.1} s ({:.1}× real time)",
             case.title,
             model.chains.torsion.len(),
             run.wall_force.len(),
+            if on_bottom.is_some() { "drilling" } else { "rotating off bottom" },
             a.rpm,
             a.duration,
             a.duration / wall_s.max(1e-9)
@@ -155,6 +188,15 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
             t = d.torque.0,
             f = d.force.0
         );
+        if on_bottom.is_some() {
+            outln!(
+                "  on bottom: WOB {} {f}, torque on bit {} {t}",
+                cell(d.force(wob_mean), 1),
+                cell(d.torque(mean(&|s| s.bit_torque)), 2),
+                t = d.torque.0,
+                f = d.force.0
+            );
+        }
     }
     Ok(())
 }

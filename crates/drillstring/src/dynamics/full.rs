@@ -10,8 +10,12 @@
 //! as the Coulomb friction's load, split between axial and rotation by each
 //! node's own velocity (static above kinetic below a sliding speed).
 //! Off bottom: the block still or moving at a set speed, the top drive
-//! under its PI controller from rest.
+//! under its PI controller from rest. On bottom: the hook, a mass on the
+//! string's top, slacked off from the hanging weight to that less the set
+//! WOB and held there, the bit on a rock spring with a bit–rock law, the
+//! bottom deepening at the law's rate of penetration.
 
+use super::bit_rock::BitLaw;
 use super::drilling::split_friction;
 use super::fatigue::{rainflow, SnCurve};
 use super::line::{explicit_step, Friction, NodeLoads, State};
@@ -94,15 +98,55 @@ impl Reversals {
     }
 }
 
-/// The set points of an off-bottom run.
+/// The set points of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FullControls {
     /// Top-drive set speed, rev/min.
     pub rpm: f64,
-    /// Block speed, m/s (down-hole positive; 0 holds it still).
+    /// Block speed, m/s (down-hole positive; 0 holds it still). Off bottom only.
     pub block_speed: f64,
     /// The top drive.
     pub top_drive: TopDrive,
+    /// The bit on bottom, or None for off bottom.
+    pub on_bottom: Option<FullOnBottom>,
+}
+
+/// The bit on bottom: the hook (a mass on the string's top, free to move
+/// along the hole) held by a line whose pull falls from the hanging
+/// string's weight, from `delay` s on (the string rotating off bottom
+/// first), to that weight less the set WOB over `ramp` s and stays there (a driller on the brake holding the weight, an autodriller
+/// in WOB mode); the bit on a rock spring; the bottom, at first where the
+/// hanging bit is, deepens at the law's rate of penetration while the bit
+/// presses on it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FullOnBottom {
+    /// The bit–rock law.
+    pub bit: BitLaw,
+    /// Set weight on bit, N.
+    pub wob: f64,
+    /// Rock stiffness under the bit, N/m.
+    pub rock_stiffness: f64,
+    /// Mass of the hook and top drive, kg.
+    pub hook_mass: f64,
+    /// Time from the start to the slack-off, s.
+    pub delay: f64,
+    /// Time over which the line's pull falls to its set value, s.
+    pub ramp: f64,
+}
+
+impl FullOnBottom {
+    fn validate(&self) -> Result<(), String> {
+        self.bit.validate()?;
+        let positive = |v: f64| v.is_finite() && v > 0.0;
+        let time = |v: f64| v.is_finite() && v >= 0.0;
+        if !(positive(self.wob) && positive(self.rock_stiffness) && positive(self.hook_mass) && time(self.ramp) && time(self.delay)) {
+            return Err(format!(
+                "WOB, rock stiffness and hook mass must be positive, the delay and the ramp non-negative, got {} N, {} N/m, {} kg, {} s, {} s",
+                self.wob, self.rock_stiffness, self.hook_mass, self.delay, self.ramp
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// One written sample.
@@ -110,7 +154,8 @@ pub struct FullControls {
 pub struct FullSample {
     /// Time, s.
     pub time: f64,
-    /// Tension at the top of the string, N.
+    /// Tension at the top of the string, N; on bottom with the hook's
+    /// weight (as the rig reads it).
     pub hookload: f64,
     /// Torque at the top of the string, N·m.
     pub surface_torque: f64,
@@ -120,6 +165,12 @@ pub struct FullSample {
     pub bit_rpm: f64,
     /// Sum of the wall's normal forces, N.
     pub wall_force: f64,
+    /// Weight on bit, N (0 off bottom).
+    pub wob: f64,
+    /// Torque on bit, N·m (0 off bottom).
+    pub bit_torque: f64,
+    /// Hole drilled since the start, m.
+    pub drilled: f64,
     /// Largest offset of the pipe from the hole's axis over its clearance.
     pub largest_offset: f64,
 }
@@ -206,6 +257,9 @@ impl FullModel {
         if !(duration > 0.0 && output_step > 0.0 && p.lateral_step > 0.0 && duration.is_finite() && p.lateral_step.is_finite()) {
             return bad("duration, output step and lateral step must be positive".into());
         }
+        if let Some(Err(m)) = controls.on_bottom.map(|b| b.validate()) {
+            return bad(m);
+        }
         let n = self.chains.axial.len();
         let axial = &self.chains.axial;
         let torsion = self.chains.torsion.clone().with_top_node(controls.top_drive.inertia, 0.0);
@@ -226,7 +280,15 @@ impl FullModel {
         let damping = 2.0 * p.lateral_damping_ratio * reference_frequency(&hanging, &mass);
         let mut lateral = LateralStepper::at_rest_in(&hanging, &rest, &mass, damping, 0.5, &options).with_modified_newton();
         let mut wall_beam = lateral.wall_forces(&hanging);
-        let dt = axial.stable_step().min(torsion.stable_step());
+        let last = n - 1;
+        // On bottom the hook's mass on the top spring and the rock spring
+        // under the bit's mass bound the explicit step too.
+        let bottom_step = controls.on_bottom.map_or(f64::INFINITY, |b| {
+            let hook = 2.0 / (axial.spring[0] / b.hook_mass).sqrt();
+            let rock = 2.0 / ((2.0 * axial.spring[last] + b.rock_stiffness) / axial.mass[last]).sqrt();
+            0.9 * hook.min(rock)
+        });
+        let dt = axial.stable_step().min(torsion.stable_step()).min(bottom_step);
         let substeps = ((p.lateral_step / dt).ceil() as usize).max(1);
         let dt = p.lateral_step / substeps as f64;
         let lateral_steps = (duration / p.lateral_step).ceil() as usize;
@@ -236,11 +298,20 @@ impl FullModel {
         let torsional_damping: Vec<f64> = (0..=n).map(|i| if i == 0 { 0.0 } else { p.torsional_damping * tributary(i, &torsion.length) }).collect();
         let mut axial_friction: Vec<Friction> = (0..n).map(|i| Friction { node: i + 1, static_limit: 0.0, kinetic: 0.0, threshold: 0.0, decay: 0.0 }).collect();
         let mut torsion_friction: Vec<Friction> = (0..n).map(|i| Friction { node: i + 2, ..axial_friction[i] }).collect();
-        let mut external = vec![0.0; n + 1];
+        let mut torsion_external = vec![0.0; n + 1];
         let (mut work_a, mut work_t) = (Vec::new(), Vec::new());
         let mut samples = Vec::new();
         let mut iterations = 0;
         let (mut block, mut normal) = (0.0, vec![0.0; n]);
+        // On bottom: the hook's speed, the line's pull at the start (the
+        // hanging weight), the bottom under the hanging bit, the WOB.
+        let weight: f64 = self.chains.gravity.iter().sum();
+        let mut hook_speed = 0.0;
+        let start_bottom = a.u[last];
+        let mut bottom = start_bottom;
+        let mut external = self.chains.gravity.clone();
+        let (mut wob, mut bit_torque) = (0.0, 0.0);
+        let bit_radius = self.chains.contact_radius[last].max(1e-3);
         let clearance: Vec<f64> = hanging.clearance.clone();
         let section = self.beam.element_section_modulus();
         // Each element turns with the chain node nearest its middle.
@@ -263,24 +334,51 @@ impl FullModel {
                     (axial_friction[i].static_limit, axial_friction[i].kinetic) = (fa, fa);
                     (torsion_friction[i].static_limit, torsion_friction[i].kinetic) = (ft, ft);
                 }
-                block += controls.block_speed * dt;
-                explicit_step(
-                    axial,
-                    &mut a,
-                    dt,
-                    block,
-                    &NodeLoads { external: &self.chains.gravity, damping: &axial_damping, friction: &axial_friction },
-                    &mut work_a,
-                );
-                external[0] = td.torque(omega, t.v[0], dt);
+                let bit_speed = t.v[n];
+                match &controls.on_bottom {
+                    None => block += controls.block_speed * dt,
+                    Some(b) => {
+                        // The hook: the string's pull down, the line's up.
+                        let slacked = t.time - b.delay;
+                        let share = if slacked < 0.0 {
+                            0.0
+                        } else if b.ramp > 0.0 {
+                            (slacked / b.ramp).min(1.0)
+                        } else {
+                            1.0
+                        };
+                        let pull = weight - b.wob * share;
+                        hook_speed += dt * (-axial.element_force(&a.u, a.top, 0) - pull) / b.hook_mass;
+                        block += dt * hook_speed;
+                        // The bit: the rock's push, and the law's torque on
+                        // top of the wall's at the bit node (static up to
+                        // the static sliding speed at the bit's radius).
+                        wob = (b.rock_stiffness * (a.u[last] - bottom)).max(0.0);
+                        external[last] = self.chains.gravity[last] - wob;
+                        let f = &mut torsion_friction[last];
+                        f.static_limit += b.bit.torque(wob, 0.0);
+                        f.kinetic += b.bit.torque(wob, bit_speed);
+                        f.threshold = p.static_speed / bit_radius;
+                        bit_torque = if bit_speed == 0.0 {
+                            torsion.element_force(&t.u, 0.0, n).clamp(0.0, b.bit.torque(wob, 0.0))
+                        } else {
+                            b.bit.torque(wob, bit_speed)
+                        };
+                    }
+                }
+                explicit_step(axial, &mut a, dt, block, &NodeLoads { external: &external, damping: &axial_damping, friction: &axial_friction }, &mut work_a);
+                torsion_external[0] = td.torque(omega, t.v[0], dt);
                 explicit_step(
                     &torsion,
                     &mut t,
                     dt,
                     0.0,
-                    &NodeLoads { external: &external, damping: &torsional_damping, friction: &torsion_friction },
+                    &NodeLoads { external: &torsion_external, damping: &torsional_damping, friction: &torsion_friction },
                     &mut work_t,
                 );
+                if let (Some(b), true) = (&controls.on_bottom, wob > 0.0) {
+                    bottom += b.bit.rate_of_penetration(wob, bit_speed) * dt;
+                }
             }
             // The lateral step under the present tension, with the tangential
             // friction of rotating pipe against the contact's slip (implicit
@@ -313,11 +411,14 @@ impl FullModel {
                 let largest = offsets.iter().zip(&clearance).map(|(o, c)| if *c > 0.0 { o[0].hypot(o[1]) / c } else { 0.0 }).fold(0.0, f64::max);
                 samples.push(FullSample {
                     time: t.time,
-                    hookload: -axial.element_force(&a.u, a.top, 0),
+                    hookload: -axial.element_force(&a.u, a.top, 0) + controls.on_bottom.map_or(0.0, |b| b.hook_mass * crate::GRAVITY),
                     surface_torque: torsion.element_force(&t.u, 0.0, 1),
                     top_rpm: t.v[0] * 60.0 / TAU,
                     bit_rpm: t.v[n] * 60.0 / TAU,
                     wall_force: wall_beam.iter().sum(),
+                    wob,
+                    bit_torque,
+                    drilled: bottom - start_bottom,
                     largest_offset: largest,
                 });
                 progress(t.time);
