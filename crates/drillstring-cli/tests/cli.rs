@@ -1044,6 +1044,6 @@ fn simulate_full_model_drills_on_bottom_like_the_reduced_model() {
     let header = std::fs::read_to_string(dir.join("full").join("simulate.csv")).unwrap();
     let header = header.lines().next().unwrap();
     assert!(header.contains("wob_n") && header.contains("bit_torque_n_m") && header.contains("drilled_m"), "{header}");
-    let bad = run(&["simulate", case.to_str().unwrap(), "--model", "full", "--on-bottom", "--slack-off-s", "-1"]);
+    let bad = run(&["simulate", case.to_str().unwrap(), "--model", "full", "--on-bottom", "--slack-off-s=-1"]);
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--slack-off-s"));
 }

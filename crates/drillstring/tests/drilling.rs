@@ -35,6 +35,7 @@ fn vertical_pipe(bit: BitLaw, damping: f64) -> Drilling {
         axial: Line::new(&[section(e * area, rho * area)], 0.0).unwrap(),
         torsion: Line::new(&[section(g * polar, rho * polar)], 0.0).unwrap(),
         gravity,
+        top_weight: 0.5 * w * h,
         contact_radius: vec![od / 2.0; ELEMENTS],
         md: (1..=ELEMENTS).map(|i| i as f64 * h).collect(),
         mesh_node: (1..=ELEMENTS).collect(),

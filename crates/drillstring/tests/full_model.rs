@@ -178,7 +178,7 @@ fn drilling_on_bottom_settles_to_the_stiff_string_and_the_bit_law() {
     let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&load, &StiffOptions::default()).unwrap();
     let fluid_torque = PARAMETERS.torsional_damping * omega * l;
     let hook_weight = hook_mass * drillstring::GRAVITY;
-    let weight: f64 = model.chains.gravity.iter().sum();
+    let weight: f64 = model.chains.gravity.iter().sum::<f64>() + model.chains.top_weight;
     let radius = model.beam.node_contact_radius();
     let sliding = |n: f64, r: f64| 0.25 * n * rop / rop.hypot(omega * r);
     let wall_drag: f64 = run.wall_force.iter().zip(&radius).map(|(&(_, n), &r)| sliding(n, r)).sum();

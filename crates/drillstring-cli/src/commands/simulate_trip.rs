@@ -90,7 +90,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
                 *v = 0.5 * (if e == 0 { profile.speed(s.time) } else { s.v[e - 1] } + s.v[e]);
             }
             let surge = trip_pressure(&segments, &speeds, end).surge;
-            let hookload = -line.element_force(&s.u, s.top, 0) + case.soft.block_weight;
+            let hookload = -line.element_force(&s.u, s.top, 0) + chains.top_weight + case.soft.block_weight;
             rows.push([s.time, profile.speed(s.time), s.v[n - 1], hookload, surge, hydrostatic + surge]);
             if let Some(pb) = &bar {
                 pb.set_position(k);

@@ -366,7 +366,7 @@ impl Drilling {
                 let to_rpm = 60.0 / TAU;
                 samples.push(Sample {
                     time: t.time,
-                    hookload: -axial.element_force(&a.u, 0.0, 1) + hook_weight,
+                    hookload: -axial.element_force(&a.u, 0.0, 1) + self.chains.top_weight + hook_weight,
                     surface_torque: torsion.element_force(&t.u, 0.0, 1),
                     wob,
                     bit_torque: if t.v[n] == 0.0 {

@@ -154,8 +154,9 @@ impl FullOnBottom {
 pub struct FullSample {
     /// Time, s.
     pub time: f64,
-    /// Tension at the top of the string, N; on bottom with the hook's
-    /// weight (as the rig reads it).
+    /// Tension at the surface (the first chain element's and the weight
+    /// lumped at the held top node), N; on bottom with the hook's weight
+    /// (as the rig reads it).
     pub hookload: f64,
     /// Torque at the top of the string, N·m.
     pub surface_torque: f64,
@@ -305,7 +306,7 @@ impl FullModel {
         let (mut block, mut normal) = (0.0, vec![0.0; n]);
         // On bottom: the hook's speed, the line's pull at the start (the
         // hanging weight), the bottom under the hanging bit, the WOB.
-        let weight: f64 = self.chains.gravity.iter().sum();
+        let weight: f64 = self.chains.gravity.iter().sum::<f64>() + self.chains.top_weight;
         let mut hook_speed = 0.0;
         let start_bottom = a.u[last];
         let mut bottom = start_bottom;
@@ -338,7 +339,8 @@ impl FullModel {
                 match &controls.on_bottom {
                     None => block += controls.block_speed * dt,
                     Some(b) => {
-                        // The hook: the string's pull down, the line's up.
+                        // The hook: the string's pull down (with the weight
+                        // lumped at the string's top node), the line's up.
                         let slacked = t.time - b.delay;
                         let share = if slacked < 0.0 {
                             0.0
@@ -348,7 +350,7 @@ impl FullModel {
                             1.0
                         };
                         let pull = weight - b.wob * share;
-                        hook_speed += dt * (-axial.element_force(&a.u, a.top, 0) - pull) / b.hook_mass;
+                        hook_speed += dt * (-axial.element_force(&a.u, a.top, 0) + self.chains.top_weight - pull) / b.hook_mass;
                         block += dt * hook_speed;
                         // The bit: the rock's push, and the law's torque on
                         // top of the wall's at the bit node (static up to
@@ -411,7 +413,7 @@ impl FullModel {
                 let largest = offsets.iter().zip(&clearance).map(|(o, c)| if *c > 0.0 { o[0].hypot(o[1]) / c } else { 0.0 }).fold(0.0, f64::max);
                 samples.push(FullSample {
                     time: t.time,
-                    hookload: -axial.element_force(&a.u, a.top, 0) + controls.on_bottom.map_or(0.0, |b| b.hook_mass * crate::GRAVITY),
+                    hookload: -axial.element_force(&a.u, a.top, 0) + self.chains.top_weight + controls.on_bottom.map_or(0.0, |b| b.hook_mass * crate::GRAVITY),
                     surface_torque: torsion.element_force(&t.u, 0.0, 1),
                     top_rpm: t.v[0] * 60.0 / TAU,
                     bit_rpm: t.v[n] * 60.0 / TAU,

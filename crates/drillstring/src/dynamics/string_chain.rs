@@ -21,6 +21,9 @@ pub struct StringChains {
     pub torsion: Line,
     /// Buoyed weight's along-hole component at each free node, N (down-hole positive).
     pub gravity: Vec<f64>,
+    /// The share of it lumped at the held surface node (half the first
+    /// element's), N: the hookload is the first element's tension plus it.
+    pub top_weight: f64,
     /// Contact radius at each free node, m.
     pub contact_radius: Vec<f64>,
     /// MD of each free node, m.
@@ -106,6 +109,7 @@ pub fn string_chains(mesh: &Mesh, min_length: f64) -> Result<StringChains, Model
         axial: Line::new(&axial, 0.0)?,
         torsion: Line::new(&torsion, 0.0)?,
         gravity,
+        top_weight: 0.5 * weight[0],
         contact_radius,
         md: mesh_node.iter().map(|&i| mesh.nodes[i].md).collect(),
         mesh_node,
