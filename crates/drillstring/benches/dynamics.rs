@@ -92,6 +92,7 @@ fn bench(c: &mut Criterion) {
     let drilling = Drilling {
         chains: StringChains {
             gravity: vec![0.9 * 7850.0 * 9.81 * PI / 4.0 * (0.127f64.powi(2) - 0.108_61f64.powi(2)) * 5.0; 800],
+            top_weight: 0.45 * 7850.0 * 9.81 * PI / 4.0 * (0.127f64.powi(2) - 0.108_61f64.powi(2)) * 5.0,
             contact_radius: vec![0.0635; 800],
             md: (1..=800).map(|i| 5.0 * i as f64).collect(),
             mesh_node: (1..=800).collect(),
