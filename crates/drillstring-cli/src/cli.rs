@@ -167,6 +167,18 @@ pub struct SweepArgs {
     /// Largest stick-slip index of a safe pair.
     #[arg(long, default_value_t = 0.3)]
     pub max_stick_slip: f64,
+    /// Model of each run: the reduced chains from their steady state, or the full model (the chains with the stiff string's lateral beam) from hanging still, slacked off onto the bit.
+    #[arg(long, value_enum, default_value_t = DynamicsModel::Reduced)]
+    pub model: DynamicsModel,
+    /// Full model: step of the lateral integration, s.
+    #[arg(long, default_value_t = 0.005)]
+    pub lateral_step: f64,
+    /// Full model: the time from the start to the slack-off onto the bit, s.
+    #[arg(long, default_value_t = 5.0)]
+    pub slack_off_from_s: f64,
+    /// Full model: the time over which the hook slacks off to the set WOB, s.
+    #[arg(long, default_value_t = 5.0)]
+    pub slack_off_s: f64,
     /// Largest WOB fluctuation (standard deviation over mean) of a safe pair.
     #[arg(long, default_value_t = 0.15)]
     pub max_wob_fluctuation: f64,

@@ -1047,3 +1047,37 @@ fn simulate_full_model_drills_on_bottom_like_the_reduced_model() {
     let bad = run(&["simulate", case.to_str().unwrap(), "--model", "full", "--on-bottom", "--slack-off-s=-1"]);
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--slack-off-s"));
 }
+
+#[test]
+fn sweep_with_the_full_model_maps_what_the_reduced_model_maps() {
+    // `sweep --model full` on the small J-well over 60, 120 rpm × 5, 10
+    // klbf, 20 s runs (slacked off onto the bit from 5 s over 5 s, the
+    // second half counted): every pair's ROP within 1 % of the reduced
+    // model's sweep (both the bit law's at the settled WOB), both maps
+    // class every pair safe, and the full model's map says which model ran.
+    let dir = tmp("sweep-full");
+    let case = data("small.toml");
+    let map = |extra: &[&str], out: &str| -> serde_json::Value {
+        let out_dir = dir.join(out);
+        let args = [
+            &["sweep", case.to_str().unwrap(), "--rpm", "60,120", "--wob", "5,10 klbf", "--duration", "20", "--json", "--no-plots"][..],
+            extra,
+            &["--out", out_dir.to_str().unwrap()][..],
+        ]
+        .concat();
+        let out = run(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let full = map(&["--model", "full"], "full");
+    let reduced = map(&[], "reduced");
+    assert!(full["model"].as_str().unwrap().starts_with("full"), "{}", full["model"]);
+    let (f, r) = (full["points"].as_array().unwrap(), reduced["points"].as_array().unwrap());
+    assert_eq!(f.len(), 4);
+    for (p, q) in f.iter().zip(r) {
+        assert!(p["rpm"] == q["rpm"] && p["wob_n"] == q["wob_n"], "{p} vs {q}");
+        let rop = |v: &serde_json::Value| v["rop_mean_m_s"].as_f64().unwrap();
+        assert!((rop(p) / rop(q) - 1.0).abs() < 0.01, "{p} vs {q}");
+        assert!(p["class"] == "safe" && q["class"] == "safe", "{p} vs {q}");
+    }
+}

@@ -12,7 +12,7 @@ use super::series::TimeSeries;
 use super::simulate::progress_bar;
 use super::{out_dir, without_nulls, write_file, write_streamed};
 use crate::case::Case;
-use crate::cli::SimulateArgs;
+use crate::cli::{BitArgs, DynamicsArgs, SimulateArgs};
 use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use crate::units::Quantity;
@@ -30,17 +30,8 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     }
     let d_args = &a.dynamics;
     let sn_curve = sn_curve(a)?;
-    let parameters = FullParameters {
-        axial_damping: d_args.axial_damping,
-        torsional_damping: d_args.damping,
-        lateral_damping_ratio: LATERAL_DAMPING_RATIO,
-        static_ratio: d_args.static_ratio,
-        static_speed: d_args.static_speed / 60.0 * std::f64::consts::TAU * mean_contact_radius(mesh),
-        lateral_step: a.lateral_step,
-        sn_curve,
-    };
     let named = |e: drillstring::error::ModelError| anyhow::anyhow!("{}: {e}", case.file);
-    let model = FullModel::new(case.trajectory.as_dyn(), mesh, shared::chain_length(d_args), &parameters).map_err(named)?;
+    let model = model(case, mesh, d_args, a.lateral_step, sn_curve)?;
     // The motor's limit by default three times the soft string's torque
     // (drilling, on bottom).
     let (on_bottom, torque) = if a.on_bottom {
@@ -48,22 +39,8 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         if wob.is_nan() || wob <= 0.0 {
             anyhow::bail!("--wob must be positive, got '{}'", a.wob);
         }
-        for (v, name) in [(a.slack_off_from_s, "slack-off-from-s"), (a.slack_off_s, "slack-off-s")] {
-            if !(v.is_finite() && v >= 0.0) {
-                anyhow::bail!("--{name} must be a non-negative number, got {v}");
-            }
-        }
-        let (drilling, soft) = shared::drilling_at(case, mesh, wob, a.rpm, d_args, &a.bit)?;
-        let hook_mass = shared::controls(case, mesh, d_args, a.rpm, wob, 0.0, soft.surface_torque_n_m).hook_mass;
-        let bit = FullOnBottom {
-            bit: drilling.bit,
-            wob,
-            rock_stiffness: drilling.parameters.rock_stiffness,
-            hook_mass,
-            delay: a.slack_off_from_s,
-            ramp: a.slack_off_s,
-        };
-        (Some(bit), soft.surface_torque_n_m)
+        let (bit, torque) = on_bottom_at(case, mesh, d_args, &a.bit, wob, a.rpm, (a.slack_off_from_s, a.slack_off_s))?;
+        (Some(bit), torque)
     } else {
         (None, SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(named)?.surface_torque_n_m)
     };
@@ -219,6 +196,36 @@ fn sn_curve(a: &SimulateArgs) -> Result<SnCurve> {
         anyhow::bail!("--sn-c-mpa {} with --sn-m {} overflows in Pa", a.sn_c_mpa, a.sn_m);
     }
     Ok(SnCurve { m: a.sn_m, c, endurance: a.endurance_mpa * 1e6 })
+}
+
+/// The full model of `mesh` with the dynamics arguments' damping and
+/// friction, lateral steps of `lateral_step` s and `sn_curve` for fatigue.
+pub fn model(case: &Case, mesh: &Mesh, d: &DynamicsArgs, lateral_step: f64, sn_curve: SnCurve) -> Result<FullModel> {
+    let parameters = FullParameters {
+        axial_damping: d.axial_damping,
+        torsional_damping: d.damping,
+        lateral_damping_ratio: LATERAL_DAMPING_RATIO,
+        static_ratio: d.static_ratio,
+        static_speed: d.static_speed / 60.0 * std::f64::consts::TAU * mean_contact_radius(mesh),
+        lateral_step,
+        sn_curve,
+    };
+    FullModel::new(case.trajectory.as_dyn(), mesh, shared::chain_length(d), &parameters).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))
+}
+
+/// The bit on bottom at `wob` N and `rpm` with the bit arguments' law and
+/// rock, the case's hook, slacked off from `from` s over `over` s; and the
+/// soft string's surface torque drilling so (N·m, for the motor's limit).
+pub fn on_bottom_at(case: &Case, mesh: &Mesh, d: &DynamicsArgs, b: &BitArgs, wob: f64, rpm: f64, (from, over): (f64, f64)) -> Result<(FullOnBottom, f64)> {
+    for (v, name) in [(from, "slack-off-from-s"), (over, "slack-off-s")] {
+        if !(v.is_finite() && v >= 0.0) {
+            anyhow::bail!("--{name} must be a non-negative number, got {v}");
+        }
+    }
+    let (drilling, soft) = shared::drilling_at(case, mesh, wob, rpm, d, b)?;
+    let hook_mass = shared::controls(case, mesh, d, rpm, wob, 0.0, soft.surface_torque_n_m).hook_mass;
+    let bit = FullOnBottom { bit: drilling.bit, wob, rock_stiffness: drilling.parameters.rock_stiffness, hook_mass, delay: from, ramp: over };
+    Ok((bit, soft.surface_torque_n_m))
 }
 
 /// Hot spots listed in the summary.

@@ -1,16 +1,19 @@
 //! `drillstring sweep CASE`: on-bottom drilling runs of the reduced
-//! axial–torsional model at every pair of `--rpm` × `--wob`, in parallel;
-//! writes the stability map (sweep.csv, sweep.json, stability_map.png/svg)
-//! and prints it with the recommended RPM windows.
+//! axial–torsional model (or, `--model full`, the full model slacked off
+//! onto the bit from hanging still) at every pair of `--rpm` × `--wob`, in
+//! parallel; writes the stability map (sweep.csv, sweep.json,
+//! stability_map.png/svg) and prints it with the recommended RPM windows.
 
 use super::drilling::{self as shared, set_points};
 use super::{case_model_mesh, load_case, out_dir, without_nulls, write_file, write_streamed};
-use crate::cli::SweepArgs;
+use crate::cli::{DynamicsModel, SweepArgs};
 use crate::display::{cell, Display};
 use crate::plot::{self, HeatMap};
 use crate::units::Quantity;
 use anyhow::Result;
-use drillstring::dynamics::sweep::{sweep, Class, SweepLimits};
+use drillstring::dynamics::fatigue::SnCurve;
+use drillstring::dynamics::full::FullControls;
+use drillstring::dynamics::sweep::{map_stability, sweep, Class, SweepLimits};
 use serde_json::json;
 use std::io::Write;
 
@@ -45,7 +48,24 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let base = shared::controls(&case, &mesh, &a.dynamics, middle, wobs[0], a.perturbation, torque);
     let limits = SweepLimits { stick_slip: a.max_stick_slip, wob_fluctuation: a.max_wob_fluctuation };
     let started = std::time::Instant::now();
-    let map = sweep(&models, &rpms, &base, a.duration, &limits).map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
+    let map = if a.model == DynamicsModel::Full {
+        if !(a.lateral_step.is_finite() && a.lateral_step > 0.0 && a.lateral_step <= FULL_OUTPUT_STEP) {
+            anyhow::bail!("--lateral-step must be positive and at most {FULL_OUTPUT_STEP} s, got {}", a.lateral_step);
+        }
+        // Fatigue is not part of the map: the S–N curve is a placeholder.
+        let full = super::simulate_full::model(&case, &mesh, &a.dynamics, a.lateral_step, SnCurve { m: 3.0, c: 1e30, endurance: 0.0 })?;
+        let bottoms = wobs
+            .iter()
+            .map(|&w| Ok(super::simulate_full::on_bottom_at(&case, &mesh, &a.dynamics, &a.bit, w, middle, (a.slack_off_from_s, a.slack_off_s))?.0))
+            .collect::<Result<Vec<_>>>()?;
+        map_stability(&wobs, &rpms, &limits, |rpm, m| {
+            let controls = FullControls { rpm, block_speed: 0.0, top_drive: base.top_drive, on_bottom: Some(bottoms[m]) };
+            Ok(full.run(&controls, a.duration, FULL_OUTPUT_STEP, &mut |_| {})?.stats(0.5 * a.duration))
+        })
+    } else {
+        sweep(&models, &rpms, &base, a.duration, &limits)
+    }
+    .map_err(|e| anyhow::anyhow!("{}: {e}", case.file))?;
     let wall = started.elapsed().as_secs_f64();
     let class_name = |c: Class| match c {
         Class::Safe => "safe",
@@ -82,7 +102,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         Ok(())
     })?;
     let summary = json!({
-        "case": case.title, "model": "axial and torsional chains on bottom", "duration_s": a.duration, "pairs": map.points.len(), "wall_s": wall,
+        "case": case.title, "model": if a.model == DynamicsModel::Full { "full: the chains with the stiff string's lateral beam, slacked off onto the bit from hanging still" } else { "axial and torsional chains on bottom" }, "duration_s": a.duration, "pairs": map.points.len(), "wall_s": wall,
         "limits": {"stick_slip_index": limits.stick_slip, "wob_fluctuation": limits.wob_fluctuation},
         "points": map.points.iter().map(|p| json!({
             "rpm": p.rpm, "wob_n": p.wob, "class": class_name(p.class), "stick_slip_index": p.stats.stick_slip_index,
@@ -138,3 +158,6 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     }
     Ok(())
 }
+
+/// Output step of the full model's runs, s.
+const FULL_OUTPUT_STEP: f64 = 0.01;

@@ -16,7 +16,7 @@
 //! bottom deepening at the law's rate of penetration.
 
 use super::bit_rock::BitLaw;
-use super::drilling::split_friction;
+use super::drilling::{split_friction, RunStats, Sample};
 use super::fatigue::{rainflow, SnCurve};
 use super::line::{explicit_step, Friction, NodeLoads, State};
 use super::string_chain::{string_chains, StringChains};
@@ -172,6 +172,8 @@ pub struct FullSample {
     pub bit_torque: f64,
     /// Hole drilled since the start, m.
     pub drilled: f64,
+    /// Bit axial speed, m/s (down-hole positive).
+    pub bit_speed: f64,
     /// Largest offset of the pipe from the hole's axis over its clearance.
     pub largest_offset: f64,
 }
@@ -189,6 +191,29 @@ pub struct FullRun {
     pub lateral_iterations: usize,
     /// Fatigue of each beam element over the second half of the run.
     pub fatigue: Vec<NodeFatigue>,
+}
+
+impl FullRun {
+    /// The drilling statistics (stick-slip index, WOB fluctuation, means)
+    /// of the samples from `from` s on, as the reduced on-bottom model's.
+    pub fn stats(&self, from: f64) -> RunStats {
+        let samples: Vec<Sample> = self
+            .samples
+            .iter()
+            .map(|s| Sample {
+                time: s.time,
+                hookload: s.hookload,
+                surface_torque: s.surface_torque,
+                wob: s.wob,
+                bit_torque: s.bit_torque,
+                top_rpm: s.top_rpm,
+                bit_rpm: s.bit_rpm,
+                bit_speed: s.bit_speed,
+                drilled: s.drilled,
+            })
+            .collect();
+        RunStats::of(&samples, from)
+    }
 }
 
 /// The full model of a meshed string.
@@ -421,6 +446,7 @@ impl FullModel {
                     wob,
                     bit_torque,
                     drilled: bottom - start_bottom,
+                    bit_speed: a.v[last],
                     largest_offset: largest,
                 });
                 progress(t.time);

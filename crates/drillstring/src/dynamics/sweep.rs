@@ -74,21 +74,35 @@ const SWEEP_OUTPUT_STEP: f64 = 0.01;
 /// ((WOB N, the string with its wall forces at that WOB)) for `duration`
 /// s, the rest of the set-up from `base`, in parallel.
 pub fn sweep(models: &[(f64, Drilling)], rpms: &[f64], base: &Controls, duration: f64, limits: &SweepLimits) -> Result<StabilityMap, ModelError> {
+    let wobs: Vec<f64> = models.iter().map(|(w, _)| *w).collect();
+    map_stability(&wobs, rpms, limits, |rpm, m| {
+        let (wob, model) = &models[m];
+        Ok(model.run(&Controls { rpm, wob: *wob, ..*base }, duration, SWEEP_OUTPUT_STEP, &mut |_| {})?.stats)
+    })
+}
+
+/// The stability map of every pair of `rpms` (rev/min) × `wobs` (N), each
+/// pair's second-half statistics from `run(rpm, index of its WOB)` (any
+/// on-bottom model), in parallel.
+pub fn map_stability(
+    wobs: &[f64],
+    rpms: &[f64],
+    limits: &SweepLimits,
+    run: impl Fn(f64, usize) -> Result<RunStats, ModelError> + Sync,
+) -> Result<StabilityMap, ModelError> {
     let mut rpms = rpms.to_vec();
     rpms.sort_by(f64::total_cmp);
-    let pairs: Vec<(usize, f64)> = (0..models.len()).flat_map(|m| rpms.iter().map(move |&r| (m, r))).collect();
+    let pairs: Vec<(usize, f64)> = (0..wobs.len()).flat_map(|m| rpms.iter().map(move |&r| (m, r))).collect();
     let points = pairs
         .par_iter()
         .map(|&(m, rpm)| {
-            let (wob, model) = &models[m];
-            let controls = Controls { rpm, wob: *wob, ..*base };
-            let run = model.run(&controls, duration, SWEEP_OUTPUT_STEP, &mut |_| {})?;
-            Ok(SweepPoint { rpm, wob: *wob, class: classify(&run.stats, limits), stats: run.stats })
+            let stats = run(rpm, m)?;
+            Ok(SweepPoint { rpm, wob: wobs[m], class: classify(&stats, limits), stats })
         })
         .collect::<Result<Vec<_>, ModelError>>()?;
-    let windows = models
+    let windows = wobs
         .iter()
-        .map(|(wob, _)| {
+        .map(|wob| {
             let mut ranges: Vec<(f64, f64)> = Vec::new();
             let mut open = false;
             for p in points.iter().filter(|p| p.wob == *wob) {
