@@ -51,6 +51,7 @@ fn full_model() -> FullModel {
         axial_damping: 5.0,
         torsional_damping: 0.2,
         lateral_damping_ratio: 0.5,
+        lateral_rho_inf: drillstring::dynamics::full::LATERAL_RHO_INF,
         static_ratio: 1.0,
         static_speed: 0.05,
         lateral_step: 0.005,
@@ -106,7 +107,8 @@ fn bench(c: &mut Criterion) {
     let controls = Controls { rpm: 120.0, wob: 100e3, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1 };
     g.bench_function("on_bottom_drilling_coupled_explicit", |b| b.iter(|| drilling.run(&controls, 10.0, 0.05, &mut |_| {}).unwrap().stats.wob_mean));
     let full = full_model();
-    let spin = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
+    let spin =
+        FullControls { rpm: 120.0, block: drillstring::dynamics::block::BlockProfile::STILL, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
     g.bench_function("full_model_with_lateral_contact_rotating_4000m", |b| b.iter(|| full.run(&spin, 10.0, 0.05, &mut |_| {}).unwrap().lateral_iterations));
     g.bench_function("implicit_generalised_alpha_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| GeneralisedAlpha::new(l, s, 0.9))));
     g.bench_function("implicit_wilson_theta_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| WilsonTheta::new(l, s, 1.4))));

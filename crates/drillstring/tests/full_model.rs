@@ -6,6 +6,7 @@ mod common;
 use common::*;
 use drillstring::beam::{StiffOptions, StiffStringModel};
 use drillstring::dynamics::bit_rock::BitLaw;
+use drillstring::dynamics::block::BlockProfile;
 use drillstring::dynamics::fatigue::SnCurve;
 use drillstring::dynamics::full::{FullControls, FullModel, FullOnBottom, FullParameters};
 
@@ -22,6 +23,7 @@ const PARAMETERS: FullParameters = FullParameters {
     axial_damping: 5.0,
     torsional_damping: 0.2,
     lateral_damping_ratio: 0.5,
+    lateral_rho_inf: drillstring::dynamics::full::LATERAL_RHO_INF,
     static_ratio: 1.0,
     static_speed: 0.05,
     lateral_step: 0.005,
@@ -33,7 +35,7 @@ const PARAMETERS: FullParameters = FullParameters {
 /// `duration` s, a sample every `output_step` s.
 fn spin(traj: &dyn wellpath::Trajectory, mesh: &Mesh, limit: f64, duration: f64, output_step: f64) -> drillstring::dynamics::full::FullRun {
     let model = FullModel::new(traj, mesh, 5.0, &PARAMETERS).unwrap();
-    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, limit), on_bottom: None };
+    let controls = FullControls { rpm: 120.0, block: BlockProfile::STILL, top_drive: TopDrive::stiff(1000.0, 5.0, limit), on_bottom: None };
     model.run(&controls, duration, output_step, &mut |_| {}).unwrap()
 }
 
@@ -70,6 +72,37 @@ fn rotating_off_bottom_settles_to_the_stiff_string() {
     );
     assert!(rel(torque, stiff.surface_torque + fluid_torque) < 0.02);
     assert!(rel(hookload, stiff.hookload) < 0.02);
+}
+
+#[test]
+fn slow_pickup_settles_to_the_stiff_string_hookload() {
+    // The same 1,900 m well and mesh, not rotating: the block picks up from
+    // hanging still, its speed ramped to 0.1 m/s over 2 s (a driller
+    // easing the brake off), static = kinetic friction 0.25. Every contact
+    // slides up at 0.1 m/s; after 20 s the hookload (mean of the last 5 s:
+    // the string's first axial mode, barely damped by the fluid, still
+    // rings by ±0.6 %) within 2 % of the stiff string's pick-up at that
+    // speed plus the fluid's drag c v L on the moving string, and the bit
+    // moving up at the block's speed within 1 %.
+    let (traj, string, hole, fluid) = jointed_test_well();
+    let l = 1900.0;
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
+    let model = FullModel::new(&traj, &mesh, 5.0, &PARAMETERS).unwrap();
+    let speed = 0.1;
+    let controls =
+        FullControls { rpm: 0.0, block: BlockProfile::Ramp { speed: -speed, ramp: 2.0 }, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
+    let run = model.run(&controls, 20.0, 0.05, &mut |_| {}).unwrap();
+    let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= 15.0).collect();
+    let (_, hookload) = tail_means_of(&tail);
+    let bit_speed = tail.iter().map(|s| s.bit_speed).sum::<f64>() / tail.len() as f64;
+    let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&LoadCase::trip_out(speed), &StiffOptions::default()).unwrap();
+    let fluid_drag = PARAMETERS.axial_damping * speed * l;
+    eprintln!(
+        "full model pick-up: hookload {hookload:.0} N (stiff {:.0} + fluid {fluid_drag:.0}), bit {bit_speed:.4} m/s, {} lateral iterations",
+        stiff.hookload, run.lateral_iterations
+    );
+    assert!(rel(hookload, stiff.hookload + fluid_drag) < 0.02);
+    assert!(rel(bit_speed, -speed) < 0.01);
 }
 
 #[path = "common/er.rs"]
@@ -164,7 +197,7 @@ fn drilling_on_bottom_settles_to_the_stiff_string_and_the_bit_law() {
     let law = BitLaw::DepthOfCut { radius: 0.108, energy: 150e6, zeta: 0.6, contact_weight: 5e3, contact_friction: 0.5 };
     let (set, hook_mass) = (40e3, 20e3);
     let bottom = FullOnBottom { bit: law, wob: set, rock_stiffness: 1e9, hook_mass, delay: 5.0, ramp: 5.0 };
-    let controls = FullControls { rpm: 120.0, block_speed: 0.0, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: Some(bottom) };
+    let controls = FullControls { rpm: 120.0, block: BlockProfile::STILL, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: Some(bottom) };
     let run = model.run(&controls, 25.0, 0.05, &mut |_| {}).unwrap();
     let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= 20.0).collect();
     let mean = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / tail.len() as f64;

@@ -44,7 +44,8 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     } else {
         (None, SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(named)?.surface_torque_n_m)
     };
-    let controls = FullControls { rpm: a.rpm, block_speed: 0.0, top_drive: shared::top_drive(d_args, mesh, torque), on_bottom };
+    let controls =
+        FullControls { rpm: a.rpm, block: drillstring::dynamics::block::BlockProfile::STILL, top_drive: shared::top_drive(d_args, mesh, torque), on_bottom };
     let bar = progress_bar((a.duration * 1e3).ceil() as u64, a.output.json);
     let started = std::time::Instant::now();
     let mut tick = |t: f64| {
@@ -205,6 +206,7 @@ pub fn model(case: &Case, mesh: &Mesh, d: &DynamicsArgs, lateral_step: f64, sn_c
         axial_damping: d.axial_damping,
         torsional_damping: d.damping,
         lateral_damping_ratio: LATERAL_DAMPING_RATIO,
+        lateral_rho_inf: drillstring::dynamics::full::LATERAL_RHO_INF,
         static_ratio: d.static_ratio,
         static_speed: d.static_speed / 60.0 * std::f64::consts::TAU * mean_contact_radius(mesh),
         lateral_step,

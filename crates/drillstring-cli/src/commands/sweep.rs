@@ -59,7 +59,8 @@ pub fn run(a: &SweepArgs) -> Result<()> {
             .map(|&w| Ok(super::simulate_full::on_bottom_at(&case, &mesh, &a.dynamics, &a.bit, w, middle, (a.slack_off_from_s, a.slack_off_s))?.0))
             .collect::<Result<Vec<_>>>()?;
         map_stability(&wobs, &rpms, &limits, |rpm, m| {
-            let controls = FullControls { rpm, block_speed: 0.0, top_drive: base.top_drive, on_bottom: Some(bottoms[m]) };
+            let controls =
+                FullControls { rpm, block: drillstring::dynamics::block::BlockProfile::STILL, top_drive: base.top_drive, on_bottom: Some(bottoms[m]) };
             Ok(full.run(&controls, a.duration, FULL_OUTPUT_STEP, &mut |_| {})?.stats(0.5 * a.duration))
         })
     } else {

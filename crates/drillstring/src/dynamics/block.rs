@@ -30,6 +30,9 @@ pub enum BlockProfile {
 }
 
 impl BlockProfile {
+    /// The block held still.
+    pub const STILL: BlockProfile = BlockProfile::Ramp { speed: 0.0, ramp: 0.0 };
+
     /// The block's speed at time `t` s.
     pub fn speed(&self, t: f64) -> f64 {
         match *self {

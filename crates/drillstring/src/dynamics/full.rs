@@ -16,6 +16,7 @@
 //! bottom deepening at the law's rate of penetration.
 
 use super::bit_rock::BitLaw;
+use super::block::BlockProfile;
 use super::drilling::{split_friction, RunStats, Sample};
 use super::fatigue::{rainflow, SnCurve};
 use super::line::{explicit_step, Friction, NodeLoads, State};
@@ -36,6 +37,10 @@ pub struct FullParameters {
     /// Mass-proportional damping of the lateral motion, as a share of
     /// critical for the first bending mode of a 30 m span.
     pub lateral_damping_ratio: f64,
+    /// Spectral radius ρ∞ of the lateral generalised-α at infinite
+    /// frequency (0 annihilates the wall's stiff contact modes in one
+    /// step; 1 keeps them undamped). [`LATERAL_RHO_INF`] is the default.
+    pub lateral_rho_inf: f64,
     /// Static over kinetic wall friction.
     pub static_ratio: f64,
     /// Sliding speed up to which the static friction holds, m/s.
@@ -45,6 +50,14 @@ pub struct FullParameters {
     /// The S–N curve of the pipe's fatigue (on the bending stress range).
     pub sn_curve: SnCurve,
 }
+
+/// The lateral integration's ρ∞: 0. The wall's penalty makes a node on
+/// it ring at ω ≈ √(k/m), 10⁴–10⁵ rad/s, ω Δt ≫ 1 at 5 ms; with ρ∞ = 0.5
+/// half of each such ringing survived a step and a node creeping onto the
+/// wall rang on it at MN (pipe moving axially: a pick-up stalled on step
+/// halvings). ρ∞ = 0 damps those in a step and keeps second order for the
+/// bending modes of interest (ω Δt ≪ 1); docs/dynamics.md.
+pub const LATERAL_RHO_INF: f64 = 0.0;
 
 /// Fatigue of a beam element over the second half of a run: the bending
 /// stress at a point of the pipe's outer fibre turning with it,
@@ -103,8 +116,9 @@ impl Reversals {
 pub struct FullControls {
     /// Top-drive set speed, rev/min.
     pub rpm: f64,
-    /// Block speed, m/s (down-hole positive; 0 holds it still). Off bottom only.
-    pub block_speed: f64,
+    /// The block's motion from the start (off bottom only; a zero speed
+    /// holds it still).
+    pub block: BlockProfile,
     /// The top drive.
     pub top_drive: TopDrive,
     /// The bit on bottom, or None for off bottom.
@@ -283,6 +297,9 @@ impl FullModel {
         if !(duration > 0.0 && output_step > 0.0 && p.lateral_step > 0.0 && duration.is_finite() && p.lateral_step.is_finite()) {
             return bad("duration, output step and lateral step must be positive".into());
         }
+        if !(0.0..=1.0).contains(&p.lateral_rho_inf) {
+            return bad(format!("the lateral integration's spectral radius must be within 0 to 1, got {}", p.lateral_rho_inf));
+        }
         if let Some(Err(m)) = controls.on_bottom.map(|b| b.validate()) {
             return bad(m);
         }
@@ -304,7 +321,7 @@ impl FullModel {
             return bad(format!("the hanging string's lateral statics did not converge (residual {:.3e} N)", rest.residual));
         }
         let damping = 2.0 * p.lateral_damping_ratio * reference_frequency(&hanging, &mass);
-        let mut lateral = LateralStepper::at_rest_in(&hanging, &rest, &mass, damping, 0.5, &options).with_modified_newton();
+        let mut lateral = LateralStepper::at_rest_in(&hanging, &rest, &mass, damping, p.lateral_rho_inf, &options).with_modified_newton();
         let mut wall_beam = lateral.wall_forces(&hanging);
         let last = n - 1;
         // On bottom the hook's mass on the top spring and the rock spring
@@ -362,7 +379,7 @@ impl FullModel {
                 }
                 let bit_speed = t.v[n];
                 match &controls.on_bottom {
-                    None => block += controls.block_speed * dt,
+                    None => block = controls.block.advance(block, a.time, dt),
                     Some(b) => {
                         // The hook: the string's pull down (with the weight
                         // lumped at the string's top node), the line's up.
