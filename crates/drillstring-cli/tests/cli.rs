@@ -1015,6 +1015,46 @@ fn simulate_full_model_settles_to_the_stiff_string() {
 }
 
 #[test]
+fn simulate_full_model_trips_a_stand_like_the_soft_string() {
+    // `simulate --model full --trip` on the small J-well: a 30 ft stand
+    // pulled at 120 ft/min (0.3 m/s² from rest, 1 s in), 20 s, not
+    // rotating. Over the second half of the stand's cruise the hookload is
+    // the soft string's pick-up at that speed plus the fluid's drag c v L
+    // within 2 % (-0.55 % when written: the static models' common limit),
+    // the bit moves up at the block's speed within 3 % (the string still
+    // stretching as the drag builds: -1.6 %); the series carries the block
+    // and bit speeds.
+    let dir = tmp("full-trip");
+    let case = data("small.toml");
+    let out = run(&[
+        "simulate",
+        case.to_str().unwrap(),
+        "--model",
+        "full",
+        "--trip",
+        "--stand",
+        "30 ft",
+        "--trip-speed",
+        "-120 ft/min",
+        "--duration",
+        "20",
+        "--json",
+        "--no-plots",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let trip = &j["trip"];
+    let get = |k: &str| trip[k].as_f64().unwrap_or_else(|| panic!("{k} in {trip}"));
+    assert!(get("cruise_samples") > 50.0, "{trip}");
+    assert!((get("cruise_hookload_mean_n") / get("steady_soft_string_hookload_n") - 1.0).abs() < 0.02, "{trip}");
+    assert!((get("cruise_bit_speed_mean_m_s") / get("trip_speed_m_s") - 1.0).abs() < 0.03, "{trip}");
+    let header = std::fs::read_to_string(dir.join("simulate.csv")).unwrap();
+    assert!(header.lines().next().unwrap().ends_with("block_speed_m_s,bit_speed_m_s"), "{header}");
+}
+
+#[test]
 fn simulate_full_model_drills_on_bottom_like_the_reduced_model() {
     // `simulate --model full --on-bottom` on the small J-well: hanging
     // still, slacked off from 2 s over 5 s to 10 klbf at 120 rpm with the

@@ -132,6 +132,28 @@ fn rotating_off_bottom_on_the_extended_reach_example_settles_to_the_stiff_string
 }
 
 #[test]
+fn slow_pickup_on_the_extended_reach_example_settles_to_the_stiff_string() {
+    // The extended-reach example as above, not rotating: the block picks
+    // up from hanging still at 0.1 m/s (ramped over 2 s). The string
+    // stretches under the building drag for about 28 s before the bit
+    // moves; over 40–50 s the hookload (mean) within 2 % of the stiff
+    // string's pick-up at that speed plus the fluid's drag c v L.
+    let (traj, string, hole, fluid) = er::er_well();
+    let bit = 22_840.0 * wellpath::units::FT;
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
+    let model = FullModel::new(&traj, &mesh, 5.0, &PARAMETERS).unwrap();
+    let speed = 0.1;
+    let controls =
+        FullControls { rpm: 0.0, block: BlockProfile::Ramp { speed: -speed, ramp: 2.0 }, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
+    let run = model.run(&controls, 50.0, 0.1, &mut |_| {}).unwrap();
+    let (_, hookload) = tail_means(&run, 40.0);
+    let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&LoadCase::trip_out(speed), &StiffOptions::default()).unwrap();
+    let fluid_drag = PARAMETERS.axial_damping * speed * (bit - mesh.nodes[0].md);
+    eprintln!("ER full model pick-up: hookload {hookload:.0} N (stiff {:.0} + fluid {fluid_drag:.0})", stiff.hookload);
+    assert!(rel(hookload, stiff.hookload + fluid_drag) < 0.02);
+}
+
+#[test]
 fn rotating_bending_fatigue_in_a_build_meets_the_closed_form() {
     // Plain 5-in pipe (no tool joints) through a 3°/30 m build (300–900 m,
     // to 60°) and a 2,100 m tangent, rotated at 120 rpm from rest for 40 s.
@@ -191,11 +213,27 @@ fn drilling_on_bottom_settles_to_the_stiff_string_and_the_bit_law() {
     pipe.joint_length = Some(9.4);
     pipe.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
     let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 0.1651, 0.0714, 90.0, 1330.0), pipe]).unwrap();
+    drills_like_the_stiff_string(&traj, &string, &hole, &fluid, 40e3);
+}
+
+#[test]
+fn plain_pipe_drilling_on_bottom_settles_to_the_stiff_string() {
+    // The same with the 1,900 m well's plain jointed pipe down to the bit
+    // and 60 kN set: the lower pipe in compression at 60°, as the
+    // collars' test otherwise (before the lateral step's ρ∞ went to 0 the
+    // full model stalled here, every lateral step halved).
+    let (traj, string, hole, fluid) = jointed_test_well();
+    drills_like_the_stiff_string(&traj, &string, &hole, &fluid, 60e3);
+}
+
+/// The 1,900 m well's `string` drilling on bottom from hanging still to a
+/// set `set` N, checked as `drilling_on_bottom_settles_to_the_stiff_string_and_the_bit_law` says.
+fn drills_like_the_stiff_string(traj: &wellpath::MinCurve, string: &DrillString, hole: &Hole, fluid: &Fluid, set: f64) {
     let l = 1900.0;
-    let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let model = FullModel::new(&traj, &mesh, 5.0, &PARAMETERS).unwrap();
+    let mesh = Mesh::build(traj, string, hole, fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
+    let model = FullModel::new(traj, &mesh, 5.0, &PARAMETERS).unwrap();
     let law = BitLaw::DepthOfCut { radius: 0.108, energy: 150e6, zeta: 0.6, contact_weight: 5e3, contact_friction: 0.5 };
-    let (set, hook_mass) = (40e3, 20e3);
+    let hook_mass = 20e3;
     let bottom = FullOnBottom { bit: law, wob: set, rock_stiffness: 1e9, hook_mass, delay: 5.0, ramp: 5.0 };
     let controls = FullControls { rpm: 120.0, block: BlockProfile::STILL, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: Some(bottom) };
     let run = model.run(&controls, 25.0, 0.05, &mut |_| {}).unwrap();
@@ -208,7 +246,7 @@ fn drilling_on_bottom_settles_to_the_stiff_string_and_the_bit_law() {
     let drag = PARAMETERS.axial_damping * l * law.rate_of_penetration(wob, omega);
     let (torque, hookload) = tail_means_of(&tail);
     let load = LoadCase::rotary_drilling(wob, law.torque(wob, omega), 120.0, law.rate_of_penetration(wob, omega));
-    let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&load, &StiffOptions::default()).unwrap();
+    let stiff = StiffStringModel::new(traj, &mesh).unwrap().solve(&load, &StiffOptions::default()).unwrap();
     let fluid_torque = PARAMETERS.torsional_damping * omega * l;
     let hook_weight = hook_mass * drillstring::GRAVITY;
     let weight: f64 = model.chains.gravity.iter().sum::<f64>() + model.chains.top_weight;

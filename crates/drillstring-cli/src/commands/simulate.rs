@@ -44,7 +44,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     if a.on_bottom && a.model != DynamicsModel::Full {
         return on_bottom(a, &case, &mesh);
     }
-    if a.trip {
+    if a.trip && a.model != DynamicsModel::Full {
         return super::simulate_trip::run(a, &case, &mesh);
     }
     if a.model == DynamicsModel::Full {

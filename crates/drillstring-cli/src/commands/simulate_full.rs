@@ -4,7 +4,8 @@
 //! rotating pipe), the string hanging still and the top drive started from
 //! rest to `--rpm`; with `--on-bottom` the hook slacked off onto the bit
 //! (the bit–rock law) to `--wob` from `--slack-off-from-s` over
-//! `--slack-off-s`. Writes the time
+//! `--slack-off-s`; with `--trip` a stand pulled or run (the block's
+//! stand profile, not rotating). Writes the time
 //! series, the wall force along the string at the end, a summary and plots.
 
 use super::drilling as shared;
@@ -17,8 +18,9 @@ use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use crate::units::Quantity;
 use anyhow::Result;
+use drillstring::dynamics::block::BlockProfile;
 use drillstring::dynamics::fatigue::SnCurve;
-use drillstring::dynamics::full::{FullControls, FullModel, FullOnBottom, FullParameters};
+use drillstring::dynamics::full::{FullControls, FullModel, FullOnBottom, FullParameters, FullSample};
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::{LoadCase, SoftStringModel};
 use serde_json::json;
@@ -44,8 +46,24 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     } else {
         (None, SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&LoadCase::rotate_off_bottom(a.rpm)).map_err(named)?.surface_torque_n_m)
     };
-    let controls =
-        FullControls { rpm: a.rpm, block: drillstring::dynamics::block::BlockProfile::STILL, top_drive: shared::top_drive(d_args, mesh, torque), on_bottom };
+    // Tripping: the stand's profile at the block, not rotating; the soft
+    // string's tension at the surface at the stand's speed (with the
+    // fluid's drag on the moving string) to compare the cruise with.
+    let trip = if a.trip {
+        let (profile, stand, speed) = super::simulate_trip::stand_profile(a)?;
+        let load = if speed < 0.0 { LoadCase::trip_out(-speed) } else { LoadCase::trip_in(speed) };
+        let soft = SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&load).map_err(named)?;
+        let length = mesh.nodes.last().map_or(0.0, |n| n.md) - mesh.nodes[0].md;
+        Some(Trip { profile, stand, speed, steady: soft.top_tension_n - d_args.axial_damping * speed * length })
+    } else {
+        None
+    };
+    let controls = FullControls {
+        rpm: if trip.is_some() { 0.0 } else { a.rpm },
+        block: trip.as_ref().map_or(BlockProfile::STILL, |t| t.profile),
+        top_drive: shared::top_drive(d_args, mesh, torque),
+        on_bottom,
+    };
     let bar = progress_bar((a.duration * 1e3).ceil() as u64, a.output.json);
     let started = std::time::Instant::now();
     let mut tick = |t: f64| {
@@ -65,10 +83,19 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     if on_bottom.is_some() {
         columns.extend([("wob_n", 1), ("bit_torque_n_m", 1), ("drilled_m", 5)]);
     }
+    if trip.is_some() {
+        columns.extend([("block_speed_m_s", 5), ("bit_speed_m_s", 5)]);
+    }
     let mut series = TimeSeries::new(&columns);
     for r in &run.samples {
-        let row = [r.time, r.hookload, r.surface_torque, r.top_rpm, r.bit_rpm, r.wall_force, r.largest_offset, r.wob, r.bit_torque, r.drilled];
-        series.push(&row[..columns.len()]);
+        let mut row = vec![r.time, r.hookload, r.surface_torque, r.top_rpm, r.bit_rpm, r.wall_force, r.largest_offset];
+        if on_bottom.is_some() {
+            row.extend([r.wob, r.bit_torque, r.drilled]);
+        }
+        if let Some(t) = &trip {
+            row.extend([t.profile.speed(r.time), r.bit_speed]);
+        }
+        series.push(&row);
     }
     series.write(&a.output.out, "simulate", a.arrow)?;
     write_streamed(&a.output.out.join("simulate_wall_force.csv"), |w| {
@@ -93,7 +120,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         .map(|f| json!({"md_m": f.md, "largest_stress_range_pa": f.largest_range, "damage": f.damage, "life_h": f.life / 3600.0}))
         .collect();
     let half: Vec<_> = run.samples.iter().filter(|s| s.time >= 0.5 * a.duration).collect();
-    let mean = |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64| half.iter().map(|s| f(s)).sum::<f64>() / half.len().max(1) as f64;
+    let mean = |f: &dyn Fn(&FullSample) -> f64| half.iter().map(|s| f(s)).sum::<f64>() / half.len().max(1) as f64;
     let (bit_min, bit_max) = half.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| (lo.min(s.bit_rpm), hi.max(s.bit_rpm)));
     let bit_mean = mean(&|s| s.bit_rpm);
     let span = half.last().zip(half.first()).map_or(0.0, |(l, f)| l.time - f.time);
@@ -103,11 +130,19 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
             "bit_torque_mean_n_m": mean(&|s| s.bit_torque),
             "rop_mean_m_s": if span > 0.0 { half.last().zip(half.first()).map_or(0.0, |(l, f)| (l.drilled - f.drilled) / span) } else { 0.0 }})
     });
+    let tripping = trip.as_ref().map(|t| {
+        let cruise = t.cruise(&run.samples);
+        let n = cruise.len().max(1) as f64;
+        json!({"stand_m": t.stand, "trip_speed_m_s": t.speed, "cruise_samples": cruise.len(),
+            "cruise_hookload_mean_n": cruise.iter().map(|s| s.hookload).sum::<f64>() / n,
+            "cruise_bit_speed_mean_m_s": cruise.iter().map(|s| s.bit_speed).sum::<f64>() / n,
+            "steady_soft_string_hookload_n": t.steady})
+    });
     let summary = json!({
         "case": case.title, "model": "full: axial and torsional chains with the stiff string's lateral beam in time",
         "integrator": "chains explicit, lateral implicit generalised-α", "chain_elements": model.chains.torsion.len(),
         "chain_step_s": run.chain_step, "lateral_step_s": a.lateral_step, "lateral_iterations": run.lateral_iterations,
-        "duration_s": a.duration, "wall_s": wall_s, "real_time_factor": a.duration / wall_s.max(1e-9), "set_rpm": a.rpm, "on_bottom": drilling,
+        "duration_s": a.duration, "wall_s": wall_s, "real_time_factor": a.duration / wall_s.max(1e-9), "set_rpm": controls.rpm, "on_bottom": drilling, "trip": tripping,
         "second_half": {"surface_torque_mean_n_m": mean(&|s| s.surface_torque), "hookload_mean_n": mean(&|s| s.hookload),
             "wall_force_mean_n": mean(&|s| s.wall_force), "bit_rpm_min": bit_min, "bit_rpm_max": bit_max, "bit_rpm_mean": bit_mean,
             "stick_slip_index": if bit_mean > 0.0 { (bit_max - bit_min) / (2.0 * bit_mean) } else { f64::NAN }},
@@ -116,8 +151,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     write_file(&a.output.out.join("simulate.json"), &serde_json::to_string_pretty(&without_nulls(summary.clone()))?)?;
     let d = Display::new(a.output.units);
     if !a.output.no_plots {
-        let series =
-            |f: &dyn Fn(&drillstring::dynamics::full::FullSample) -> f64, label: &str, color: usize| Series::line(&run.samples, |r| r.time, f, label, color);
+        let series = |f: &dyn Fn(&FullSample) -> f64, label: &str, color: usize| Series::line(&run.samples, |r| r.time, f, label, color);
         let chart = Chart::time;
         plot::write_panels(
             &a.output.out.join("simulate_time"),
@@ -152,8 +186,14 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
             case.title,
             model.chains.torsion.len(),
             run.wall_force.len(),
-            if on_bottom.is_some() { "drilling" } else { "rotating off bottom" },
-            a.rpm,
+            if on_bottom.is_some() {
+                "drilling"
+            } else if trip.is_some() {
+                "tripping a stand"
+            } else {
+                "rotating off bottom"
+            },
+            controls.rpm,
             a.duration,
             a.duration / wall_s.max(1e-9)
         );
@@ -166,6 +206,15 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
             t = d.torque.0,
             f = d.force.0
         );
+        if let Some(v) = &tripping {
+            outln!(
+                "  cruise: hookload {} {f} (soft string at that speed with the fluid's drag {}), bit {} m/s",
+                cell(d.force(v["cruise_hookload_mean_n"].as_f64().unwrap_or(f64::NAN)), 1),
+                cell(d.force(v["steady_soft_string_hookload_n"].as_f64().unwrap_or(f64::NAN)), 1),
+                cell(v["cruise_bit_speed_mean_m_s"].as_f64().unwrap_or(f64::NAN), 4),
+                f = d.force.0
+            );
+        }
         if on_bottom.is_some() {
             outln!(
                 "  on bottom: WOB {} {f}, torque on bit {} {t}",
@@ -177,6 +226,27 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// A stand pulled or run by the full model.
+struct Trip {
+    profile: BlockProfile,
+    /// Stand length, m.
+    stand: f64,
+    /// Travel speed, m/s (negative pulls out).
+    speed: f64,
+    /// The soft string's tension at the surface at that speed with the
+    /// fluid's drag on the moving string, N.
+    steady: f64,
+}
+
+impl Trip {
+    /// The samples of the second half of the stand's cruise (the block at
+    /// its travel speed).
+    fn cruise<'a>(&self, samples: &'a [FullSample]) -> Vec<&'a FullSample> {
+        let cruising: Vec<&FullSample> = samples.iter().filter(|s| self.profile.speed(s.time) == self.speed).collect();
+        cruising[cruising.len() / 2..].to_vec()
+    }
 }
 
 /// The S–N curve of the arguments, σᵐ N = C on the stress range (by

@@ -24,12 +24,21 @@ use drillstring::mesh::Mesh;
 use drillstring::soft_string::{LoadCase, SoftStringModel};
 use serde_json::json;
 
-pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
+/// The stand of the arguments (`--stand`, `--trip-speed`, `--trip-accel`)
+/// as the block's profile, starting 1 s in; its length (m) and speed (m/s).
+pub fn stand_profile(a: &SimulateArgs) -> Result<(BlockProfile, f64, f64)> {
     let stand = parse(&a.stand, Quantity::Length).map_err(|m| anyhow::anyhow!("--stand: {m}"))?;
     let speed = parse(&a.trip_speed, Quantity::Speed).map_err(|m| anyhow::anyhow!("--trip-speed: {m}"))?;
-    if stand.is_nan() || stand <= 0.0 || speed == 0.0 || a.trip_accel.is_nan() || a.trip_accel <= 0.0 || a.viscosity_mpa_s.is_nan() || a.viscosity_mpa_s <= 0.0
-    {
-        anyhow::bail!("--stand, --trip-accel and --viscosity-mpa-s must be positive and --trip-speed not zero");
+    if stand.is_nan() || stand <= 0.0 || speed.is_nan() || speed == 0.0 || a.trip_accel.is_nan() || a.trip_accel <= 0.0 {
+        anyhow::bail!("--stand and --trip-accel must be positive and --trip-speed not zero");
+    }
+    Ok((BlockProfile::Stand { length: stand, speed, accel: a.trip_accel, start: 1.0 }, stand, speed))
+}
+
+pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
+    let (profile, stand, speed) = stand_profile(a)?;
+    if a.viscosity_mpa_s.is_nan() || a.viscosity_mpa_s <= 0.0 {
+        anyhow::bail!("--viscosity-mpa-s must be positive, got {}", a.viscosity_mpa_s);
     }
     let named = |e: drillstring::error::ModelError| anyhow::anyhow!("{}: {e}", case.file);
     let d_args = &a.dynamics;
@@ -67,7 +76,6 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         })
         .collect();
     let end = if a.open_end { PipeEnd::Open } else { PipeEnd::Closed };
-    let profile = BlockProfile::Stand { length: stand, speed, accel: a.trip_accel, start: 1.0 };
     let mut s = State::hanging(line, &chains.gravity);
     let damping: Vec<f64> = (0..n).map(|i| d_args.axial_damping * 0.5 * (line.length[i] + line.length.get(i + 1).copied().unwrap_or(0.0))).collect();
     let dt = line.stable_step();
