@@ -117,8 +117,8 @@ pub struct SimulateArgs {
     /// Model: the reduced chains (off bottom the torsional chain), or the full model (the chains with the stiff string's lateral beam in time, wall contact), off or on bottom.
     #[arg(long, value_enum, default_value_t = DynamicsModel::Reduced)]
     pub model: DynamicsModel,
-    /// Step of the full model's lateral integration, s.
-    #[arg(long, default_value_t = 0.005)]
+    /// Step of the full model's lateral integration, s (the chains' exchange with the beam; 10 ms resolves lateral motion to about 10 Hz).
+    #[arg(long, default_value_t = 0.01)]
     pub lateral_step: f64,
     /// Fatigue (full model): the S–N curve's exponent m in σᵐ N = C.
     #[arg(long, default_value_t = 3.0)]
@@ -171,7 +171,7 @@ pub struct SweepArgs {
     #[arg(long, value_enum, default_value_t = DynamicsModel::Reduced)]
     pub model: DynamicsModel,
     /// Full model: step of the lateral integration, s.
-    #[arg(long, default_value_t = 0.005)]
+    #[arg(long, default_value_t = 0.01)]
     pub lateral_step: f64,
     /// Full model: the time from the start to the slack-off onto the bit, s.
     #[arg(long, default_value_t = 5.0)]

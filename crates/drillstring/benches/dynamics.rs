@@ -54,7 +54,7 @@ fn full_model() -> FullModel {
         lateral_rho_inf: drillstring::dynamics::full::LATERAL_RHO_INF,
         static_ratio: 1.0,
         static_speed: 0.05,
-        lateral_step: 0.005,
+        lateral_step: 0.01,
         sn_curve: SN,
     };
     FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap()

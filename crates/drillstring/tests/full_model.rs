@@ -17,7 +17,7 @@ use drillstring::prelude::*;
 
 /// The full model's settings of these tests: fluid damping 5 N·s/m² axial
 /// and 0.2 N·m·s/m torsional, lateral damping half of critical for a 30 m
-/// span, static = kinetic friction regularised below 5 cm/s, 5 ms lateral
+/// span, static = kinetic friction regularised below 5 cm/s, 10 ms lateral
 /// steps, chain elements of at least 5 m.
 const PARAMETERS: FullParameters = FullParameters {
     axial_damping: 5.0,
@@ -26,7 +26,7 @@ const PARAMETERS: FullParameters = FullParameters {
     lateral_rho_inf: drillstring::dynamics::full::LATERAL_RHO_INF,
     static_ratio: 1.0,
     static_speed: 0.05,
-    lateral_step: 0.005,
+    lateral_step: 0.01,
     sn_curve: SN,
 };
 

@@ -59,6 +59,12 @@ pub struct FullParameters {
 /// bending modes of interest (ω Δt ≪ 1); docs/dynamics.md.
 pub const LATERAL_RHO_INF: f64 = 0.0;
 
+/// Residual tolerance of a lateral step's Newton solve, relative to the
+/// largest nodal load (10⁻⁶: a step's force error far below any friction
+/// or wall force; 10⁻⁷ cost a tenth more iterations for the same runs to
+/// 10⁻⁵).
+pub const LATERAL_STEP_TOLERANCE: f64 = 1e-6;
+
 /// Fatigue of a beam element over the second half of a run: the bending
 /// stress at a point of the pipe's outer fibre turning with it,
 /// σ = (M₁ cos φ + M₂ sin φ)/Z (φ the pipe's rotation, Z = I/c),
@@ -313,7 +319,7 @@ impl FullModel {
         let tension_at_beam = |a: &State| -> Vec<f64> { self.element_of.iter().map(|&e| -axial.element_force(&a.u, a.top, e)).collect() };
         let radius = self.beam.node_contact_radius();
         let mass = self.beam.element_mass();
-        let options = LateralOptions { tolerance: 1e-7, ..LateralOptions::default() };
+        let options = LateralOptions { tolerance: LATERAL_STEP_TOLERANCE, ..LateralOptions::default() };
         let still = vec![0.0; radius.len()];
         let hanging = self.beam.lateral_problem(&tension_at_beam(&a), &still);
         let rest = hanging.solve(None, &options);
