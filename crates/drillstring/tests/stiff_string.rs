@@ -127,22 +127,56 @@ fn time_integration_and_direct_newton_agree() {
     // 60°, a 600 m tangent and a 2°/30 m drop-turn, picked up, rotated off
     // bottom and drilled with 100 kN WOB. Hookload and torque within 1 %,
     // per-joint wall force (sum over the tool joint's nodes) within 5 % on
-    // every joint carrying more than 5 % of the largest.
+    // every joint carrying more than 1 % of the largest (measured: hookload
+    // 2·10⁻⁵, torque 10⁻⁶, joints 1.2, 3.6, 1.6 %).
     let (traj, string, hole, fluid) = jointed_test_well();
-    let l = 1900.0;
-    let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions::default()).unwrap();
-    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, 1900.0, &MeshOptions::default()).unwrap();
+    let loads = [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(120.0), LoadCase::rotary_drilling(100e3, 5e3, 120.0, 0.005)];
+    routes_agree(&traj, &mesh, &loads, 150);
+}
+
+#[path = "common/er.rs"]
+mod er;
+
+#[test]
+fn time_integration_and_direct_newton_agree_on_the_extended_reach_well() {
+    // The same on the seed-001 extended-reach well (bit at 22,840 ft, its
+    // planned trajectory and Table 1 string, 1 m mesh: 7,000 m, about
+    // 8,000 nodes), picked up, rotated off bottom and drilled with 100 kN
+    // (slacking off, the string locks at that depth). Same tolerances
+    // (measured: hookload 4·10⁻⁵, torque < 10⁻⁵, joints 0.10, 0.76,
+    // 0.96 % over 194, 93 and 62 joints). The mesh without extra nodes at
+    // the joints' ends: with them a rotating tool joint in the near-vertical
+    // hole at 497 m settles so slowly that at 10⁻⁴ J its two nodes carry
+    // 4,315 N against Newton's 376 (5·10⁻⁸ m of penetration apart).
+    let (traj, string, hole, fluid) = er::er_well();
+    let bit = 22_840.0 * wellpath::units::FT;
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions { step: 1.0, joint_nodes: false }).unwrap();
+    let loads = [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(120.0), LoadCase::rotary_drilling(100e3, 10e3, 120.0, 0.005)];
+    routes_agree(&traj, &mesh, &loads, 60);
+}
+
+/// Both routes on `mesh` for each of `loads`: hookload and torque within
+/// 1 %, per-joint wall force (the sum over the nodes within 0.26 m of a
+/// connection) within 5 % on every joint carrying more than 1 % of the
+/// largest, at least `joints` such joints.
+fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize) {
+    let model = StiffStringModel::new(traj, mesh).unwrap();
     let connections: Vec<f64> = mesh.elements.windows(2).zip(&mesh.nodes[1..]).filter(|(p, _)| p[0].joint != p[1].joint).map(|(_, n)| n.md).collect();
     let per_joint = |r: &StiffResult| -> Vec<f64> {
         connections.iter().map(|&c| r.nodes.iter().filter(|n| (n.md - c).abs() <= 0.26).map(|n| n.wall_force).sum()).collect()
     };
-    for load in [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(120.0), LoadCase::rotary_drilling(100e3, 5e3, 120.0, 0.005)] {
-        let direct = model.solve(&load, &StiffOptions::default()).unwrap();
+    for load in loads {
+        let direct = model.solve(load, &StiffOptions::default()).unwrap();
         // The outer fixed point to 10⁻⁴ of the string's weight: the dynamic
-        // route stops at rest (0.01 J), not at a residual.
+        // route stops at rest (10⁻⁴ J), not at a residual.
         let timed =
-            model.solve_by(&load, &StiffOptions { tolerance: 1e-4, ..StiffOptions::default() }, Route::TimeIntegration(DynamicOptions::default())).unwrap();
+            model.solve_by(load, &StiffOptions { tolerance: 1e-4, ..StiffOptions::default() }, Route::TimeIntegration(DynamicOptions::default())).unwrap();
         assert!(timed.solver.time_steps > 0);
+        eprintln!(
+            "{}: hookload {:.0} (time, {} steps) vs {:.0} (Newton), torque {:.0} vs {:.0}",
+            load.name, timed.hookload, timed.solver.time_steps, direct.hookload, timed.surface_torque, direct.surface_torque
+        );
         assert!(rel(timed.hookload, direct.hookload) < 0.01, "{}: hookload {} (time) vs {} (Newton)", load.name, timed.hookload, direct.hookload);
         if direct.surface_torque > 1.0 {
             assert!(rel(timed.surface_torque, direct.surface_torque) < 0.01, "{}: torque {} vs {}", load.name, timed.surface_torque, direct.surface_torque);
@@ -150,13 +184,16 @@ fn time_integration_and_direct_newton_agree() {
         let (a, b) = (per_joint(&direct), per_joint(&timed));
         let largest = a.iter().copied().fold(0.0, f64::max);
         let mut compared = 0;
+        let mut worst = 0.0f64;
         for ((c, fa), fb) in connections.iter().zip(&a).zip(&b) {
-            if *fa > 0.05 * largest {
+            if *fa > 0.01 * largest {
                 assert!((fa - fb).abs() < 0.05 * fa, "{}: joint at {c:.1} m: {fa} N (Newton) vs {fb} N (time)", load.name);
+                worst = worst.max((fa - fb).abs() / fa);
                 compared += 1;
             }
         }
-        assert!(compared > 50, "{}: {compared} joints compared", load.name);
+        eprintln!("{}: {compared} joints compared, largest difference {:.2} %", load.name, 100.0 * worst);
+        assert!(compared >= joints, "{}: {compared} joints compared", load.name);
     }
 }
 

@@ -17,9 +17,11 @@ pub struct DynamicOptions {
     /// Kinetic energy below which the beam is at rest, J (default 10⁻⁴ J;
     /// seed 000's 0.01 J stops a rotating string's climb up the wall early).
     pub kinetic_energy_threshold: f64,
-    /// Spectral radius at infinite frequency of generalised-α (0 to 1; 0.5
-    /// damps the wall's contact chatter within a few steps, keeps the
-    /// span modes).
+    /// Spectral radius at infinite frequency of generalised-α (0 to 1;
+    /// default 0: the wall's stiff contact modes, ω Δt ≫ 1, damped in one
+    /// step — at 0.5 half of each ringing survived a step and the route
+    /// took twice the steps' Newton work; the bending modes, ω Δt ≲ 1,
+    /// barely touched).
     pub rho_infinity: f64,
     /// Steps allowed.
     pub max_steps: usize,
@@ -30,7 +32,7 @@ impl Default for DynamicOptions {
         DynamicOptions {
             lateral: LateralOptions { tolerance: 1e-7, ..LateralOptions::default() },
             kinetic_energy_threshold: 1e-4,
-            rho_infinity: 0.5,
+            rho_infinity: 0.0,
             max_steps: 20_000,
         }
     }
