@@ -7,6 +7,7 @@ mod er;
 
 use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, Line, LineSection, NodeLoads, State, WilsonTheta};
 use drillstring::dynamics::string_chain::string_chains;
+use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::prelude::*;
 use er::er_well;
 use std::f64::consts::{PI, TAU};
@@ -823,4 +824,97 @@ fn trip_pressure_splits_and_follows_the_moving_string() {
     eprintln!("stand: swab in cruise {mean:.0} Pa (steady {steady:.0}), peak {peak:.0} Pa, at rest {last:.2} Pa");
     assert!((mean / steady - 1.0).abs() < 0.01);
     assert!(peak < steady && last.abs() < 1e-3 * steady.abs());
+}
+
+#[test]
+fn a_top_drive_reflects_torsional_waves_as_its_impedance_predicts() {
+    // A wave packet of 1 Hz torsional waves (Gaussian envelope, σ = 1.5
+    // wavelengths) runs up 5-in pipe (10 m elements) into a top drive held
+    // at zero speed by its controller. At a station 2 km down the up- and
+    // down-going waves are split by the characteristics, v ∓ T/Z (T = −GJ
+    // θ′, tension positive; the torque taken at the step's middle, where
+    // semi-implicit Euler's velocities are), and the reflected share of
+    // the energy is compared with the closed form ∫ |r(ω)|² S(ω) dω /
+    // ∫ S(ω) dω, r = (Z − Z_td)/(Z + Z_td), Z_td = k_p + i(ωJ − k_i/ω), S
+    // the packet's Gaussian spectrum (docs/dynamics.md, "Top drive"): within
+    // 0.002 of the incident energy (measured: 4·10⁻⁴ at most) for a
+    // 1,000 kg·m² top drive under the stiff controller (|r(ω₀)| = 0.945),
+    // soft torque with a slow integral (0.995: the inertia still reflects)
+    // and soft torque tuned to 1 Hz (k_i = J ω₀², r(ω₀) = 0: half the
+    // packet's energy, its spectrum's wings, still comes back), and for
+    // the limits of a light top (1 kg·m²) that is free (r = 1), a matched
+    // damper (k_p = Z) and half of one (r = 1/3). The incident energy is
+    // the packet's (1 %).
+    let (od, id) = (0.127f64, 0.108_61f64);
+    let j = PI / 32.0 * (od.powi(4) - id.powi(4));
+    let (c, z) = ((G / RHO).sqrt(), j * (G * RHO).sqrt());
+    let omega0 = TAU;
+    let k0 = omega0 / c;
+    let sigma = 1.5 * TAU / k0;
+    // The station above the packet, the packet 4σ below it; the run lasts
+    // until the reflected packet's tail has passed the station and 25 s
+    // more (the tuned top drive is a resonator, J against k_i, that rings
+    // down over 2J/(k_p + Z) = 3.4 s), and the string reaches far enough
+    // below the packet (4.5σ and 40 km) that nothing comes back up from
+    // its bottom within the run.
+    let (h, station, ring_down) = (10.0, 2_000.0, 25.0);
+    let x0 = station + 4.0 * sigma;
+    let elements = ((x0 + 4.5 * sigma + 40_000.0) / h).ceil() as usize;
+    let length = elements as f64 * h;
+    let packet = |x: f64| (-(x - x0).powi(2) / (2.0 * sigma * sigma)).exp() * (k0 * (x - x0)).cos();
+    let inertia = 1000.0;
+    let controllers = [
+        ("stiff", TopDrive::stiff(inertia, 5.0, 1e9)),
+        ("soft torque", TopDrive::soft_torque(inertia, z, 0.5, 1e9)),
+        ("soft torque tuned to 1 Hz", TopDrive::soft_torque_tuned(inertia, z, omega0, 1e9)),
+        ("free light", TopDrive { inertia: 1.0, kp: 0.0, ki: 0.0, torque_limit: 1e9, integral: 0.0 }),
+        ("matched light", TopDrive { inertia: 1.0, kp: z, ki: 0.0, torque_limit: 1e9, integral: 0.0 }),
+        ("half light", TopDrive { inertia: 1.0, kp: 0.5 * z, ki: 0.0, torque_limit: 1e9, integral: 0.0 }),
+    ];
+    for (name, mut td) in controllers {
+        let line = Line::new(&[LineSection { length, stiffness: G * j, inertia: RHO * j, elements }], 0.0).unwrap().with_top_node(td.inertia, 0.0);
+        let mut s = State::at_rest(&line);
+        // Up-going, θ = f(x + ct): v = c f′ = packet, θ = ∫ packet / c from the bottom.
+        let mut angle = 0.0;
+        for i in (1..line.len()).rev() {
+            let x = i as f64 * h;
+            s.v[i] = packet(x);
+            angle -= packet(x) * h / c;
+            s.u[i] = angle;
+        }
+        let launched: f64 = s.v.iter().map(|v| v * v * h / c).sum();
+        let m = (station / h) as usize;
+        let dt = 0.9 * line.stable_step();
+        let steps = (((x0 + station + 4.0 * sigma) / c + ring_down) / dt) as usize;
+        let (mut up, mut down) = (0.0, 0.0);
+        let mut external = vec![0.0; line.len()];
+        let mut work = Vec::new();
+        // The step's velocities are at its middle (semi-implicit Euler): the
+        // torque there is the mean of the torques before and after it.
+        let mut before = line.element_force(&s.u, s.top, m + 1);
+        for _ in 0..steps {
+            external[0] = td.torque(0.0, s.v[0], dt);
+            explicit_step(&line, &mut s, dt, 0.0, &NodeLoads { external: &external, ..NodeLoads::default() }, &mut work);
+            let v = 0.5 * (s.v[m] + s.v[m + 1]);
+            let after = line.element_force(&s.u, s.top, m + 1);
+            let t = 0.5 * (before + after);
+            before = after;
+            up += (0.5 * (v - t / z)).powi(2) * dt;
+            down += (0.5 * (v + t / z)).powi(2) * dt;
+        }
+        // The packet's spectrum in ω: Gaussian about ω₀ of width c/σ.
+        let width = c / sigma;
+        let (mut num, mut den) = (0.0, 0.0);
+        let count = 4000;
+        for q in 0..=count {
+            let w = omega0 + width * (-6.0 + 12.0 * q as f64 / count as f64);
+            let weight = (-(w - omega0).powi(2) / (width * width)).exp();
+            num += weight * td.reflection(z, w).powi(2);
+            den += weight;
+        }
+        let expected = num / den;
+        eprintln!("{name}: incident {up:.4e} (launched {launched:.4e}), reflected share {:.5} vs {expected:.5}, |r(ω₀)| {:.4}", down / up, td.reflection(z, omega0));
+        assert!((up / launched - 1.0).abs() < 0.01, "{name}: incident {up} vs launched {launched}");
+        assert!((down / up - expected).abs() < 0.002, "{name}: reflected share {} vs {expected}", down / up);
+    }
 }

@@ -35,6 +35,27 @@ impl TopDrive {
         TopDrive { inertia, kp: impedance, ki: impedance * integral_rate, torque_limit, integral: 0.0 }
     }
 
+    /// Soft torque tuned to the frequency `frequency` (rad/s, the string's
+    /// stick-slip mode): kp = `impedance` as in [`TopDrive::soft_torque`]
+    /// and ki = J ω₀², so that the integral's stiffness cancels the top
+    /// drive's inertia at ω₀ — the top's impedance k_p + i(ωJ − k_i/ω) is
+    /// then the string's own, real Z, and a torsional wave at ω₀ arriving
+    /// at the top is absorbed, not reflected (reflection coefficient
+    /// (Z − Z_td)/(Z + Z_td) = 0; derivation in `docs/dynamics.md`).
+    pub fn soft_torque_tuned(inertia: f64, impedance: f64, frequency: f64, torque_limit: f64) -> TopDrive {
+        TopDrive { inertia, kp: impedance, ki: inertia * frequency * frequency, torque_limit, integral: 0.0 }
+    }
+
+    /// The reflection coefficient of a torsional wave of frequency `omega`
+    /// (rad/s) arriving at this top drive along pipe of impedance
+    /// `impedance` (N·m·s): |Z − Z_td| / |Z + Z_td| with Z_td = k_p +
+    /// i(ωJ − k_i/ω) (the torque per unit speed the top drive opposes to a
+    /// small harmonic motion about its set speed).
+    pub fn reflection(&self, impedance: f64, omega: f64) -> f64 {
+        let reactance = omega * self.inertia - self.ki / omega;
+        ((impedance - self.kp).powi(2) + reactance * reactance).sqrt() / ((impedance + self.kp).powi(2) + reactance * reactance).sqrt()
+    }
+
     /// The motor torque for set speed `set` and top-drive speed `speed`
     /// (rad/s) over a step of `dt` s; the integral is frozen while the
     /// torque is limited (anti-windup).
