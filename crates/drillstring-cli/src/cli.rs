@@ -226,6 +226,9 @@ pub struct DynamicsArgs {
     /// Soft torque's integral rate k_i/k_p, 1/s (well below the string's first torsional frequency).
     #[arg(long, default_value_t = 0.5)]
     pub soft_torque_rate: f64,
+    /// Tuned soft torque's frequency, Hz (default the string's first torsional mode with the top held; the stick-slip period is longer).
+    #[arg(long)]
+    pub soft_torque_hz: Option<f64>,
 }
 
 /// A top-drive speed controller.
@@ -235,6 +238,8 @@ pub enum Controller {
     Stiff,
     /// Soft torque: k_p the top pipe's torsional impedance ρcJ (waves arriving at the top absorbed), k_i = k_p × --soft-torque-rate.
     SoftTorque,
+    /// Soft torque tuned to the string's first torsional mode (top held): k_p = ρcJ, k_i = J ω₀² (the top drive's inertia cancelled at ω₀, so the stick-slip mode's waves are absorbed).
+    SoftTorqueTuned,
 }
 
 /// The bit–rock law and the rock under the bit.

@@ -871,6 +871,17 @@ fn simulate_rotates_the_string_off_bottom() {
     let slipping = run_sim(&["--static-ratio", "1.5", "--static-speed", "35"]);
     let half = &slipping["second_half"];
     assert!(half["stick_slip_index"].as_f64().unwrap() > 0.5 && half["bit_rpm_min"].as_f64().unwrap() <= 0.01, "{half}");
+    // The same stick-slip under soft torque (measured, not a closed form:
+    // index 1.62 → 0.24, the bit no longer stopping) and under soft torque
+    // tuned to 0.1 Hz, below the stick-slip's 0.22 Hz (cured: index 0.001;
+    // tuned to 0.2 Hz it is 0.60, to the first mode 1.77).
+    let slip = ["--static-ratio", "1.5", "--static-speed", "35"];
+    let soft_slip = run_sim(&[&slip[..], &["--controller", "soft-torque"]].concat());
+    let h = &soft_slip["second_half"];
+    assert!(h["stick_slip_index"].as_f64().unwrap() < 0.5 && h["bit_rpm_min"].as_f64().unwrap() > 5.0, "soft torque on stick-slip: {h}");
+    let tuned = run_sim(&[&slip[..], &["--controller", "soft-torque-tuned", "--soft-torque-hz", "0.1"]].concat());
+    let h = &tuned["second_half"];
+    assert!(h["stick_slip_index"].as_f64().unwrap() < 0.05, "tuned soft torque on stick-slip: {h}");
     let bad = run(&["simulate", case.to_str().unwrap(), "--static-ratio", "0.5"]);
     assert_eq!(bad.status.code(), Some(2));
 }

@@ -913,7 +913,11 @@ fn a_top_drive_reflects_torsional_waves_as_its_impedance_predicts() {
             den += weight;
         }
         let expected = num / den;
-        eprintln!("{name}: incident {up:.4e} (launched {launched:.4e}), reflected share {:.5} vs {expected:.5}, |r(ω₀)| {:.4}", down / up, td.reflection(z, omega0));
+        eprintln!(
+            "{name}: incident {up:.4e} (launched {launched:.4e}), reflected share {:.5} vs {expected:.5}, |r(ω₀)| {:.4}",
+            down / up,
+            td.reflection(z, omega0)
+        );
         assert!((up / launched - 1.0).abs() < 0.01, "{name}: incident {up} vs launched {launched}");
         assert!((down / up - expected).abs() < 0.002, "{name}: reflected share {} vs {expected}", down / up);
     }

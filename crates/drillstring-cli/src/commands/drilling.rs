@@ -8,6 +8,7 @@ use crate::units::{parse, Quantity};
 use anyhow::Result;
 use drillstring::dynamics::bit_rock::BitLaw;
 use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters};
+use drillstring::dynamics::string_chain::string_chains;
 use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::mesh::{Mesh, MeshOptions};
 use drillstring::soft_string::{LoadCase, SoftStringModel, SoftStringResult};
@@ -33,6 +34,9 @@ pub fn check(d: &DynamicsArgs) -> Result<()> {
         if !(v.is_finite() && v > 0.0) {
             anyhow::bail!("--{name} must be a positive number, got {v}");
         }
+    }
+    if let Some(f) = d.soft_torque_hz.filter(|f| !(f.is_finite() && *f > 0.0)) {
+        anyhow::bail!("--soft-torque-hz must be a positive number, got {f}");
     }
     if !(d.soft_torque_rate.is_finite() && d.soft_torque_rate >= 0.0) {
         anyhow::bail!("--soft-torque-rate must be a non-negative number, got {}", d.soft_torque_rate);
@@ -118,13 +122,26 @@ pub fn top_drive(d: &DynamicsArgs, mesh: &Mesh, torque: f64) -> TopDrive {
     let limit = d.torque_limit.unwrap_or(3.0 * torque.abs().max(1e3));
     match d.controller {
         Controller::Stiff => TopDrive::stiff(d.top_drive_inertia, d.bandwidth, limit),
-        Controller::SoftTorque => {
-            let spec = &mesh.components[mesh.elements.first().map_or(0, |e| e.component)].spec;
-            let j = std::f64::consts::PI / 32.0 * (spec.od.powi(4) - spec.id.powi(4));
-            let impedance = j * (spec.material.shear_modulus * spec.material.density).sqrt();
-            TopDrive::soft_torque(d.top_drive_inertia, impedance, d.soft_torque_rate, limit)
+        Controller::SoftTorque => TopDrive::soft_torque(d.top_drive_inertia, top_impedance(mesh), d.soft_torque_rate, limit),
+        Controller::SoftTorqueTuned => {
+            let frequency = d.soft_torque_hz.map_or_else(|| first_torsional_frequency(mesh, d), |f| f * TAU);
+            TopDrive::soft_torque_tuned(d.top_drive_inertia, top_impedance(mesh), frequency, limit)
         }
     }
+}
+
+/// The torsional impedance ρcJ = J √(Gρ) of the string's top component, N·m·s.
+fn top_impedance(mesh: &Mesh) -> f64 {
+    let spec = &mesh.components[mesh.elements.first().map_or(0, |e| e.component)].spec;
+    let j = std::f64::consts::PI / 32.0 * (spec.od.powi(4) - spec.id.powi(4));
+    j * (spec.material.shear_modulus * spec.material.density).sqrt()
+}
+
+/// The first torsional natural frequency of the string's chain with its
+/// top held (the stick-slip mode soft torque is tuned to), rad/s; 1 rad/s
+/// if the chain cannot be built (the run then reports why).
+fn first_torsional_frequency(mesh: &Mesh, d: &DynamicsArgs) -> f64 {
+    string_chains(mesh, chain_length(d)).ok().and_then(|c| c.torsion.natural_frequencies(1).first().copied()).map_or(1.0, |f| f * TAU)
 }
 
 /// The rig's set-up: the top drive of the arguments (see [`top_drive`]),
