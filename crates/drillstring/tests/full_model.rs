@@ -39,6 +39,16 @@ fn spin(traj: &dyn wellpath::Trajectory, mesh: &Mesh, limit: f64, duration: f64,
     model.run(&controls, duration, output_step, &mut |_| {}).unwrap()
 }
 
+/// Picks the string of `mesh` up from hanging still, not rotating, the
+/// block's speed ramped to `speed` m/s over 2 s, for `duration` s, a sample
+/// every `output_step` s.
+fn pick_up(traj: &dyn wellpath::Trajectory, mesh: &Mesh, speed: f64, duration: f64, output_step: f64) -> drillstring::dynamics::full::FullRun {
+    let model = FullModel::new(traj, mesh, 5.0, &PARAMETERS).unwrap();
+    let controls =
+        FullControls { rpm: 0.0, block: BlockProfile::Ramp { speed: -speed, ramp: 2.0 }, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
+    model.run(&controls, duration, output_step, &mut |_| {}).unwrap()
+}
+
 /// Mean surface torque (N·m) and hookload (N) of the samples from `from` s on.
 fn tail_means(run: &drillstring::dynamics::full::FullRun, from: f64) -> (f64, f64) {
     tail_means_of(&run.samples.iter().filter(|s| s.time >= from).collect::<Vec<_>>())
@@ -87,11 +97,8 @@ fn slow_pickup_settles_to_the_stiff_string_hookload() {
     let (traj, string, hole, fluid) = jointed_test_well();
     let l = 1900.0;
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let model = FullModel::new(&traj, &mesh, 5.0, &PARAMETERS).unwrap();
     let speed = 0.1;
-    let controls =
-        FullControls { rpm: 0.0, block: BlockProfile::Ramp { speed: -speed, ramp: 2.0 }, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
-    let run = model.run(&controls, 20.0, 0.05, &mut |_| {}).unwrap();
+    let run = pick_up(&traj, &mesh, speed, 20.0, 0.05);
     let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= 15.0).collect();
     let (_, hookload) = tail_means_of(&tail);
     let bit_speed = tail.iter().map(|s| s.bit_speed).sum::<f64>() / tail.len() as f64;
@@ -141,11 +148,8 @@ fn slow_pickup_on_the_extended_reach_example_settles_to_the_stiff_string() {
     let (traj, string, hole, fluid) = er::er_well();
     let bit = 22_840.0 * wellpath::units::FT;
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions { step: 5.0, joint_nodes: false }).unwrap();
-    let model = FullModel::new(&traj, &mesh, 5.0, &PARAMETERS).unwrap();
     let speed = 0.1;
-    let controls =
-        FullControls { rpm: 0.0, block: BlockProfile::Ramp { speed: -speed, ramp: 2.0 }, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
-    let run = model.run(&controls, 50.0, 0.1, &mut |_| {}).unwrap();
+    let run = pick_up(&traj, &mesh, speed, 50.0, 0.1);
     let (_, hookload) = tail_means(&run, 40.0);
     let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&LoadCase::trip_out(speed), &StiffOptions::default()).unwrap();
     let fluid_drag = PARAMETERS.axial_damping * speed * (bit - mesh.nodes[0].md);
