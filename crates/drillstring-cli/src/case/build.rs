@@ -133,7 +133,10 @@ pub fn build(file: CaseFile, name: &str, read: &dyn Fn(&str) -> Result<String, S
     let fluid = fluid(&c, &file.fluid)?;
     let string = string(&c, &file.string)?;
     let s = &file.settings;
-    let mesh = MeshOptions { step: c.opt("settings.mesh_step", &s.mesh_step, Quantity::Length)?.unwrap_or(1.0), ..MeshOptions::default() };
+    let mesh = MeshOptions {
+        step: c.opt("settings.mesh_step", &s.mesh_step, Quantity::Length)?.unwrap_or(1.0),
+        joint_nodes: s.joint_nodes.unwrap_or(MeshOptions::default().joint_nodes),
+    };
     if mesh.step <= 0.0 {
         return Err(c.err("settings.mesh_step", "must be greater than zero"));
     }

@@ -250,6 +250,8 @@ pub struct MaterialSpec {
 pub struct SettingsSpec {
     /// Element length (default "1 m").
     pub mesh_step: Option<String>,
+    /// Mesh nodes at every tool joint's ends (default true).
+    pub joint_nodes: Option<bool>,
     /// Bit depth of the operations (default: hole TD).
     pub bit_depth: Option<String>,
     /// Travelling-block weight (default "0 N").
