@@ -208,6 +208,12 @@ pub struct BandedLu<const KL: usize, const KU: usize> {
 }
 
 impl<const KL: usize, const KU: usize> BandedLu<KL, KU> {
+    /// The factors' storage, as a matrix to fill again (its entries are the
+    /// factors'): saves allocating the next one of the same size.
+    pub fn into_storage(self) -> Banded<KL, KU> {
+        self.a
+    }
+
     /// Solves A x = b in place.
     pub fn solve(&self, b: &mut [f64]) {
         let (n, ld, kv, upper) = (self.a.n, Banded::<KL, KU>::LD, Banded::<KL, KU>::KV, self.upper);

@@ -198,6 +198,11 @@ const STIFFENING_STAGES: usize = 4;
 /// stiffness diagonal, so Δt = 1 doubles the diagonal).
 const PSEUDO_TIME_START: f64 = 1.0;
 
+/// First pseudo-time step of the staged solve from a rough start (a
+/// coarser beam's solution): the pipe already lies near its contacts, so
+/// the first steps need not be the short ones of a start from the guess.
+const ROUGH_PSEUDO_TIME_START: f64 = 1e6;
+
 /// The wall's smooth onset spans the penetration at which its push
 /// reaches this share of the largest nodal load (a share of a micrometre:
 /// the penetration it adds is nothing beside a clearance).
@@ -322,15 +327,31 @@ impl LateralProblem {
     /// from it first (a few steps when its contacts are right), the staged
     /// solve from the same start if that does not converge.
     pub fn solve(&self, start: Option<&[NodeState]>, options: &LateralOptions) -> LateralSolution {
+        self.solve_with(start, start.is_some(), options)
+    }
+
+    /// Solves as [`LateralProblem::solve`] does from a rough `start` (a
+    /// coarser beam's solution interpolated onto this one, say): its tool
+    /// joints and contacts are not this beam's, so Newton with the final
+    /// wall from it is not tried; the staged solve starts from it at once.
+    pub fn solve_from_rough(&self, start: &[NodeState], options: &LateralOptions) -> LateralSolution {
+        self.solve_with(Some(start), false, options)
+    }
+
+    /// [`LateralProblem::solve`], the warm attempt (Newton with the final
+    /// wall from the start) first when `near`.
+    fn solve_with(&self, start: Option<&[NodeState]>, near: bool, options: &LateralOptions) -> LateralSolution {
         let mut sys = self.prepare(start, options);
         let held = self.centred_ends();
         let wall = Wall { penalty: &sys.penalty, width: &sys.width };
         let mut iterations = 0;
         // A start near the answer: the final wall at once, Newton's step
         // first; the staged solve from the same start if that fails.
-        let warm: &[(usize, f64, usize)] = if start.is_some() { &[(0, PSEUDO_TIME_NEWTON, WARM_ATTEMPT)] } else { &[] };
+        let warm: &[(usize, f64, usize)] = if near { &[(0, PSEUDO_TIME_NEWTON, WARM_ATTEMPT)] } else { &[] };
         let x0 = sys.x.clone();
-        for &(stages, dt, budget) in warm.iter().chain(&[(STIFFENING_STAGES, PSEUDO_TIME_START, usize::MAX)]) {
+        // A rough start is no rest state: its pseudo-time starts longer.
+        let first_dt = if start.is_some() && !near { ROUGH_PSEUDO_TIME_START } else { PSEUDO_TIME_START };
+        for &(stages, dt, budget) in warm.iter().chain(&[(STIFFENING_STAGES, first_dt, usize::MAX)]) {
             sys.x.clone_from(&x0);
             let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, dt, sys.tol, options.max_iterations.min(budget));
             iterations += its;
@@ -588,6 +609,8 @@ impl LateralProblem {
         let mut res = f64::INFINITY;
         let mut dt = dt_start;
         let stable_column = self.compression_below_euler();
+        // The last factors' storage, filled again at the next step.
+        let mut spare: Option<Matrix> = None;
         for stage in (0..=stages).rev() {
             let soft = 10f64.powi(-(stage as i32));
             let stage_penalty: Vec<f64> = wall.penalty.iter().map(|p| p * soft).collect();
@@ -599,7 +622,13 @@ impl LateralProblem {
             let stage_start = iterations;
             while res > stage_tol && iterations - stage_start < max_iterations && dt > PSEUDO_TIME_FLOOR {
                 iterations += 1;
-                let mut jac = k.clone();
+                let mut jac = match spare.take() {
+                    Some(mut storage) => {
+                        storage.copy_from(k);
+                        storage
+                    }
+                    None => k.clone(),
+                };
                 self.add_wall_tangent(&stage_wall, x, &mut jac);
                 if dt < PSEUDO_TIME_NEWTON {
                     for (d, m) in inertia.iter().enumerate() {
@@ -616,6 +645,7 @@ impl LateralProblem {
                 };
                 let mut dx = r.clone();
                 lu.solve(&mut dx);
+                spare = Some(lu.into_storage());
                 // The step must descend the energy (r = −∇Π): a tangent
                 // made indefinite by compression is regularised further.
                 // The curvature judged is the conservative part's,

@@ -729,10 +729,14 @@ impl StiffStringModel {
         }
         // A solution on this same beam (another friction factor, say) is
         // nearer still: its wall forces marched with this case's friction.
-        if let Some(p) = previous.filter(|p| p.nodes.len() == n && p.nodes.iter().zip(&self.nodes).all(|(a, b)| a.md == b.md)) {
+        let same_beam = previous.filter(|p| p.nodes.len() == n && p.nodes.iter().zip(&self.nodes).all(|(a, b)| a.md == b.md));
+        if let Some(p) = same_beam {
             let wall: Vec<f64> = p.nodes.iter().map(|q| q.wall_force).collect();
             march(&wall, &mut tension, &mut torque);
         }
+        // A start interpolated from another beam (the coarse one's, or
+        // another bit depth's) is rough: its contacts are not this beam's.
+        let mut start_is_near = same_beam.is_some();
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
         let mut start: Option<Vec<NodeState>> = previous.map(|p| self.interpolated_states(p));
         let mut report = SolverReport {
@@ -759,7 +763,10 @@ impl StiffStringModel {
             report.outer_iterations += 1;
             let problem = self.lateral(load, &tension, options.wall_climbing);
             let sol = match route {
-                Route::Direct => problem.solve(start.as_deref(), &options.lateral),
+                Route::Direct => match start.as_deref() {
+                    Some(rough) if !start_is_near => problem.solve_from_rough(rough, &options.lateral),
+                    near => problem.solve(near, &options.lateral),
+                },
                 Route::TimeIntegration(dynamic) => {
                     let (sol, step) = problem.settle(start.as_deref(), &mass, &dynamic);
                     report.time_steps += step.steps;
@@ -799,6 +806,7 @@ impl StiffStringModel {
             report.axial_change = t_new.iter().zip(&tension).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
             torque = m_new;
             start = Some(sol.states());
+            start_is_near = true;
             let done = report.axial_change <= options.tolerance * scale;
             solution = Some(sol);
             if done {
