@@ -119,7 +119,36 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
         let mut upper = KU.min(n.saturating_sub(1));
         // Singularity is judged against the largest pivot so far.
         let mut scale = f64::MIN_POSITIVE;
+        // Rows below this one may reach past their band (fill-in from a
+        // row exchange above): up to KL rows below the last exchange.
+        let mut fill_horizon = 0;
         for j in 0..n {
+            // The common column: inside the band's interior, past any
+            // fill-in, its diagonal kept as the pivot. The same steps as
+            // below without their bookkeeping (which is a no-op here).
+            if j >= fill_horizon && j + KL.max(KU) < n {
+                let (left, right_part) = self.data.split_at_mut((j + 1) * ld);
+                let column = &mut left[j * ld..];
+                let diagonal = column[kv];
+                let best = column[kv + 1..kv + 1 + KL].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if diagonal.abs() >= PIVOT_THRESHOLD * best && diagonal.abs() > 1e-14 * scale {
+                    pivots.push(j);
+                    scale = scale.max(diagonal.abs());
+                    let inverse = 1.0 / diagonal;
+                    let mut multipliers = [0.0; KL];
+                    for (m, l) in multipliers.iter_mut().zip(&mut column[kv + 1..kv + 1 + KL]) {
+                        *l *= inverse;
+                        *m = *l;
+                    }
+                    for (d, c) in right_part.chunks_exact_mut(ld).take(KU).enumerate() {
+                        let u = c[kv - d - 1];
+                        for (a, m) in c[kv - d..kv - d + KL].iter_mut().zip(&multipliers) {
+                            *a -= u * m;
+                        }
+                    }
+                    continue;
+                }
+            }
             let last = (j + KL).min(n - 1);
             let rows = last - j;
             let below = j * ld + kv + 1;
@@ -143,6 +172,7 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
             }
             scale = scale.max(pivot);
             if p != j {
+                fill_horizon = fill_horizon.max(j + KL + 1);
                 reach.swap(j, p);
                 let right = reach[j].max(reach[p]);
                 for c in j..=right {
