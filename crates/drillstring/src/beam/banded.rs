@@ -110,8 +110,30 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
     /// symmetric with strong diagonals, so rows are seldom exchanged and
     /// the fill-in above the band, with its work, seldom appears); None
     /// when a pivot vanishes (the matrix is singular to working precision).
-    pub fn factor(mut self) -> Option<BandedLu<KL, KU>> {
+    pub fn factor(self) -> Option<BandedLu<KL, KU>> {
+        self.factor_columns(|_, _| {})
+    }
+
+    /// Column `c`'s storage: `LD` entries, row i at [`Banded::row_in_column`]
+    /// (the rows above the band, room for fill-in, are zero).
+    pub fn column(&self, c: usize) -> &[f64] {
+        &self.data[c * Self::LD..(c + 1) * Self::LD]
+    }
+
+    /// Where row `i` of column `c` sits in the column's storage, if inside the band.
+    pub fn row_in_column(i: usize, c: usize) -> Option<usize> {
+        Self::in_band(i, c).then(|| Self::KV + i - c)
+    }
+
+    /// Factorises as [`Banded::factor`] does the matrix whose column c
+    /// `fill(c, storage)` writes (its whole storage, as [`Banded::column`]
+    /// lays it out), using this matrix's storage: each column is written
+    /// just before the elimination first reaches it, so that the matrix
+    /// is read once, not copied and then read (the systems are larger
+    /// than the cache; their factorisation is bound by memory).
+    pub fn factor_columns(mut self, mut fill: impl FnMut(usize, &mut [f64])) -> Option<BandedLu<KL, KU>> {
         let n = self.n;
+        let mut filled = 0;
         let (ld, kv) = (Self::LD, Self::KV);
         let mut pivots = Vec::with_capacity(n);
         // The last column each row reaches: its band, widened by exchanges.
@@ -123,6 +145,11 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
         // row exchange above): up to KL rows below the last exchange.
         let mut fill_horizon = 0;
         for j in 0..n {
+            // Every column a step may touch (its band, widened by exchanges).
+            while filled < n && filled <= j + KL + KU {
+                fill(filled, &mut self.data[filled * ld..(filled + 1) * ld]);
+                filled += 1;
+            }
             // The common column: inside the band's interior, past any
             // fill-in, its diagonal kept as the pivot. The same steps as
             // below without their bookkeeping (which is a no-op here).
@@ -326,6 +353,27 @@ mod tests {
             let err = x.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
             assert!(err < 1e-9, "max error {err} at diagonal {diagonal}");
         }
+    }
+
+    #[test]
+    fn factorising_columns_as_they_are_written_is_factorising_the_matrix() {
+        // A matrix that needs exchanges, factorised in place and from its
+        // columns written into other storage (holding stale entries): the
+        // same factors, to the bit.
+        let n = 60;
+        let mut a = Banded::<5, 5>::zeros(n);
+        for i in 0..n {
+            for j in i.saturating_sub(5)..=(i + 5).min(n - 1) {
+                a.add(i, j, ((i * 7 + j * 3) % 11) as f64 - 5.0 + if i == j && i % 3 == 0 { 0.0 } else { 0.5 });
+            }
+        }
+        let mut stale = Banded::<5, 5>::zeros(n);
+        stale.data.iter_mut().enumerate().for_each(|(k, v)| *v = k as f64);
+        let from_columns = stale.factor_columns(|c, column| column.copy_from_slice(a.column(c))).expect("non-singular");
+        let direct = a.clone().factor().expect("non-singular");
+        assert!(direct.pivots.iter().enumerate().any(|(j, p)| j != *p), "the case should exchange rows");
+        assert_eq!(from_columns.pivots, direct.pivots);
+        assert_eq!(from_columns.a.data, direct.a.data);
     }
 
     #[test]

@@ -549,6 +549,54 @@ impl LateralProblem {
         }
     }
 
+    /// Factorises, into `storage`, the Newton matrix K + W (W the wall's
+    /// tangent at `x`, as [`LateralProblem::add_wall_tangent`] adds it)
+    /// plus s·m on the diagonal when `diagonal` gives (m, s), the `held`
+    /// unknowns fixed (row and column cleared, the diagonal kept at its
+    /// magnitude, at least 1): the same matrix as those steps on a copy
+    /// of K, built column by column as the elimination reaches it.
+    fn factor_tangent(&self, k: &Matrix, wall: &Wall, x: &[f64], diagonal: Option<(&[f64], f64)>, held: &[usize], storage: Matrix) -> Option<Factors> {
+        // Per node in contact: (u₁u₁, u₁u₂, u₂u₁, u₂u₂) of W.
+        let tangents: Vec<Option<[f64; 4]>> = (0..self.nodes())
+            .map(|i| {
+                self.contact(wall, x, i).map(|c| {
+                    let (a, b, d) = c.normal_tangent();
+                    let mu = c.friction;
+                    [a - mu * b, b - mu * d, b + mu * a, d + mu * b]
+                })
+            })
+            .collect();
+        let at = |i: usize, c: usize| Matrix::row_in_column(i, c).expect("a node's two offsets lie inside the band");
+        storage.factor_columns(|c, column| {
+            column.copy_from_slice(k.column(c));
+            if let Some(t) = tangents[c / DOF] {
+                match c % DOF {
+                    0 => {
+                        column[at(c, c)] += t[0];
+                        column[at(c + 2, c)] += t[2];
+                    }
+                    2 => {
+                        column[at(c - 2, c)] += t[1];
+                        column[at(c, c)] += t[3];
+                    }
+                    _ => {}
+                }
+            }
+            if let Some((m, s)) = diagonal {
+                column[at(c, c)] += m[c] * s;
+            }
+            for &d in held {
+                if d == c {
+                    let kept = column[at(c, c)].abs().max(1.0);
+                    column.fill(0.0);
+                    column[at(c, c)] = kept;
+                } else if let Some(r) = Matrix::row_in_column(d, c) {
+                    column[r] = 0.0;
+                }
+            }
+        })
+    }
+
     /// True when every run of compressed elements carries less than the
     /// Euler load π² EI / L² of the whole run (L its length, EI its
     /// softest section's): such a run cannot buckle, whatever the wall,
@@ -622,24 +670,9 @@ impl LateralProblem {
             let stage_start = iterations;
             while res > stage_tol && iterations - stage_start < max_iterations && dt > PSEUDO_TIME_FLOOR {
                 iterations += 1;
-                let mut jac = match spare.take() {
-                    Some(mut storage) => {
-                        storage.copy_from(k);
-                        storage
-                    }
-                    None => k.clone(),
-                };
-                self.add_wall_tangent(&stage_wall, x, &mut jac);
-                if dt < PSEUDO_TIME_NEWTON {
-                    for (d, m) in inertia.iter().enumerate() {
-                        jac.add(d, d, m / dt);
-                    }
-                }
-                for &d in held {
-                    let diagonal = jac.get(d, d).abs().max(1.0);
-                    jac.fix(d, diagonal);
-                }
-                let Some(lu) = jac.factor() else {
+                let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
+                let pseudo_inertia = (dt < PSEUDO_TIME_NEWTON).then(|| (inertia.as_slice(), 1.0 / dt));
+                let Some(lu) = self.factor_tangent(k, &stage_wall, x, pseudo_inertia, held, storage) else {
                     dt *= 0.1;
                     continue;
                 };
