@@ -29,17 +29,6 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
         self.n
     }
 
-    /// Sets every entry to zero, keeping the storage.
-    pub fn clear(&mut self) {
-        self.data.iter_mut().for_each(|x| *x = 0.0);
-    }
-
-    /// Copies `other`'s entries into this matrix (same size), keeping the storage.
-    pub fn copy_from(&mut self, other: &Self) {
-        self.n = other.n;
-        self.data.clone_from(&other.data);
-    }
-
     #[inline]
     fn index(i: usize, j: usize) -> usize {
         j * Self::LD + (Self::KV + i - j)
