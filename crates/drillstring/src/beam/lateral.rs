@@ -549,10 +549,15 @@ impl LateralProblem {
         }
     }
 
-    /// The wall's tangent W = −∂f_wall/∂x at `x`, per node (as
-    /// [`LateralProblem::add_wall_tangent`] adds it).
-    fn wall_tangents(&self, wall: &Wall, x: &[f64]) -> Vec<WallTangent> {
-        (0..self.nodes())
+    /// Factorises, into `storage`, the Newton matrix K + W (W the wall's
+    /// tangent at `x`, as [`LateralProblem::add_wall_tangent`] adds it)
+    /// plus s·m on the diagonal when `diagonal` gives (m, s), the `held`
+    /// unknowns fixed (row and column cleared, the diagonal kept at its
+    /// magnitude, at least 1): the same matrix as those steps on a copy
+    /// of K, built column by column as the elimination reaches it.
+    fn factor_tangent(&self, k: &Matrix, wall: &Wall, x: &[f64], diagonal: Option<(&[f64], f64)>, held: &[usize], storage: Matrix) -> Option<Factors> {
+        // Per node in contact: (u₁u₁, u₁u₂, u₂u₁, u₂u₂) of W.
+        let tangents: Vec<Option<[f64; 4]>> = (0..self.nodes())
             .map(|i| {
                 self.contact(wall, x, i).map(|c| {
                     let (a, b, d) = c.normal_tangent();
@@ -560,40 +565,7 @@ impl LateralProblem {
                     [a - mu * b, b - mu * d, b + mu * a, d + mu * b]
                 })
             })
-            .collect()
-    }
-
-    /// K Δx for the step Δx that solved (K + W + s·m) Δx = r with the
-    /// `held` unknowns fixed, without a product with K: r − W Δx − s m Δx
-    /// on the rows not held (the LU's backward error, ~ε |A| |Δx|, is
-    /// far below any tolerance), the held rows' few entries summed.
-    fn stiffness_times_step(k: &Matrix, tangents: &[WallTangent], diagonal: Option<(&[f64], f64)>, held: &[usize], r: &[f64], dx: &[f64]) -> Vec<f64> {
-        let mut kdx = r.to_vec();
-        if let Some((m, s)) = diagonal {
-            for ((v, m), d) in kdx.iter_mut().zip(m).zip(dx) {
-                *v -= s * m * d;
-            }
-        }
-        for (i, t) in tangents.iter().enumerate() {
-            if let Some(t) = t {
-                let (p, q) = (i * DOF, i * DOF + 2);
-                kdx[p] -= t[0] * dx[p] + t[1] * dx[q];
-                kdx[q] -= t[2] * dx[p] + t[3] * dx[q];
-            }
-        }
-        let n = dx.len();
-        for &d in held {
-            kdx[d] = (d.saturating_sub(HALF_BANDWIDTH)..=(d + HALF_BANDWIDTH).min(n - 1)).map(|j| k.get(d, j) * dx[j]).sum();
-        }
-        kdx
-    }
-
-    /// Factorises, into `storage`, the Newton matrix K + W (W per node
-    /// from [`LateralProblem::wall_tangents`]) plus s·m on the diagonal when `diagonal` gives (m, s), the `held`
-    /// unknowns fixed (row and column cleared, the diagonal kept at its
-    /// magnitude, at least 1): the same matrix as those steps on a copy
-    /// of K, built column by column as the elimination reaches it.
-    fn factor_tangent(&self, k: &Matrix, tangents: &[WallTangent], diagonal: Option<(&[f64], f64)>, held: &[usize], storage: Matrix) -> Option<Factors> {
+            .collect();
         let at = |i: usize, c: usize| Matrix::row_in_column(i, c).expect("a node's two offsets lie inside the band");
         storage.factor_columns(|c, column| {
             column.copy_from_slice(k.column(c));
@@ -700,8 +672,7 @@ impl LateralProblem {
                 iterations += 1;
                 let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
                 let pseudo_inertia = (dt < PSEUDO_TIME_NEWTON).then(|| (inertia.as_slice(), 1.0 / dt));
-                let tangents = self.wall_tangents(&stage_wall, x);
-                let Some(lu) = self.factor_tangent(k, &tangents, pseudo_inertia, held, storage) else {
+                let Some(lu) = self.factor_tangent(k, &stage_wall, x, pseudo_inertia, held, storage) else {
                     dt *= 0.1;
                     continue;
                 };
@@ -730,7 +701,7 @@ impl LateralProblem {
                 // within bounds (the energy leaves out the rotating pipe's
                 // friction, so it alone is no guide).
                 let m0 = merit(&r);
-                let kdx = Self::stiffness_times_step(k, &tangents, pseudo_inertia, held, &r, &dx);
+                let kdx = k.mul(&dx);
                 let mut step = 1.0;
                 let mut accepted = None;
                 for _ in 0..LINE_SEARCH_HALVINGS {
@@ -765,10 +736,6 @@ pub(super) struct Wall<'a> {
     pub(super) penalty: &'a [f64],
     pub(super) width: &'a [f64],
 }
-
-/// The wall's tangent at a node in contact, (u₁u₁, u₁u₂, u₂u₁, u₂u₂), N/m;
-/// None where it does not touch.
-type WallTangent = Option<[f64; 4]>;
 
 /// The wall touching a node.
 struct Contact {
