@@ -64,6 +64,10 @@ const COARSE_SPACING: f64 = 4.0;
 /// (it saves time only when it goes through at once).
 const COARSE_STAGE_BUDGET: usize = 60;
 
+/// Share of the smallest change of the tension whose lateral solve failed
+/// that a later step of the outer iteration may reach.
+const FAILED_CHANGE_SHARE: f64 = 0.9;
+
 /// Sweeps of the soft-string march that give the first tension.
 const SOFT_START_SWEEPS: usize = 3;
 
@@ -756,9 +760,16 @@ impl StiffStringModel {
         // frictionless one), and the share of the change taken towards the
         // next: halved when the lateral solve fails under the new
         // compression, doubled back after a success (a continuation in the
-        // axial load).
+        // axial load) — but only after two successes in a row, and never
+        // again to a change of the tension as large as one that failed
+        // (moving down, the string grows more compressed with every
+        // iterate while they run to a lock-up: a full step that failed
+        // once fails again, each time at the cost of a whole staged solve).
         let mut base = frictionless;
         let mut share = 1.0;
+        let mut failed_change = f64::INFINITY;
+        let mut successes_in_a_row = 0;
+        let largest_change = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
             let problem = self.lateral(load, &tension, options.wall_climbing);
@@ -781,6 +792,8 @@ impl StiffStringModel {
                     solution = Some(sol);
                     break;
                 }
+                failed_change = failed_change.min(largest_change(&tension, &base));
+                successes_in_a_row = 0;
                 share *= 0.5;
                 for (t, b) in tension.iter_mut().zip(&base) {
                     *t = b + 0.5 * (*t - b);
@@ -815,7 +828,14 @@ impl StiffStringModel {
                 break;
             }
             base.clone_from(&tension);
-            share = (2.0 * share).min(1.0);
+            successes_in_a_row += 1;
+            if successes_in_a_row >= 2 || failed_change.is_infinite() {
+                share = (2.0 * share).min(1.0);
+            }
+            let change = largest_change(&t_new, &base);
+            while share * change >= FAILED_CHANGE_SHARE * failed_change && share > MIN_LOAD_SHARE {
+                share *= 0.5;
+            }
             for ((t, b), target) in tension.iter_mut().zip(&base).zip(&t_new) {
                 *t = b + share * (target - b);
             }
