@@ -35,6 +35,15 @@ fn benches(c: &mut Criterion) {
     let lu = a.clone().factor().unwrap();
     let mut g = c.benchmark_group("banded");
     g.bench_function("factor_46000_half_bandwidth_5", |bench| bench.iter(|| a.clone().factor().unwrap()));
+    // As the lateral solve factorises: each column written into reused
+    // storage as the elimination reaches it (no copy of the matrix first).
+    let mut storage = Some(Banded::<5, 5>::zeros(n));
+    g.bench_function("factor_columns_46000_half_bandwidth_5", |bench| {
+        bench.iter(|| {
+            let lu = storage.take().unwrap().factor_columns(|c, column| column.copy_from_slice(a.column(c))).unwrap();
+            storage = Some(lu.into_storage());
+        })
+    });
     g.bench_function("solve_46000_half_bandwidth_5", |bench| {
         bench.iter(|| {
             let mut x = b.clone();
