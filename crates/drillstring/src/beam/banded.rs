@@ -55,27 +55,6 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
         }
     }
 
-    /// Makes unknown `i` a prescribed zero: clears its row and column and
-    /// puts `diagonal` on the diagonal (so a right-hand side of zero keeps it zero).
-    pub fn fix(&mut self, i: usize, diagonal: f64) {
-        let lo = i.saturating_sub(KL.max(KU));
-        let hi = (i + KL.max(KU)).min(self.n - 1);
-        for j in lo..=hi {
-            if Self::in_band(i, j) {
-                self.data[Self::index(i, j)] = 0.0;
-            }
-            if Self::in_band(j, i) {
-                self.data[Self::index(j, i)] = 0.0;
-            }
-        }
-        self.data[Self::index(i, i)] = diagonal;
-    }
-
-    /// Multiplies every entry by `factor`.
-    pub fn scale(&mut self, factor: f64) {
-        self.data.iter_mut().for_each(|x| *x *= factor);
-    }
-
     /// y = A x.
     pub fn mul(&self, x: &[f64]) -> Vec<f64> {
         // Column by column: each column's band is contiguous in the storage.

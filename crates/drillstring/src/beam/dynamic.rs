@@ -6,7 +6,9 @@
 //! within each step, mass-proportional damping. The reference the direct
 //! Newton route is checked against (`docs/stiff-string.md`).
 
-use super::lateral::{Factors, LateralOptions, LateralProblem, LateralSolution, LateralSystem, NodeState, Wall, DOF};
+use super::lateral::{
+    factor_newton_matrix, Factors, LateralOptions, LateralProblem, LateralSolution, LateralSystem, Matrix, NodeState, NodeTangent, Wall, DOF,
+};
 
 /// Settings of the time integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -258,27 +260,21 @@ impl LateralStepper {
                 }
                 continue;
             }
-            let mut jac = k.clone();
-            local.add_wall_tangent(&wall, &xm, &mut jac);
-            jac.scale(1.0 - af);
+            // The tangent (1 − α_f)(K + W) plus the slip's damping-like
+            // friction tangent and the inertia, written into the elimination.
+            let mut tangents: Vec<NodeTangent> = local.wall_tangents(&wall, &xm).into_iter().map(|t| t.map(|t| t.map(|v| v * (1.0 - af)))).collect();
             let pushes = if friction_tangent.is_empty() { Vec::new() } else { local.wall_pushes(&wall, &xm) };
             for &(i, n1, n2, c) in &friction_tangent {
                 let c = c * pushes[i];
-                let (p, q) = (i * DOF, i * DOF + 2);
-                jac.add(p, p, c * n2 * n2);
-                jac.add(p, q, -c * n2 * n1);
-                jac.add(q, p, -c * n1 * n2);
-                jac.add(q, q, c * n1 * n1);
+                let t = tangents[i].get_or_insert([0.0; 4]);
+                t[0] += c * n2 * n2;
+                t[1] -= c * n2 * n1;
+                t[2] -= c * n1 * n2;
+                t[3] += c * n1 * n1;
             }
             let inertia = (1.0 - am) / (beta * dt * dt) + damping * (1.0 - af) * gamma / (beta * dt);
-            for (d, m) in self.mass.iter().enumerate() {
-                jac.add(d, d, m * inertia);
-            }
-            for &d in &held {
-                let diagonal = jac.get(d, d).abs().max(1.0);
-                jac.fix(d, diagonal);
-            }
-            let Some(lu) = jac.factor() else { break };
+            let storage = self.factored.take().map_or_else(|| Matrix::zeros(n), Factors::into_storage);
+            let Some(lu) = factor_newton_matrix(&k, 1.0 - af, &tangents, Some((&self.mass, inertia)), &held, storage) else { break };
             lu.solve(&mut r);
             for (p, dx) in x1.iter_mut().zip(&r) {
                 *p += dx;

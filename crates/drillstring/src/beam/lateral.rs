@@ -535,29 +535,11 @@ impl LateralProblem {
         (r, energy)
     }
 
-    /// Adds the wall's tangent (−∂f_wall/∂x at `x`) to `t`.
-    pub(super) fn add_wall_tangent(&self, wall: &Wall, x: &[f64], t: &mut Matrix) {
-        for i in 0..self.nodes() {
-            if let Some(c) = self.contact(wall, x, i) {
-                let (a, b, d) = c.normal_tangent();
-                let mu = c.friction;
-                t.add(i * DOF, i * DOF, a - mu * b);
-                t.add(i * DOF, i * DOF + 2, b - mu * d);
-                t.add(i * DOF + 2, i * DOF, b + mu * a);
-                t.add(i * DOF + 2, i * DOF + 2, d + mu * b);
-            }
-        }
-    }
-
-    /// Factorises, into `storage`, the Newton matrix K + W (W the wall's
-    /// tangent at `x`, as [`LateralProblem::add_wall_tangent`] adds it)
-    /// plus s·m on the diagonal when `diagonal` gives (m, s), the `held`
-    /// unknowns fixed (row and column cleared, the diagonal kept at its
-    /// magnitude, at least 1): the same matrix as those steps on a copy
-    /// of K, built column by column as the elimination reaches it.
-    fn factor_tangent(&self, k: &Matrix, wall: &Wall, x: &[f64], diagonal: Option<(&[f64], f64)>, held: &[usize], storage: Matrix) -> Option<Factors> {
-        // Per node in contact: (u₁u₁, u₁u₂, u₂u₁, u₂u₂) of W.
-        let tangents: Vec<Option<[f64; 4]>> = (0..self.nodes())
+    /// The wall's tangent W = −∂f_wall/∂x at `x` per node: the normal
+    /// push's (see `Contact::normal_tangent`) and, for rotating pipe, its
+    /// friction's μ R times it.
+    pub(super) fn wall_tangents(&self, wall: &Wall, x: &[f64]) -> Vec<NodeTangent> {
+        (0..self.nodes())
             .map(|i| {
                 self.contact(wall, x, i).map(|c| {
                     let (a, b, d) = c.normal_tangent();
@@ -565,36 +547,7 @@ impl LateralProblem {
                     [a - mu * b, b - mu * d, b + mu * a, d + mu * b]
                 })
             })
-            .collect();
-        let at = |i: usize, c: usize| Matrix::row_in_column(i, c).expect("a node's two offsets lie inside the band");
-        storage.factor_columns(|c, column| {
-            column.copy_from_slice(k.column(c));
-            if let Some(t) = tangents[c / DOF] {
-                match c % DOF {
-                    0 => {
-                        column[at(c, c)] += t[0];
-                        column[at(c + 2, c)] += t[2];
-                    }
-                    2 => {
-                        column[at(c - 2, c)] += t[1];
-                        column[at(c, c)] += t[3];
-                    }
-                    _ => {}
-                }
-            }
-            if let Some((m, s)) = diagonal {
-                column[at(c, c)] += m[c] * s;
-            }
-            for &d in held {
-                if d == c {
-                    let kept = column[at(c, c)].abs().max(1.0);
-                    column.fill(0.0);
-                    column[at(c, c)] = kept;
-                } else if let Some(r) = Matrix::row_in_column(d, c) {
-                    column[r] = 0.0;
-                }
-            }
-        })
+            .collect()
     }
 
     /// True when every run of compressed elements carries less than the
@@ -672,7 +625,8 @@ impl LateralProblem {
                 iterations += 1;
                 let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
                 let pseudo_inertia = (dt < PSEUDO_TIME_NEWTON).then(|| (inertia.as_slice(), 1.0 / dt));
-                let Some(lu) = self.factor_tangent(k, &stage_wall, x, pseudo_inertia, held, storage) else {
+                let tangents = self.wall_tangents(&stage_wall, x);
+                let Some(lu) = factor_newton_matrix(k, 1.0, &tangents, pseudo_inertia, held, storage) else {
                     dt *= 0.1;
                     continue;
                 };
@@ -735,6 +689,59 @@ impl LateralProblem {
 pub(super) struct Wall<'a> {
     pub(super) penalty: &'a [f64],
     pub(super) width: &'a [f64],
+}
+
+/// A 2×2 tangent at a node in contact, on its two offsets:
+/// (u₁u₁, u₁u₂, u₂u₁, u₂u₂), N/m; None where there is none.
+pub(super) type NodeTangent = Option<[f64; 4]>;
+
+/// Factorises, into `storage`, the Newton matrix s_K K plus the 2×2
+/// `tangents` on each node's offsets plus s·m on the diagonal when
+/// `diagonal` gives (m, s), the `held` unknowns fixed (row and column
+/// cleared, the diagonal kept at its magnitude, at least 1): the matrix
+/// that those steps on a copy of K would give, built column by column as
+/// the elimination reaches it (`Banded::factor_columns`: the matrix is
+/// read once, not copied and then read).
+pub(super) fn factor_newton_matrix(
+    k: &Matrix,
+    k_scale: f64,
+    tangents: &[NodeTangent],
+    diagonal: Option<(&[f64], f64)>,
+    held: &[usize],
+    storage: Matrix,
+) -> Option<Factors> {
+    let at = |i: usize, c: usize| Matrix::row_in_column(i, c).expect("a node's two offsets lie inside the band");
+    storage.factor_columns(|c, column| {
+        column.copy_from_slice(k.column(c));
+        if k_scale != 1.0 {
+            column.iter_mut().for_each(|v| *v *= k_scale);
+        }
+        if let Some(t) = tangents[c / DOF] {
+            match c % DOF {
+                0 => {
+                    column[at(c, c)] += t[0];
+                    column[at(c + 2, c)] += t[2];
+                }
+                2 => {
+                    column[at(c - 2, c)] += t[1];
+                    column[at(c, c)] += t[3];
+                }
+                _ => {}
+            }
+        }
+        if let Some((m, s)) = diagonal {
+            column[at(c, c)] += m[c] * s;
+        }
+        for &d in held {
+            if d == c {
+                let kept = column[at(c, c)].abs().max(1.0);
+                column.fill(0.0);
+                column[at(c, c)] = kept;
+            } else if let Some(r) = Matrix::row_in_column(d, c) {
+                column[r] = 0.0;
+            }
+        }
+    })
 }
 
 /// The wall touching a node.
