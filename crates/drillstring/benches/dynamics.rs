@@ -37,7 +37,8 @@ fn chains() -> (Line, Line) {
 
 /// 4,000 m: vertical to 500 m, built at 3°/30 m to 60°, held; jointed
 /// 5-in pipe (6⅝-in tool joints 0.5 m, 9.4 m joints) in 8½-in hole, μ 0.25.
-fn full_model() -> FullModel {
+/// The full model of the 4,000 m well, lateral steps of `lateral_step` s.
+fn full_model(lateral_step: f64) -> FullModel {
     use drillstring::prelude::*;
     let stations = [(0.0, 0.0, 0.0), (500.0, 0.0, 0.0), (1100.0, 60.0, 0.0), (4000.0, 60.0, 0.0)];
     let traj = wellpath::MinCurve::new(&wellpath::Survey::new(stations.iter().map(|&(m, i, a)| wellpath::Station::from_degrees(m, i, a)).collect()).unwrap());
@@ -54,7 +55,7 @@ fn full_model() -> FullModel {
         lateral_rho_inf: drillstring::dynamics::full::LATERAL_RHO_INF,
         static_ratio: 1.0,
         static_speed: 0.05,
-        lateral_step: 0.01,
+        lateral_step,
         sn_curve: SN,
     };
     FullModel::new(&traj, &mesh, 5.0, &parameters).unwrap()
@@ -106,10 +107,12 @@ fn bench(c: &mut Criterion) {
     };
     let controls = Controls { rpm: 120.0, wob: 100e3, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1 };
     g.bench_function("on_bottom_drilling_coupled_explicit", |b| b.iter(|| drilling.run(&controls, 10.0, 0.05, &mut |_| {}).unwrap().stats.wob_mean));
-    let full = full_model();
+    let full = full_model(0.01);
+    let full_20ms = full_model(0.02);
     let spin =
         FullControls { rpm: 120.0, block: drillstring::dynamics::block::BlockProfile::STILL, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
     g.bench_function("full_model_with_lateral_contact_rotating_4000m", |b| b.iter(|| full.run(&spin, 10.0, 0.05, &mut |_| {}).unwrap().lateral_iterations));
+    g.bench_function("full_model_with_lateral_contact_rotating_4000m_20ms", |b| b.iter(|| full_20ms.run(&spin, 10.0, 0.05, &mut |_| {}).unwrap().lateral_iterations));
     g.bench_function("implicit_generalised_alpha_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| GeneralisedAlpha::new(l, s, 0.9))));
     g.bench_function("implicit_wilson_theta_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| WilsonTheta::new(l, s, 1.4))));
     g.finish();
