@@ -216,11 +216,6 @@ const START_PENETRATION: f64 = 10.0;
 /// softer wall are solved (they only find which nodes touch).
 const STAGE_TOLERANCE: f64 = 1e-6;
 
-/// Newton steps with the final wall that judge a rough start, and the
-/// share of its opening residual they must have reached to go on.
-const ROUGH_PROBE: usize = 4;
-const ROUGH_PROGRESS: f64 = 1e-1;
-
 /// Newton steps tried with the final wall from a given start before the
 /// staged solve takes over.
 const WARM_ATTEMPT: usize = 15;
@@ -337,44 +332,34 @@ impl LateralProblem {
 
     /// Solves as [`LateralProblem::solve`] does from a rough `start` (a
     /// coarser beam's solution interpolated onto this one, say): its tool
-    /// joints and contacts need not be this beam's, so Newton with the
-    /// final wall from it goes on past its first few steps only if they
-    /// cut the residual tenfold; otherwise the staged solve starts
-    /// from it at once.
+    /// joints and contacts are not this beam's, so Newton with the final
+    /// wall from it is not tried; the staged solve starts from it at once.
     pub fn solve_from_rough(&self, start: &[NodeState], options: &LateralOptions) -> LateralSolution {
         self.solve_with(Some(start), false, options)
     }
 
-    /// [`LateralProblem::solve`]: from a given start, Newton with the final
-    /// wall first (a few steps when its contacts are right), for a rough
-    /// start (not `near`) only if its first steps cut the residual
-    /// tenfold; then the staged solve from the same start.
+    /// [`LateralProblem::solve`], the warm attempt (Newton with the final
+    /// wall from the start) first when `near`.
     fn solve_with(&self, start: Option<&[NodeState]>, near: bool, options: &LateralOptions) -> LateralSolution {
         let mut sys = self.prepare(start, options);
         let held = self.centred_ends();
         let wall = Wall { penalty: &sys.penalty, width: &sys.width };
-        let x0 = sys.x.clone();
-        let budget = options.max_iterations;
         let mut iterations = 0;
-        if start.is_some() {
-            let (probe, then) = if near { (WARM_ATTEMPT, 0) } else { (ROUGH_PROBE, WARM_ATTEMPT - ROUGH_PROBE) };
-            let opening = self.residual(&sys.k, &sys.f, &wall, &sys.x, &held).0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let (its, mut res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, 0, PSEUDO_TIME_NEWTON, sys.tol, budget.min(probe));
-            iterations += its;
-            if res > sys.tol && then > 0 && res <= ROUGH_PROGRESS * opening {
-                let (its, more) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, 0, PSEUDO_TIME_NEWTON, sys.tol, budget.min(then));
-                iterations += its;
-                res = more;
-            }
-            if res <= sys.tol {
-                return self.finish(&sys, iterations, res);
-            }
-            sys.x.clone_from(&x0);
-        }
+        // A start near the answer: the final wall at once, Newton's step
+        // first; the staged solve from the same start if that fails.
+        let warm: &[(usize, f64, usize)] = if near { &[(0, PSEUDO_TIME_NEWTON, WARM_ATTEMPT)] } else { &[] };
+        let x0 = sys.x.clone();
         // A rough start is no rest state: its pseudo-time starts longer.
         let first_dt = if start.is_some() && !near { ROUGH_PSEUDO_TIME_START } else { PSEUDO_TIME_START };
-        let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, STIFFENING_STAGES, first_dt, sys.tol, budget);
-        self.finish(&sys, iterations + its, res)
+        for &(stages, dt, budget) in warm.iter().chain(&[(STIFFENING_STAGES, first_dt, usize::MAX)]) {
+            sys.x.clone_from(&x0);
+            let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, dt, sys.tol, options.max_iterations.min(budget));
+            iterations += its;
+            if res <= sys.tol || stages == STIFFENING_STAGES {
+                return self.finish(&sys, iterations, res);
+            }
+        }
+        unreachable!("the staged solve ends the attempts")
     }
 
     /// The unknowns held at the ends: the offsets of the first and last nodes.
