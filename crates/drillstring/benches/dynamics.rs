@@ -112,7 +112,9 @@ fn bench(c: &mut Criterion) {
     let spin =
         FullControls { rpm: 120.0, block: drillstring::dynamics::block::BlockProfile::STILL, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: None };
     g.bench_function("full_model_with_lateral_contact_rotating_4000m", |b| b.iter(|| full.run(&spin, 10.0, 0.05, &mut |_| {}).unwrap().lateral_iterations));
-    g.bench_function("full_model_with_lateral_contact_rotating_4000m_20ms", |b| b.iter(|| full_20ms.run(&spin, 10.0, 0.05, &mut |_| {}).unwrap().lateral_iterations));
+    g.bench_function("full_model_with_lateral_contact_rotating_4000m_20ms", |b| {
+        b.iter(|| full_20ms.run(&spin, 10.0, 0.05, &mut |_| {}).unwrap().lateral_iterations)
+    });
     g.bench_function("implicit_generalised_alpha_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| GeneralisedAlpha::new(l, s, 0.9))));
     g.bench_function("implicit_wilson_theta_axial_and_torsional_10ms", |b| b.iter(|| implicit(&torsion, &axial, |l, s| WilsonTheta::new(l, s, 1.4))));
     g.finish();

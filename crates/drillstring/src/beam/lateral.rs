@@ -61,13 +61,18 @@ pub struct LateralOptions {
     pub penalty_factor: f64,
     /// Residual tolerance, relative to the largest nodal load (default 10⁻⁹).
     pub tolerance: f64,
-    /// Newton iterations allowed (default 200).
+    /// Newton iterations allowed a stage of the wall's stiffening (default 200).
     pub max_iterations: usize,
+    /// Give up at the first stage that does not converge within its
+    /// iterations (default false: the next, stiffer stage takes over from
+    /// where it stands). For an attempt that only pays when it goes
+    /// through at once (the coarse beam's start).
+    pub stages_must_converge: bool,
 }
 
 impl Default for LateralOptions {
     fn default() -> Self {
-        LateralOptions { penalty_factor: 1e4, tolerance: 1e-9, max_iterations: 200 }
+        LateralOptions { penalty_factor: 1e4, tolerance: 1e-9, max_iterations: 200, stages_must_converge: false }
     }
 }
 
@@ -353,7 +358,8 @@ impl LateralProblem {
         let first_dt = if start.is_some() && !near { ROUGH_PSEUDO_TIME_START } else { PSEUDO_TIME_START };
         for &(stages, dt, budget) in warm.iter().chain(&[(STIFFENING_STAGES, first_dt, usize::MAX)]) {
             sys.x.clone_from(&x0);
-            let (its, res) = self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, dt, sys.tol, options.max_iterations.min(budget));
+            let (its, res) =
+                self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, dt, sys.tol, options.max_iterations.min(budget), options.stages_must_converge);
             iterations += its;
             if res <= sys.tol || stages == STIFFENING_STAGES {
                 return self.finish(&sys, iterations, res);
@@ -600,6 +606,7 @@ impl LateralProblem {
         dt_start: f64,
         tol: f64,
         max_iterations: usize,
+        stages_must_converge: bool,
     ) -> (usize, f64) {
         let n = x.len();
         let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
@@ -679,6 +686,9 @@ impl LateralProblem {
                 res = norm_inf(&r_trial);
                 r = r_trial;
                 e0 = e1;
+            }
+            if stages_must_converge && res > stage_tol {
+                break;
             }
         }
         (iterations, res)

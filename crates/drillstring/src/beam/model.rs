@@ -674,7 +674,17 @@ impl StiffStringModel {
         let coarse = match (previous, &self.coarse, route) {
             (None, Some(coarse), Route::Direct) => {
                 let quick = StiffOptions {
-                    lateral: LateralOptions { max_iterations: options.lateral.max_iterations.min(COARSE_STAGE_BUDGET), ..options.lateral },
+                    // On bottom, where the coarse attempt mostly fails on
+                    // the compressed BHA (300 wasted steps on the example's
+                    // rotary drilling), it gives up at its first stage that
+                    // does not converge; off bottom a stage that runs out
+                    // is often followed by ones that converge (the rotating
+                    // trips' coarse starts).
+                    lateral: LateralOptions {
+                        max_iterations: options.lateral.max_iterations.min(COARSE_STAGE_BUDGET),
+                        stages_must_converge: load.wob > 0.0,
+                        ..options.lateral
+                    },
                     ..*options
                 };
                 coarse.solve_started(load, &quick, route, None, true).ok()
