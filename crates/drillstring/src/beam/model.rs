@@ -64,6 +64,12 @@ const COARSE_SPACING: f64 = 4.0;
 /// (it saves time only when it goes through at once).
 const COARSE_STAGE_BUDGET: usize = 60;
 
+/// Axial tolerance of the coarse model's outer iteration, relative to the
+/// string's weight (the full solve's is 10⁻⁸ by default): the example's
+/// rotating trips' coarse starts 305 → 211 and 491 → 392 steps, the
+/// answers the same to 10⁻⁸.
+const COARSE_TOLERANCE: f64 = 1e-3;
+
 /// Share of the smallest change of the tension whose lateral solve failed
 /// that a later step of the outer iteration may reach.
 const FAILED_CHANGE_SHARE: f64 = 0.9;
@@ -685,6 +691,10 @@ impl StiffStringModel {
                         stages_must_converge: load.wob > 0.0,
                         ..options.lateral
                     },
+                    // Only a start: its outer iteration need not reach
+                    // the full solve's tolerance, which that one's own
+                    // (warm, a few steps each) outer iterations reach.
+                    tolerance: options.tolerance.max(COARSE_TOLERANCE),
                     ..*options
                 };
                 coarse.solve_started(load, &quick, route, None, true).ok()
