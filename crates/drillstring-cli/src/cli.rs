@@ -272,9 +272,15 @@ pub struct BitArgs {
     /// Wear flats' friction μγ (depth-of-cut law).
     #[arg(long, default_value_t = 0.5)]
     pub contact_friction: f64,
-    /// Rock stiffness under the bit, MN/m.
+    /// Rock stiffness under the bit, MN/m (a flat bottom, `--blades 0`).
     #[arg(long, default_value_t = 100.0)]
     pub rock_stiffness_mn_per_m: f64,
+    /// Blades of the bit for the regenerative cut (the depth from the surface the blade ahead left, Richard–Germay–Detournay); 0: a flat bottom on the rock spring, the cut from the present weight.
+    #[arg(long, default_value_t = 0)]
+    pub blades: u32,
+    /// The bit's axial speed over which the wear flats' push rises from 0 to its whole (regenerative cut), mm/s.
+    #[arg(long, default_value_t = 2.0)]
+    pub flat_speed_mm_s: f64,
 }
 
 /// Which transient model.

@@ -4,6 +4,7 @@
 //! energy balance derived in docs/dynamics.md ("On bottom").
 
 use drillstring::dynamics::bit_rock::BitLaw;
+use drillstring::dynamics::bottom::RockContact;
 use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact};
 use drillstring::dynamics::line::{Line, LineSection};
 use drillstring::dynamics::string_chain::StringChains;
@@ -44,7 +45,13 @@ fn vertical_pipe(bit: BitLaw, damping: f64) -> Drilling {
         contacts: vec![NodeContact { normal: 0.0, mu_axial: 0.25, mu_rotational: 0.25, radius: od / 2.0 }; ELEMENTS],
         chains,
         bit,
-        parameters: DrillingParameters { rock_stiffness: 1e8, axial_damping: 5.0, torsional_damping: damping, static_ratio: 1.0, static_speed: 0.01 },
+        parameters: DrillingParameters {
+            rock: RockContact::Spring(1e8),
+            axial_damping: 5.0,
+            torsional_damping: damping,
+            static_ratio: 1.0,
+            static_speed: 0.01,
+        },
     }
 }
 
@@ -134,4 +141,45 @@ fn the_stability_map_shows_stick_slip_below_the_critical_rpm() {
     assert_eq!(ranges(0).first().map(|r| r.0), Some(75.0), "{:?}", map.windows);
     let safe = |w: usize, rpm: f64| ranges(w).iter().any(|r| r.0 <= rpm && rpm <= r.1);
     assert!(!safe(1, 40.0) && safe(1, 120.0), "{:?}", map.windows);
+}
+
+#[test]
+fn regenerative_drilling_starts_steady_and_then_the_delay_destabilises_it() {
+    // The same string and law, the cut regenerative (4 blades, flats
+    // regularised over 2 mm/s), 100 kN at 120 rpm,
+    // started unperturbed: the steady state is the flat bottom's (the same
+    // WOB fixed point and torque: RockContact::steady_cut with the flats
+    // full) and the run holds it for its first 0.3 s — WOB within 1 %, the
+    // bit's speed within 1 % of the set speed; then the delay's instability
+    // grows (Richard, Germay and Detournay 2007: the regenerative cut
+    // destabilises the coupled axial–torsional motion): over the second
+    // half of 10 s the WOB swings by more than 2 % (standard deviation) and
+    // the bit's speed by more than 10 % (stick-slip index; on to bit bounce
+    // by 20 s), while the flat bottom drills on steadily (WOB std < 0.1 %).
+    let law = BitLaw::DepthOfCut { radius: 0.108, energy: 150e6, zeta: 0.6, contact_weight: 20e3, contact_friction: 0.5 };
+    let with_rock = |rock: RockContact| Drilling {
+        parameters: DrillingParameters { rock, ..vertical_pipe(law, STEADY_DAMPING).parameters },
+        ..vertical_pipe(law, STEADY_DAMPING)
+    };
+    const DURATION: f64 = 10.0;
+    let control = Controls { perturbation: 0.0, ..controls(120.0, 100e3) };
+    let regenerative = with_rock(RockContact::Regenerative { blades: 4, flat_speed: 2e-3 }).run(&control, DURATION, 0.01, &mut |_| {}).unwrap();
+    let flat = with_rock(RockContact::Spring(1e8)).run(&control, DURATION, 0.01, &mut |_| {}).unwrap();
+    let steady = flat.samples[0].wob;
+    for s in regenerative.samples.iter().take_while(|s| s.time <= 0.3) {
+        assert!((s.wob / steady - 1.0).abs() < 0.01, "{} s: WOB {} N against {steady} N", s.time, s.wob);
+        assert!((s.bit_rpm / 120.0 - 1.0).abs() < 0.01, "{} s: bit at {} rpm", s.time, s.bit_rpm);
+    }
+    eprintln!(
+        "flat: WOB {:.0} ± {:.0} N, off bottom {:.3}; regenerative: WOB {:.0} ± {:.0} N, off bottom {:.3}, SSI {:.2}",
+        flat.stats.wob_mean,
+        flat.stats.wob_std,
+        flat.stats.off_bottom_share,
+        regenerative.stats.wob_mean,
+        regenerative.stats.wob_std,
+        regenerative.stats.off_bottom_share,
+        regenerative.stats.stick_slip_index
+    );
+    assert!(flat.stats.wob_std < 1e-3 * steady && flat.stats.off_bottom_share == 0.0);
+    assert!(regenerative.stats.wob_std > 0.02 * steady && regenerative.stats.stick_slip_index > 0.1);
 }

@@ -7,6 +7,7 @@ use common::*;
 use drillstring::beam::{StiffOptions, StiffStringModel};
 use drillstring::dynamics::bit_rock::BitLaw;
 use drillstring::dynamics::block::BlockProfile;
+use drillstring::dynamics::bottom::RockContact;
 use drillstring::dynamics::fatigue::SnCurve;
 use drillstring::dynamics::full::{FullControls, FullModel, FullOnBottom, FullParameters};
 
@@ -238,7 +239,7 @@ fn drills_like_the_stiff_string(traj: &wellpath::MinCurve, string: &DrillString,
     let model = FullModel::new(traj, &mesh, 5.0, &PARAMETERS).unwrap();
     let law = BitLaw::DepthOfCut { radius: 0.108, energy: 150e6, zeta: 0.6, contact_weight: 5e3, contact_friction: 0.5 };
     let hook_mass = 20e3;
-    let bottom = FullOnBottom { bit: law, wob: set, rock_stiffness: 1e9, hook_mass, delay: 5.0, ramp: 5.0 };
+    let bottom = FullOnBottom { bit: law, wob: set, rock: RockContact::Spring(1e9), hook_mass, delay: 5.0, ramp: 5.0 };
     let controls = FullControls { rpm: 120.0, block: BlockProfile::STILL, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), on_bottom: Some(bottom) };
     let run = model.run(&controls, 25.0, 0.05, &mut |_| {}).unwrap();
     let tail: Vec<_> = run.samples.iter().filter(|s| s.time >= 20.0).collect();

@@ -7,6 +7,7 @@ use crate::cli::{BitArgs, BitLawKind, Controller, DynamicsArgs};
 use crate::units::{parse, Quantity};
 use anyhow::Result;
 use drillstring::dynamics::bit_rock::BitLaw;
+use drillstring::dynamics::bottom::RockContact;
 use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters};
 use drillstring::dynamics::string_chain::string_chains;
 use drillstring::dynamics::top_drive::TopDrive;
@@ -84,10 +85,18 @@ pub fn bit_law(b: &BitArgs, radius: f64) -> Result<BitLaw> {
         },
     };
     law.validate().map_err(|m| anyhow::anyhow!("bit–rock law: {m}"))?;
-    if !(b.rock_stiffness_mn_per_m.is_finite() && b.rock_stiffness_mn_per_m > 0.0) {
-        anyhow::bail!("--rock-stiffness-mn-per-m must be positive, got {}", b.rock_stiffness_mn_per_m);
-    }
+    rock_contact(b).validate(&law).map_err(|m| anyhow::anyhow!("--rock-stiffness-mn-per-m, --blades, --flat-speed-mm-s: {m}"))?;
     Ok(law)
+}
+
+/// How the bit meets the rock: the rock spring on a flat bottom, or with
+/// `--blades` the regenerative cut.
+pub fn rock_contact(b: &BitArgs) -> RockContact {
+    if b.blades == 0 {
+        RockContact::Spring(b.rock_stiffness_mn_per_m * 1e6)
+    } else {
+        RockContact::Regenerative { blades: b.blades, flat_speed: b.flat_speed_mm_s * 1e-3 }
+    }
 }
 
 /// The bit's radius, m: the hole's at the last element.
@@ -106,7 +115,7 @@ pub fn drilling_at(case: &Case, mesh: &Mesh, wob: f64, rpm: f64, d: &DynamicsArg
     let soft = SoftStringModel::new(mesh, &case.soft).map_err(named)?.solve(&load).map_err(named)?;
     let radius = mesh.elements.iter().map(|e| e.contact_radius).sum::<f64>() / mesh.elements.len().max(1) as f64;
     let parameters = DrillingParameters {
-        rock_stiffness: b.rock_stiffness_mn_per_m * 1e6,
+        rock: rock_contact(b),
         axial_damping: d.axial_damping,
         torsional_damping: d.damping,
         static_ratio: d.static_ratio,

@@ -281,7 +281,7 @@ fn on_bottom(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     let st = &run.stats;
     let summary = json!({
         "case": case.title, "model": "axial and torsional chains on bottom", "integrator": "explicit (semi-implicit Euler)",
-        "bit_law": format!("{:?}", model.bit), "elements": model.chains.torsion.len(), "step_s": run.step, "duration_s": a.duration,
+        "bit_law": format!("{:?}", model.bit), "rock": format!("{:?}", model.parameters.rock), "elements": model.chains.torsion.len(), "step_s": run.step, "duration_s": a.duration,
         "wall_s": wall, "real_time_factor": factor, "set_rpm": a.rpm, "set_wob_n": wob,
         "soft_string": {"hookload_n": soft.hookload_n, "surface_torque_n_m": soft.surface_torque_n_m},
         "second_half": {"stick_slip_index": st.stick_slip_index, "bit_rpm_min": st.bit_rpm_min, "bit_rpm_max": st.bit_rpm_max,

@@ -126,7 +126,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     let span = half.last().zip(half.first()).map_or(0.0, |(l, f)| l.time - f.time);
     let wob_mean = mean(&|s| s.wob);
     let drilling = on_bottom.map(|b| {
-        json!({"set_wob_n": b.wob, "slack_off_from_s": b.delay, "slack_off_s": b.ramp, "wob_mean_n": wob_mean, "wob_std_n": mean(&|s| (s.wob - wob_mean).powi(2)).sqrt(),
+        json!({"set_wob_n": b.wob, "bit_law": format!("{:?}", b.bit), "rock": format!("{:?}", b.rock), "slack_off_from_s": b.delay, "slack_off_s": b.ramp, "wob_mean_n": wob_mean, "wob_std_n": mean(&|s| (s.wob - wob_mean).powi(2)).sqrt(),
             "bit_torque_mean_n_m": mean(&|s| s.bit_torque),
             "rop_mean_m_s": if span > 0.0 { half.last().zip(half.first()).map_or(0.0, |(l, f)| (l.drilled - f.drilled) / span) } else { 0.0 }})
     });
@@ -296,7 +296,7 @@ pub fn on_bottom_at(case: &Case, mesh: &Mesh, d: &DynamicsArgs, b: &BitArgs, wob
     }
     let (drilling, soft) = shared::drilling_at(case, mesh, wob, rpm, d, b)?;
     let hook_mass = shared::controls(case, mesh, d, rpm, wob, 0.0, soft.surface_torque_n_m).hook_mass;
-    let bit = FullOnBottom { bit: drilling.bit, wob, rock_stiffness: drilling.parameters.rock_stiffness, hook_mass, delay: from, ramp: over };
+    let bit = FullOnBottom { bit: drilling.bit, wob, rock: drilling.parameters.rock, hook_mass, delay: from, ramp: over };
     Ok((bit, soft.surface_torque_n_m))
 }
 

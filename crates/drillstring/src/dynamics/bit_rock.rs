@@ -14,9 +14,10 @@
 //!   energy, a the bit's radius, ζ the cutters' force ratio), and the wear
 //!   flats carry up to W_f with T_f = ½ μ γ a W_f. With W above W_f,
 //!   d = (W − W_f)/(ζ ε a) and T = ½ a (W − W_f)/ζ + ½ μ γ a W_f: the torque
-//!   grows with the weight, not with the speed. The regenerative delay of
-//!   Richard et al. (the depth of cut from the bit's position a revolution
-//!   ago) is not modelled: the cut is taken from the present weight.
+//!   grows with the weight, not with the speed. On a flat bottom the cut is
+//!   taken from the present weight; the regenerative cut of Richard et al.
+//!   (the depth from the surface the blade ahead left) is `bottom`'s, with
+//!   the weight and torque of a cut from [`BitLaw::cutting`].
 
 /// A bit–rock law.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -86,6 +87,42 @@ impl BitLaw {
     /// only: a bit turning back cuts nothing) under `wob`.
     pub fn rate_of_penetration(&self, wob: f64, speed: f64) -> f64 {
         self.depth_of_cut(wob) * speed.max(0.0) / std::f64::consts::TAU
+    }
+
+    /// The weight (N) and torque (N·m) of a cut of `cut` m a revolution
+    /// with the wear flats pressed to the share `flats` (0–1) of W_f, the
+    /// bit turning at `speed` rad/s (the regenerative cut): the depth-of-cut
+    /// law's W = ζ ε a d + W_f s, T = ½ ε a² d + ½ μγ a W_f s; the friction
+    /// law's W = d / k_d, T = μ(Ω) r_e W.
+    pub fn cutting(&self, cut: f64, flats: f64, speed: f64) -> (f64, f64) {
+        let d = cut.max(0.0);
+        match *self {
+            BitLaw::Friction { drillability, .. } => {
+                let wob = if drillability > 0.0 { d / drillability } else { 0.0 };
+                (wob, self.torque(wob, speed))
+            }
+            BitLaw::DepthOfCut { radius, energy, zeta, contact_weight, contact_friction } => {
+                let flat = contact_weight * flats.clamp(0.0, 1.0);
+                (zeta * energy * radius * d + flat, 0.5 * energy * radius * radius * d + 0.5 * contact_friction * radius * flat)
+            }
+        }
+    }
+
+    /// The cut's weight per metre of depth a revolution, dW/dd, N/m
+    /// (ζ ε a, or 1/k_d; infinite for a friction law that cuts nothing).
+    pub fn cut_stiffness(&self) -> f64 {
+        match *self {
+            BitLaw::Friction { drillability, .. } => 1.0 / drillability,
+            BitLaw::DepthOfCut { radius, energy, zeta, .. } => zeta * energy * radius,
+        }
+    }
+
+    /// The weight the wear flats carry, N (none for the friction law).
+    pub fn flat_weight(&self) -> f64 {
+        match *self {
+            BitLaw::Friction { .. } => 0.0,
+            BitLaw::DepthOfCut { contact_weight, .. } => contact_weight,
+        }
     }
 
     /// Checks the law's parameters: positive radius, energy and ratio,

@@ -2,14 +2,15 @@
 //! (`docs/dynamics.md`, "On bottom"): the string's axial and torsional
 //! chains coupled at every node by the wall's Coulomb friction, split
 //! between sliding and rotation by the node's own velocity, and at the bit
-//! by a bit–rock law. The hook holds a constant tension (the string's
+//! by a bit–rock law on a flat bottom or a regenerative cut (`bottom`).
+//! The hook holds a constant tension (the string's
 //! buoyed weight less the set WOB: a driller on the brake, or an
 //! autodriller in WOB mode) and the top drive turns under its PI speed
-//! controller. The bit rests on the hole's bottom through a rock spring;
-//! the bottom deepens at the law's rate of penetration. Integrated
+//! controller. Integrated
 //! explicitly (semi-implicit Euler) at the stable step of both chains.
 
 use super::bit_rock::BitLaw;
+use super::bottom::{check_contact, Bottom, RockContact};
 use super::line::{explicit_step, Friction, Line, NodeLoads, State};
 use super::string_chain::{string_chains, StringChains};
 use super::top_drive::TopDrive;
@@ -189,8 +190,8 @@ pub struct Run {
 /// The on-bottom model's parameters besides the string and the bit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DrillingParameters {
-    /// Rock stiffness under the bit, N/m.
-    pub rock_stiffness: f64,
+    /// How the bit meets the rock: a rock spring, or the regenerative cut.
+    pub rock: RockContact,
     /// Viscous damping of axial motion per metre of string, N·s/m².
     pub axial_damping: f64,
     /// Viscous damping of rotation per metre of string, N·m·s/m.
@@ -238,13 +239,9 @@ impl Drilling {
             return bad(format!("{} contacts for {} nodes", self.contacts.len(), self.chains.torsion.len()));
         }
         let ok = |v: f64| v.is_finite() && v >= 0.0;
-        if !(ok(self.parameters.rock_stiffness)
-            && self.parameters.rock_stiffness > 0.0
-            && ok(self.parameters.axial_damping)
-            && ok(self.parameters.torsional_damping)
-            && ok(self.parameters.static_speed))
-        {
-            return bad("rock stiffness must be positive; damping and static speed non-negative".into());
+        check_contact(&self.parameters.rock, &self.bit, "drilling dynamics")?;
+        if !(ok(self.parameters.axial_damping) && ok(self.parameters.torsional_damping) && ok(self.parameters.static_speed)) {
+            return bad("damping and static speed must be non-negative".into());
         }
         if !(self.parameters.static_ratio.is_finite() && self.parameters.static_ratio >= 1.0) {
             return bad(format!("static over kinetic wall friction must be at least 1, got {}", self.parameters.static_ratio));
@@ -285,13 +282,16 @@ impl Drilling {
         // fluid's drag; the WOB is the set one less the whole drag (a fixed
         // point: the ROP depends on it).
         let drag: f64 = axial_damping.iter().sum();
+        let rock = self.parameters.rock;
+        let rate = |wob: f64| rock.steady_cut(&self.bit, wob, omega) * omega / TAU;
         let mut wob = controls.wob;
         for _ in 0..STEADY_SWEEPS {
-            wob = (controls.wob - drag * self.bit.rate_of_penetration(wob, omega)).max(0.0);
+            wob = (controls.wob - drag * rate(wob)).max(0.0);
         }
-        let rop = self.bit.rate_of_penetration(wob, omega);
+        let cut = rock.steady_cut(&self.bit, wob, omega);
+        let rop = cut * omega / TAU;
         let wall_torque = |i: usize| self.contacts[i].mu_rotational * self.contacts[i].normal * self.contacts[i].radius;
-        let surface_torque = self.bit.torque(wob, omega) + (0..n).map(|i| wall_torque(i) + torsional_damping[i + 1] * omega).sum::<f64>();
+        let surface_torque = rock.steady_torque(&self.bit, wob, omega) + (0..n).map(|i| wall_torque(i) + torsional_damping[i + 1] * omega).sum::<f64>();
         let (mut below_force, mut below_torque) = (weight - wob - drag * rop, surface_torque);
         for e in 1..=n {
             a.u[e] = a.u[e - 1] + below_force / axial.spring[e];
@@ -303,12 +303,9 @@ impl Drilling {
         t.v[n] = omega * (1.0 - controls.perturbation);
         a.v.iter_mut().for_each(|v| *v = rop);
         td.integral = surface_torque / td.ki.max(f64::MIN_POSITIVE);
-        let mut bottom = a.u[n] - wob / self.parameters.rock_stiffness;
-        let start_bottom = bottom;
-        // The rock spring on the bit's mass bounds the step too.
-        let bit_mass = axial.mass[n];
-        let rock_step = 0.9 * 2.0 / ((2.0 * axial.spring[n] + self.parameters.rock_stiffness) / bit_mass).sqrt();
-        let dt = axial.stable_step().min(torsion.stable_step()).min(rock_step);
+        let mut bottom = Bottom::start(rock, a.u[n], t.u[n], cut, wob);
+        let start_bottom = bottom.depth();
+        let dt = axial.stable_step().min(torsion.stable_step()).min(rock.stable_step(&self.bit, axial.spring[n], axial.mass[n]));
         let steps = (duration / dt).ceil() as u64;
         let every = ((output_step / dt).round() as u64).max(1);
         let mut axial_external: Vec<f64> = std::iter::once(-hook_tension).chain(self.chains.gravity.iter().copied()).collect();
@@ -331,7 +328,8 @@ impl Drilling {
         let mut envelope = Envelope::new(&self.chains.md);
         let mut enveloped = 0;
         for k in 0..steps {
-            let wob = (self.parameters.rock_stiffness * (a.u[n] - bottom)).max(0.0);
+            let rock = bottom.reaction(&self.bit, a.u[n], a.v[n], t.u[n], t.v[n]);
+            let wob = rock.wob;
             axial_external[n] = gravity_bit - wob;
             // The wall's friction, split by each node's sliding velocity.
             for (k, &i) in touching.iter().enumerate() {
@@ -345,8 +343,8 @@ impl Drilling {
             // wall's at the bit node (static up to the static sliding speed
             // at the bit's contact radius).
             let bit = &mut torsion_friction[bit_entry];
-            bit.static_limit += self.bit.torque(wob, 0.0);
-            bit.kinetic += self.bit.torque(wob, t.v[n]);
+            bit.static_limit += rock.torque_static;
+            bit.kinetic += rock.torque_kinetic;
             bit.threshold = self.parameters.static_speed / radius[bit_entry].max(1e-3);
             torsion_external[0] = td.torque(omega, t.v[0], dt);
             let bit_speed = t.v[n];
@@ -359,9 +357,7 @@ impl Drilling {
                 &NodeLoads { external: &torsion_external, damping: &torsional_damping, friction: &torsion_friction },
                 &mut work_t,
             );
-            if wob > 0.0 {
-                bottom += self.bit.rate_of_penetration(wob, bit_speed) * dt;
-            }
+            bottom.advance(&self.bit, wob, a.u[n], t.u[n], bit_speed, dt);
             if k % every == 0 || k + 1 == steps {
                 let to_rpm = 60.0 / TAU;
                 samples.push(Sample {
@@ -369,15 +365,11 @@ impl Drilling {
                     hookload: -axial.element_force(&a.u, 0.0, 1) + self.chains.top_weight + hook_weight,
                     surface_torque: torsion.element_force(&t.u, 0.0, 1),
                     wob,
-                    bit_torque: if t.v[n] == 0.0 {
-                        torsion.element_force(&t.u, 0.0, n).clamp(0.0, self.bit.torque(wob, 0.0))
-                    } else {
-                        self.bit.torque(wob, t.v[n])
-                    },
+                    bit_torque: if t.v[n] == 0.0 { torsion.element_force(&t.u, 0.0, n).clamp(0.0, rock.torque_static) } else { rock.torque_kinetic },
                     top_rpm: t.v[0] * to_rpm,
                     bit_rpm: t.v[n] * to_rpm,
                     bit_speed: a.v[n],
-                    drilled: bottom - start_bottom,
+                    drilled: bottom.depth() - start_bottom,
                 });
                 if t.time >= 0.5 * duration {
                     envelope.add(&axial, &a, &torsion, &t);

@@ -17,6 +17,7 @@
 
 use super::bit_rock::BitLaw;
 use super::block::BlockProfile;
+use super::bottom::{Bottom, RockContact};
 use super::drilling::{split_friction, RunStats, Sample};
 use super::fatigue::{rainflow, SnCurve};
 use super::line::{explicit_step, Friction, NodeLoads, State};
@@ -144,8 +145,8 @@ pub struct FullOnBottom {
     pub bit: BitLaw,
     /// Set weight on bit, N.
     pub wob: f64,
-    /// Rock stiffness under the bit, N/m.
-    pub rock_stiffness: f64,
+    /// How the bit meets the rock: a rock spring, or the regenerative cut.
+    pub rock: RockContact,
     /// Mass of the hook and top drive, kg.
     pub hook_mass: f64,
     /// Time from the start to the slack-off, s.
@@ -157,12 +158,13 @@ pub struct FullOnBottom {
 impl FullOnBottom {
     fn validate(&self) -> Result<(), String> {
         self.bit.validate()?;
+        self.rock.validate(&self.bit)?;
         let positive = |v: f64| v.is_finite() && v > 0.0;
         let time = |v: f64| v.is_finite() && v >= 0.0;
-        if !(positive(self.wob) && positive(self.rock_stiffness) && positive(self.hook_mass) && time(self.ramp) && time(self.delay)) {
+        if !(positive(self.wob) && positive(self.hook_mass) && time(self.ramp) && time(self.delay)) {
             return Err(format!(
-                "WOB, rock stiffness and hook mass must be positive, the delay and the ramp non-negative, got {} N, {} N/m, {} kg, {} s, {} s",
-                self.wob, self.rock_stiffness, self.hook_mass, self.delay, self.ramp
+                "WOB and hook mass must be positive, the delay and the ramp non-negative, got {} N, {} kg, {} s, {} s",
+                self.wob, self.hook_mass, self.delay, self.ramp
             ));
         }
         Ok(())
@@ -334,8 +336,7 @@ impl FullModel {
         // under the bit's mass bound the explicit step too.
         let bottom_step = controls.on_bottom.map_or(f64::INFINITY, |b| {
             let hook = 2.0 / (axial.spring[0] / b.hook_mass).sqrt();
-            let rock = 2.0 / ((2.0 * axial.spring[last] + b.rock_stiffness) / axial.mass[last]).sqrt();
-            0.9 * hook.min(rock)
+            (0.9 * hook).min(b.rock.stable_step(&b.bit, axial.spring[last], axial.mass[last]))
         });
         let dt = axial.stable_step().min(torsion.stable_step()).min(bottom_step);
         let substeps = ((p.lateral_step / dt).ceil() as usize).max(1);
@@ -356,8 +357,8 @@ impl FullModel {
         // hanging weight), the bottom under the hanging bit, the WOB.
         let weight: f64 = self.chains.gravity.iter().sum::<f64>() + self.chains.top_weight;
         let mut hook_speed = 0.0;
+        let mut bottom = controls.on_bottom.map(|b| Bottom::start(b.rock, a.u[last], t.u[n], 0.0, 0.0));
         let start_bottom = a.u[last];
-        let mut bottom = start_bottom;
         let mut external = self.chains.gravity.clone();
         let (mut wob, mut bit_torque) = (0.0, 0.0);
         let bit_radius = self.chains.contact_radius[last].max(1e-3);
@@ -403,17 +404,14 @@ impl FullModel {
                         // The bit: the rock's push, and the law's torque on
                         // top of the wall's at the bit node (static up to
                         // the static sliding speed at the bit's radius).
-                        wob = (b.rock_stiffness * (a.u[last] - bottom)).max(0.0);
+                        let rock = bottom.as_ref().map_or_else(Default::default, |r| r.reaction(&b.bit, a.u[last], a.v[last], t.u[n], bit_speed));
+                        wob = rock.wob;
                         external[last] = self.chains.gravity[last] - wob;
                         let f = &mut torsion_friction[last];
-                        f.static_limit += b.bit.torque(wob, 0.0);
-                        f.kinetic += b.bit.torque(wob, bit_speed);
+                        f.static_limit += rock.torque_static;
+                        f.kinetic += rock.torque_kinetic;
                         f.threshold = p.static_speed / bit_radius;
-                        bit_torque = if bit_speed == 0.0 {
-                            torsion.element_force(&t.u, 0.0, n).clamp(0.0, b.bit.torque(wob, 0.0))
-                        } else {
-                            b.bit.torque(wob, bit_speed)
-                        };
+                        bit_torque = if bit_speed == 0.0 { torsion.element_force(&t.u, 0.0, n).clamp(0.0, rock.torque_static) } else { rock.torque_kinetic };
                     }
                 }
                 explicit_step(axial, &mut a, dt, block, &NodeLoads { external: &external, damping: &axial_damping, friction: &axial_friction }, &mut work_a);
@@ -426,8 +424,8 @@ impl FullModel {
                     &NodeLoads { external: &torsion_external, damping: &torsional_damping, friction: &torsion_friction },
                     &mut work_t,
                 );
-                if let (Some(b), true) = (&controls.on_bottom, wob > 0.0) {
-                    bottom += b.bit.rate_of_penetration(wob, bit_speed) * dt;
+                if let (Some(b), Some(r)) = (&controls.on_bottom, bottom.as_mut()) {
+                    r.advance(&b.bit, wob, a.u[last], t.u[n], bit_speed, dt);
                 }
             }
             // The lateral step under the present tension, with the tangential
@@ -468,7 +466,7 @@ impl FullModel {
                     wall_force: wall_beam.iter().sum(),
                     wob,
                     bit_torque,
-                    drilled: bottom - start_bottom,
+                    drilled: bottom.as_ref().map_or(0.0, |r| r.depth() - start_bottom),
                     bit_speed: a.v[last],
                     largest_offset: largest,
                 });

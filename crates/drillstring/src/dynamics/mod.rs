@@ -14,6 +14,7 @@
 
 pub mod bit_rock;
 pub mod block;
+pub mod bottom;
 pub mod drilling;
 pub mod fatigue;
 pub mod full;
