@@ -129,7 +129,7 @@ pub struct SimulateArgs {
     /// Fatigue (full model): the endurance limit, MPa of stress range (ranges below it do no damage).
     #[arg(long, default_value_t = 0.0)]
     pub endurance_mpa: f64,
-    /// Integrator (off bottom; on bottom the explicit one).
+    /// Integrator (the reduced model off and on bottom; the full model steps explicitly).
     #[arg(long, value_enum, default_value_t = Integrator::Explicit)]
     pub integrator: Integrator,
     /// Step of the implicit integrators, s (the explicit one takes its stable step).

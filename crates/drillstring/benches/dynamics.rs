@@ -16,7 +16,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use drillstring::dynamics::bit_rock::BitLaw;
 use drillstring::dynamics::bottom::RockContact;
-use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact};
+use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact, Stepping};
 use drillstring::dynamics::fatigue::SnCurve;
 use drillstring::dynamics::full::{FullControls, FullModel, FullParameters};
 
@@ -106,8 +106,13 @@ fn bench(c: &mut Criterion) {
         bit: BitLaw::Friction { effective_radius: 0.072, mu_static: 0.8, mu_kinetic: 0.5, decay: 2.0, drillability: 5e-8 },
         parameters: DrillingParameters { rock: RockContact::Spring(1e8), axial_damping: 5.0, torsional_damping: 0.2, static_ratio: 1.2, static_speed: 0.01 },
     };
-    let controls = Controls { rpm: 120.0, wob: 100e3, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1 };
+    let controls =
+        Controls { rpm: 120.0, wob: 100e3, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1, stepping: Stepping::Explicit };
     g.bench_function("on_bottom_drilling_coupled_explicit", |b| b.iter(|| drilling.run(&controls, 10.0, 0.05, &mut |_| {}).unwrap().stats.wob_mean));
+    let implicit_controls = Controls { stepping: Stepping::GeneralisedAlpha { step: 0.01, rho_inf: 0.9 }, ..controls };
+    g.bench_function("on_bottom_drilling_coupled_generalised_alpha_10ms", |b| {
+        b.iter(|| drilling.run(&implicit_controls, 10.0, 0.05, &mut |_| {}).unwrap().stats.wob_mean)
+    });
     let full = full_model(0.01);
     let full_20ms = full_model(0.02);
     let spin =

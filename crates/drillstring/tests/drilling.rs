@@ -5,7 +5,7 @@
 
 use drillstring::dynamics::bit_rock::BitLaw;
 use drillstring::dynamics::bottom::RockContact;
-use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact};
+use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, NodeContact, Stepping};
 use drillstring::dynamics::line::{Line, LineSection};
 use drillstring::dynamics::string_chain::StringChains;
 use drillstring::dynamics::sweep::{sweep, SweepLimits};
@@ -56,11 +56,26 @@ fn vertical_pipe(bit: BitLaw, damping: f64) -> Drilling {
 }
 
 fn controls(rpm: f64, wob: f64) -> Controls {
-    Controls { rpm, wob, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1 }
+    Controls { rpm, wob, top_drive: TopDrive::stiff(1000.0, 5.0, 1e5), hook_mass: 20e3, perturbation: 0.1, stepping: Stepping::Explicit }
 }
 
 #[test]
 fn steady_drilling_meets_the_depth_of_cut_law() {
+    steady_drilling_with(Stepping::Explicit);
+}
+
+#[test]
+fn steady_drilling_meets_the_depth_of_cut_law_stepped_implicitly() {
+    // The same run by generalised-α (ρ∞ 0.9) and Wilson-θ (θ 1.4) at 5 ms,
+    // 6.6 × the explicit step: the rock's push linearised into the
+    // tridiagonal system, the wall's and the bit's friction lagged (the
+    // bit keeps turning here, so lagged kinetic friction is the law).
+    steady_drilling_with(Stepping::GeneralisedAlpha { step: 5e-3, rho_inf: 0.9 });
+    steady_drilling_with(Stepping::WilsonTheta { step: 5e-3, theta: 1.4 });
+}
+
+/// The steady drilling run stepped by `stepping`, checked against the law.
+fn steady_drilling_with(stepping: Stepping) {
     // Detournay–Defourny law (ε 150 MPa, a 0.108 m, ζ 0.6, W_f 20 kN,
     // μγ 0.5), 100 kN set at 120 rpm, the bit started 30 % slow (the
     // disturbance runs through the axial–torsional loop of the law's
@@ -70,7 +85,7 @@ fn steady_drilling_meets_the_depth_of_cut_law() {
     // ½ a ((W − W_f)/ζ + μγ W_f) plus the fluid's c L Ω (tolerance 1 %).
     let law = BitLaw::DepthOfCut { radius: 0.108, energy: 150e6, zeta: 0.6, contact_weight: 20e3, contact_friction: 0.5 };
     let model = vertical_pipe(law, STEADY_DAMPING);
-    let run = model.run(&Controls { perturbation: 0.3, ..controls(120.0, 100e3) }, 30.0, 0.01, &mut |_| {}).unwrap();
+    let run = model.run(&Controls { perturbation: 0.3, stepping, ..controls(120.0, 100e3) }, 30.0, 0.01, &mut |_| {}).unwrap();
     let st = run.stats;
     let omega = 4.0 * PI;
     // The steady state's own WOB: set less the damping's drag at its ROP
@@ -82,7 +97,8 @@ fn steady_drilling_meets_the_depth_of_cut_law() {
     let rop = law.rate_of_penetration(wob, omega);
     let torque = law.torque(wob, omega) + STEADY_DAMPING * LENGTH * omega;
     eprintln!(
-        "WOB {:.0} N (expected {wob:.0}), ROP {:.3} m/h ({:.3}), surface torque {:.0} N·m ({torque:.0}), WOB std {:.1} N, SSI {:.2e}",
+        "{stepping:?} at {:.2e} s: WOB {:.0} N (expected {wob:.0}), ROP {:.3} m/h ({:.3}), surface torque {:.0} N·m ({torque:.0}), WOB std {:.1} N, SSI {:.2e}",
+        run.step,
         st.wob_mean,
         st.rop_mean * 3600.0,
         rop * 3600.0,
@@ -182,4 +198,18 @@ fn regenerative_drilling_starts_steady_and_then_the_delay_destabilises_it() {
     );
     assert!(flat.stats.wob_std < 1e-3 * steady && flat.stats.off_bottom_share == 0.0);
     assert!(regenerative.stats.wob_std > 0.02 * steady && regenerative.stats.stick_slip_index > 0.1);
+}
+#[test]
+fn implicit_stepping_refuses_stick_slip() {
+    // The stability map's velocity-weakening bit at 40 rpm sticks and
+    // slips (explicitly: the bit at rest, then up to ~180 rpm); the
+    // implicit schemes lag the friction and cannot hold it, so the run
+    // stops with an error that says so rather than return the wrong cycle.
+    let law = BitLaw::Friction { effective_radius: 0.072, mu_static: 0.7, mu_kinetic: 0.5, decay: 2.0, drillability: 0.0 };
+    let model = vertical_pipe(law, DAMPING);
+    let explicit = model.run(&controls(40.0, 100e3), 40.0, 0.01, &mut |_| {}).unwrap();
+    assert!(explicit.stats.stick_slip_index > 1.0);
+    let implicit = model.run(&Controls { stepping: Stepping::GeneralisedAlpha { step: 5e-3, rho_inf: 0.9 }, ..controls(40.0, 100e3) }, 40.0, 0.01, &mut |_| {});
+    let message = implicit.unwrap_err().to_string();
+    assert!(message.contains("stick-slip") && message.contains("explicitly"), "{message}");
 }

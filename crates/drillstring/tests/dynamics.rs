@@ -511,7 +511,7 @@ fn a_top_drive_holds_its_speed_and_bounds_stick_slip_as_predicted() {
         let (mut bit_min, mut bit_max, mut torque_sum, mut speed_sum, mut count) = (f64::INFINITY, f64::NEG_INFINITY, 0.0, 0.0, 0);
         while s.time < until {
             external[0] = td.torque(set, s.v[0], dt);
-            let loads = NodeLoads { external: &external, damping: &damping, friction: &friction };
+            let loads = NodeLoads { external: &external, damping: &damping, friction: &friction, springs: &[] };
             explicit_step(&line, s, dt, 0.0, &loads, &mut work);
             if s.time > until - 20.0 {
                 bit_min = bit_min.min(s.v[n]);

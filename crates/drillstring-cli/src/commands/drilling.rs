@@ -8,7 +8,7 @@ use crate::units::{parse, Quantity};
 use anyhow::Result;
 use drillstring::dynamics::bit_rock::BitLaw;
 use drillstring::dynamics::bottom::RockContact;
-use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters};
+use drillstring::dynamics::drilling::{Controls, Drilling, DrillingParameters, Stepping};
 use drillstring::dynamics::string_chain::string_chains;
 use drillstring::dynamics::top_drive::TopDrive;
 use drillstring::mesh::{Mesh, MeshOptions};
@@ -154,10 +154,18 @@ fn first_torsional_frequency(mesh: &Mesh, d: &DynamicsArgs) -> f64 {
 }
 
 /// The rig's set-up: the top drive of the arguments (see [`top_drive`]),
-/// the hook's mass from the case's block weight (20 t when it gives none).
+/// the hook's mass from the case's block weight (20 t when it gives none),
+/// stepped explicitly.
 pub fn controls(case: &Case, mesh: &Mesh, d: &DynamicsArgs, rpm: f64, wob: f64, perturbation: f64, torque: f64) -> Controls {
     let block = case.soft.block_weight / drillstring::GRAVITY;
-    Controls { rpm, wob, top_drive: top_drive(d, mesh, torque), hook_mass: if block > 0.0 { block } else { DEFAULT_HOOK_MASS }, perturbation }
+    Controls {
+        rpm,
+        wob,
+        top_drive: top_drive(d, mesh, torque),
+        hook_mass: if block > 0.0 { block } else { DEFAULT_HOOK_MASS },
+        perturbation,
+        stepping: Stepping::Explicit,
+    }
 }
 
 /// Set points: "first:last:step" or a list "a,b,c", each followed by a unit

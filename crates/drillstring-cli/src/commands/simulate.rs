@@ -23,6 +23,7 @@ use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use crate::units::Quantity;
 use anyhow::Result;
+use drillstring::dynamics::drilling::{Controls, Stepping};
 use drillstring::dynamics::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, NodeLoads, State, WilsonTheta};
 use drillstring::dynamics::string_chain::string_chains;
 use drillstring::mesh::Mesh;
@@ -89,7 +90,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let started = std::time::Instant::now();
     for k in 0..steps {
         external[0] = td.torque(set, s.v[0], dt);
-        let loads = NodeLoads { external: &external, damping: &damping, friction: &friction };
+        let loads = NodeLoads { external: &external, damping: &damping, friction: &friction, springs: &[] };
         match implicit.as_mut() {
             Some(scheme) => scheme.step(&line, &mut s, dt, 0.0, &loads),
             None => explicit_step(&line, &mut s, dt, 0.0, &loads, &mut work),
@@ -209,6 +210,16 @@ fn integrator_name(i: Integrator) -> &'static str {
     }
 }
 
+/// The on-bottom model's stepping for `--integrator` and `--step` (the
+/// same schemes and parameters as off bottom).
+fn stepping(a: &SimulateArgs) -> Stepping {
+    match a.integrator {
+        Integrator::Explicit => Stepping::Explicit,
+        Integrator::GeneralisedAlpha => Stepping::GeneralisedAlpha { step: a.step, rho_inf: 0.9 },
+        Integrator::WilsonTheta => Stepping::WilsonTheta { step: a.step, theta: 1.4 },
+    }
+}
+
 /// A progress bar of `len` steps on a terminal, none under `--json` or
 /// when standard error is not a terminal.
 pub(super) fn progress_bar(len: u64, json: bool) -> Option<ProgressBar> {
@@ -229,7 +240,7 @@ fn on_bottom(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         anyhow::bail!("--perturbation must be at least 0 and below 1, got {}", a.perturbation);
     }
     let (model, soft) = shared::drilling_at(case, mesh, wob, a.rpm, &a.dynamics, &a.bit)?;
-    let controls = shared::controls(case, mesh, &a.dynamics, a.rpm, wob, a.perturbation, soft.surface_torque_n_m);
+    let controls = Controls { stepping: stepping(a), ..shared::controls(case, mesh, &a.dynamics, a.rpm, wob, a.perturbation, soft.surface_torque_n_m) };
     let bar = progress_bar((a.duration * 1e3).ceil() as u64, a.output.json);
     let started = std::time::Instant::now();
     let mut tick = |t: f64| {
@@ -280,7 +291,7 @@ fn on_bottom(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     })?;
     let st = &run.stats;
     let summary = json!({
-        "case": case.title, "model": "axial and torsional chains on bottom", "integrator": "explicit (semi-implicit Euler)",
+        "case": case.title, "model": "axial and torsional chains on bottom", "integrator": integrator_name(a.integrator),
         "bit_law": format!("{:?}", model.bit), "rock": format!("{:?}", model.parameters.rock), "elements": model.chains.torsion.len(), "step_s": run.step, "duration_s": a.duration,
         "wall_s": wall, "real_time_factor": factor, "set_rpm": a.rpm, "set_wob_n": wob,
         "soft_string": {"hookload_n": soft.hookload_n, "surface_torque_n_m": soft.surface_torque_n_m},

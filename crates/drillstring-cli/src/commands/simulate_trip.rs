@@ -86,7 +86,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     let hydrostatic = case.fluid.annulus_pressure(bit_tvd);
     let (mut block, mut work, mut rows) = (0.0, Vec::new(), Vec::<[f64; 6]>::new());
     let mut speeds = vec![0.0; n];
-    let loads = NodeLoads { external: &chains.gravity, damping: &damping, friction: &friction };
+    let loads = NodeLoads { external: &chains.gravity, damping: &damping, friction: &friction, springs: &[] };
     let started = std::time::Instant::now();
     for k in 0..steps {
         let next = profile.advance(block, s.time, dt);

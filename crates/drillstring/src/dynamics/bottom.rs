@@ -125,6 +125,18 @@ fn flat_share(speed: f64, flat_speed: f64) -> f64 {
     (speed / flat_speed).clamp(0.0, 1.0)
 }
 
+/// The rock's push linearised about the bit's state (see
+/// [`Bottom::linearised`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Linearised {
+    /// dW/du, N/m.
+    pub stiffness: f64,
+    /// dW/dv, N·s/m.
+    pub damping: f64,
+    /// Speed of the rock's face under the bit, m/s.
+    pub rate: f64,
+}
+
 /// What the rock returns to the bit.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BitReaction {
@@ -179,6 +191,33 @@ impl Bottom {
                 let flats = if cut > 0.0 { flat_share(speed, *flat_speed) } else { 0.0 };
                 let (wob, torque_static) = law.cutting(cut, flats, 0.0);
                 BitReaction { wob, torque_static, torque_kinetic: law.cutting(cut, flats, spin).1 }
+            }
+        }
+    }
+
+    /// The rock's push linearised at the bit's state for the implicit
+    /// schemes, W ≈ W₀ + k (u − u₀ − r (t − t₀)) + c (v − v₀): the stiffness
+    /// k (N/m: the rock spring in contact, or the cut's N dW/dd while it
+    /// cuts), the damping c (N·s/m: the flats' W_f/v_f while they rise) and
+    /// the rate r (m/s) at which the rock the bit presses on moves away
+    /// (the flat bottom deepening at the law's rate of penetration; the
+    /// surface under the blade ahead passing at its slope × the spin).
+    pub fn linearised(&self, law: &BitLaw, wob: f64, position: f64, speed: f64, angle: f64, spin: f64) -> Linearised {
+        match self {
+            Bottom::Flat { stiffness, depth } => {
+                let touching = position > *depth;
+                Linearised {
+                    stiffness: if touching { *stiffness } else { 0.0 },
+                    damping: 0.0,
+                    rate: if touching { law.rate_of_penetration(wob, spin) } else { 0.0 },
+                }
+            }
+            Bottom::Cut { surface, flat_speed } => {
+                if surface.cut(position, angle) <= 0.0 {
+                    return Linearised::default();
+                }
+                let flats = if speed > 0.0 && speed < *flat_speed { law.flat_weight() / flat_speed } else { 0.0 };
+                Linearised { stiffness: surface.blades * law.cut_stiffness(), damping: flats, rate: surface.slope(angle - surface.sector) * spin.max(0.0) }
             }
         }
     }
@@ -249,6 +288,16 @@ impl CutSurface {
         let (a0, a1) = (self.angle[k - 1], self.angle[k]);
         let w = (at - a0) / (a1 - a0);
         self.depth[k - 1] + w * (self.depth[k] - self.depth[k - 1])
+    }
+
+    /// The surface's slope ds/dφ at the angle `at` rad, m/rad (of the
+    /// recorded segment there; 0 outside the record).
+    fn slope(&self, at: f64) -> f64 {
+        let k = self.angle.partition_point(|&a| a <= at);
+        if k == 0 || k == self.angle.len() {
+            return 0.0;
+        }
+        (self.depth[k] - self.depth[k - 1]) / (self.angle[k] - self.angle[k - 1])
     }
 
     /// Depth of cut per revolution, m, of the bit at `position` m and

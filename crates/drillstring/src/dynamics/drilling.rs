@@ -6,12 +6,14 @@
 //! The hook holds a constant tension (the string's
 //! buoyed weight less the set WOB: a driller on the brake, or an
 //! autodriller in WOB mode) and the top drive turns under its PI speed
-//! controller. Integrated
-//! explicitly (semi-implicit Euler) at the stable step of both chains.
+//! controller. Integrated explicitly (semi-implicit Euler) at the stable
+//! step of both chains and the rock, or implicitly (generalised-α,
+//! Wilson-θ) at a set step with the rock's push linearised into the
+//! tridiagonal system and the friction lagged (`Stepping`).
 
 use super::bit_rock::BitLaw;
 use super::bottom::{check_contact, Bottom, RockContact};
-use super::line::{explicit_step, Friction, Line, NodeLoads, State};
+use super::line::{explicit_step, Friction, GeneralisedAlpha, ImplicitScheme, Line, NodeLoads, NodeSpring, State, WilsonTheta};
 use super::string_chain::{string_chains, StringChains};
 use super::top_drive::TopDrive;
 use crate::error::ModelError;
@@ -64,6 +66,58 @@ pub struct Controls {
     /// (the perturbation of the steady state that shows whether it is
     /// stable; 0 for none).
     pub perturbation: f64,
+    /// How the run steps in time.
+    pub stepping: Stepping,
+}
+
+/// How an on-bottom run steps in time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stepping {
+    /// Semi-implicit Euler at the stable step of the chains and the rock.
+    Explicit,
+    /// Generalised-α with spectral radius `rho_inf` at `step` s.
+    GeneralisedAlpha {
+        /// Time step, s.
+        step: f64,
+        /// Spectral radius at infinite frequency, 0–1.
+        rho_inf: f64,
+    },
+    /// Wilson-θ at `step` s.
+    WilsonTheta {
+        /// Time step, s.
+        step: f64,
+        /// θ (≥ 1.37 for unconditional stability).
+        theta: f64,
+    },
+}
+
+impl Stepping {
+    /// The schemes for the axial and the torsional chain (None: explicit),
+    /// started from zero accelerations (the steady state), and the step.
+    fn schemes(&self, axial: (&Line, &State), torsion: (&Line, &State), stable: f64) -> (f64, Option<[Box<dyn ImplicitScheme>; 2]>) {
+        let still = |line: &Line| vec![0.0; line.len()];
+        let started = |mut s: Box<dyn ImplicitScheme>, line: &Line| {
+            s.start_from(&still(line));
+            s
+        };
+        match *self {
+            Stepping::Explicit => (stable, None),
+            Stepping::GeneralisedAlpha { step, rho_inf } => (
+                step,
+                Some([
+                    started(Box::new(GeneralisedAlpha::new(axial.0, axial.1, rho_inf)), axial.0),
+                    started(Box::new(GeneralisedAlpha::new(torsion.0, torsion.1, rho_inf)), torsion.0),
+                ]),
+            ),
+            Stepping::WilsonTheta { step, theta } => (
+                step,
+                Some([
+                    started(Box::new(WilsonTheta::new(axial.0, axial.1, theta)), axial.0),
+                    started(Box::new(WilsonTheta::new(torsion.0, torsion.1, theta)), torsion.0),
+                ]),
+            ),
+        }
+    }
 }
 
 /// One written sample of a run.
@@ -305,7 +359,11 @@ impl Drilling {
         td.integral = surface_torque / td.ki.max(f64::MIN_POSITIVE);
         let mut bottom = Bottom::start(rock, a.u[n], t.u[n], cut, wob);
         let start_bottom = bottom.depth();
-        let dt = axial.stable_step().min(torsion.stable_step()).min(rock.stable_step(&self.bit, axial.spring[n], axial.mass[n]));
+        let stable = axial.stable_step().min(torsion.stable_step()).min(rock.stable_step(&self.bit, axial.spring[n], axial.mass[n]));
+        let (dt, mut implicit) = controls.stepping.schemes((&axial, &a), (&torsion, &t), stable);
+        if !(dt.is_finite() && dt > 0.0) {
+            return bad(format!("the time step must be positive, got {dt} s"));
+        }
         let steps = (duration / dt).ceil() as u64;
         let every = ((output_step / dt).round() as u64).max(1);
         let mut axial_external: Vec<f64> = std::iter::once(-hook_tension).chain(self.chains.gravity.iter().copied()).collect();
@@ -322,6 +380,7 @@ impl Drilling {
         let bit_entry = touching.len() - 1;
         let ratio = self.parameters.static_ratio;
         let (mut work_a, mut work_t) = (Vec::new(), Vec::new());
+        let mut axial_damping_now = axial_damping.clone();
         let mut samples = Vec::with_capacity((steps / every + 2) as usize);
         let gravity_bit = self.chains.gravity[n - 1];
         let hook_weight = controls.hook_mass * crate::GRAVITY;
@@ -330,7 +389,15 @@ impl Drilling {
         for k in 0..steps {
             let rock = bottom.reaction(&self.bit, a.u[n], a.v[n], t.u[n], t.v[n]);
             let wob = rock.wob;
-            axial_external[n] = gravity_bit - wob;
+            // Explicitly the rock's push is a force at the old position;
+            // implicitly a spring and a damper about it (W ≈ W₀ + k (u − u₀)
+            // + c (v − v₀)), in the tridiagonal system.
+            let lin = if implicit.is_some() { bottom.linearised(&self.bit, wob, a.u[n], a.v[n], t.u[n], t.v[n]) } else { Default::default() };
+            let (stiffness, flats) = (lin.stiffness, lin.damping);
+            let rock_spring = [NodeSpring { node: n + 1, stiffness, rest: a.u[n] - (wob - flats * a.v[n]) / stiffness.max(f64::MIN_POSITIVE), rate: lin.rate }];
+            let springs: &[NodeSpring] = if stiffness > 0.0 { &rock_spring } else { &[] };
+            axial_external[n] = gravity_bit - if stiffness > 0.0 { 0.0 } else { wob };
+            axial_damping_now[n] = axial_damping[n] + if stiffness > 0.0 { flats } else { 0.0 };
             // The wall's friction, split by each node's sliding velocity.
             for (k, &i) in touching.iter().enumerate() {
                 let (fa, ft) = split_friction(axial_limit[k], torque_limit[k], a.v[i + 1], t.v[i + 1] * radius[k], self.parameters.static_speed, ratio);
@@ -348,15 +415,18 @@ impl Drilling {
             bit.threshold = self.parameters.static_speed / radius[bit_entry].max(1e-3);
             torsion_external[0] = td.torque(omega, t.v[0], dt);
             let bit_speed = t.v[n];
-            explicit_step(&axial, &mut a, dt, 0.0, &NodeLoads { external: &axial_external, damping: &axial_damping, friction: &axial_friction }, &mut work_a);
-            explicit_step(
-                &torsion,
-                &mut t,
-                dt,
-                0.0,
-                &NodeLoads { external: &torsion_external, damping: &torsional_damping, friction: &torsion_friction },
-                &mut work_t,
-            );
+            let axial_loads = NodeLoads { external: &axial_external, damping: &axial_damping_now, friction: &axial_friction, springs };
+            let torsion_loads = NodeLoads { external: &torsion_external, damping: &torsional_damping, friction: &torsion_friction, springs: &[] };
+            match implicit.as_mut() {
+                Some([sa, st]) => {
+                    sa.step(&axial, &mut a, dt, 0.0, &axial_loads);
+                    st.step(&torsion, &mut t, dt, 0.0, &torsion_loads);
+                }
+                None => {
+                    explicit_step(&axial, &mut a, dt, 0.0, &axial_loads, &mut work_a);
+                    explicit_step(&torsion, &mut t, dt, 0.0, &torsion_loads, &mut work_t);
+                }
+            }
             bottom.advance(&self.bit, wob, a.u[n], t.u[n], bit_speed, dt);
             if k % every == 0 || k + 1 == steps {
                 let to_rpm = 60.0 / TAU;
@@ -379,6 +449,18 @@ impl Drilling {
             }
             if !(a.u[n].is_finite() && t.u[n].is_finite()) {
                 return bad(format!("the integration blew up at {:.3} s (step {dt:.2e} s)", t.time));
+            }
+            // The implicit schemes lag the friction (kinetic, against the
+            // last velocity), so they cannot hold a node at rest: a string
+            // node turning back means stick-slip they do not represent.
+            if implicit.is_some() {
+                if let Some(i) = t.v.iter().position(|&v| v < 0.0) {
+                    return bad(format!(
+                        "at {:.3} s the string turned back at chain node {i} ({:.1} rpm): stick-slip, which the implicit schemes (friction lagged) do not represent; step it explicitly",
+                        t.time,
+                        t.v[i] * 60.0 / TAU
+                    ));
+                }
             }
         }
         let stats = RunStats::of(&samples, 0.5 * duration);

@@ -414,14 +414,21 @@ impl FullModel {
                         bit_torque = if bit_speed == 0.0 { torsion.element_force(&t.u, 0.0, n).clamp(0.0, rock.torque_static) } else { rock.torque_kinetic };
                     }
                 }
-                explicit_step(axial, &mut a, dt, block, &NodeLoads { external: &external, damping: &axial_damping, friction: &axial_friction }, &mut work_a);
+                explicit_step(
+                    axial,
+                    &mut a,
+                    dt,
+                    block,
+                    &NodeLoads { external: &external, damping: &axial_damping, friction: &axial_friction, springs: &[] },
+                    &mut work_a,
+                );
                 torsion_external[0] = td.torque(omega, t.v[0], dt);
                 explicit_step(
                     &torsion,
                     &mut t,
                     dt,
                     0.0,
-                    &NodeLoads { external: &torsion_external, damping: &torsional_damping, friction: &torsion_friction },
+                    &NodeLoads { external: &torsion_external, damping: &torsional_damping, friction: &torsion_friction, springs: &[] },
                     &mut work_t,
                 );
                 if let (Some(b), Some(r)) = (&controls.on_bottom, bottom.as_mut()) {

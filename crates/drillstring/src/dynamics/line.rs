@@ -226,8 +226,8 @@ fn inertia_of(sections: &[LineSection], element: usize) -> f64 {
 }
 
 /// What acts on the nodes besides the springs: extra forces (N or N·m),
-/// linear viscous damping per node (N·s/m or N·m·s), Coulomb friction.
-/// Empty slices for none.
+/// linear viscous damping per node (N·s/m or N·m·s), Coulomb friction,
+/// springs to fixed points. Empty slices for none.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct NodeLoads<'a> {
     /// Extra force on each node.
@@ -236,6 +236,84 @@ pub struct NodeLoads<'a> {
     pub damping: &'a [f64],
     /// Friction at nodes.
     pub friction: &'a [Friction],
+    /// Springs from nodes to fixed points (the rock under the bit).
+    pub springs: &'a [NodeSpring],
+}
+
+/// A spring from a node to a point moving at a steady rate: the force
+/// −k (u − r(t)) on the node, r(t) = rest + rate (t − t_n) over a step
+/// from t_n (in the implicit schemes' matrix, so a stiff one does not bound
+/// their step; each scheme takes r at the time its equation holds).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodeSpring {
+    /// The node (1..=n).
+    pub node: usize,
+    /// Stiffness k, N/m or N·m/rad.
+    pub stiffness: f64,
+    /// Where the spring is slack at the step's start, m or rad.
+    pub rest: f64,
+    /// How fast that point moves, m/s or rad/s (the bottom deepening).
+    pub rate: f64,
+}
+
+/// Adds the springs' forces at positions `u`, `after` s into the step, to `f`.
+fn add_spring_forces(springs: &[NodeSpring], u: &[f64], after: f64, f: &mut [f64]) {
+    for s in springs {
+        f[s.node - 1] -= s.stiffness * (u[s.node - 1] - s.rest - s.rate * after);
+    }
+}
+
+/// Adds the friction of the implicit schemes, lagged — kinetic, against
+/// the last velocity `v` of each node (none at rest) — to `f`.
+fn add_lagged_friction(friction: &[Friction], v: &[f64], f: &mut [f64]) {
+    for fr in friction {
+        let i = fr.node - 1;
+        if v[i] != 0.0 {
+            f[i] -= fr.limit(v[i]) * v[i].signum();
+        }
+    }
+}
+
+/// Storage the implicit schemes reuse from step to step (no allocation in
+/// the loop): predictors, forces, the tridiagonal system.
+#[derive(Debug, Clone, Default)]
+struct Scratch {
+    /// Predicted positions ũ.
+    ut: Vec<f64>,
+    /// Predicted velocities ṽ.
+    vt: Vec<f64>,
+    /// Positions where the forces are taken.
+    at: Vec<f64>,
+    /// Forces, then the right-hand side and the solution.
+    rhs: Vec<f64>,
+    /// The system's diagonal.
+    diag: Vec<f64>,
+    /// Its off-diagonal.
+    off: Vec<f64>,
+    /// The factorised system's diagonal and off-diagonal (reused while the
+    /// system is the same: a fixed step, damping and node springs).
+    factored: (Vec<f64>, Vec<f64>),
+    /// The elimination's multipliers c_i = e_i / p_i.
+    factor: Vec<f64>,
+    /// The reciprocal pivots 1 / p_i.
+    inverse_pivot: Vec<f64>,
+}
+
+impl Scratch {
+    fn sized(n: usize) -> Scratch {
+        let v = vec![0.0; n];
+        Scratch {
+            ut: v.clone(),
+            vt: v.clone(),
+            at: v.clone(),
+            rhs: v.clone(),
+            diag: v.clone(),
+            off: v.clone(),
+            factored: (Vec::new(), Vec::new()),
+            factor: v.clone(),
+            inverse_pivot: v,
+        }
+    }
 }
 
 /// The state of a chain: positions and velocities of nodes 1..=n.
@@ -280,10 +358,11 @@ impl State {
 /// the energy of the undamped chain oscillates without drift) of `dt` s,
 /// the top moving to `top_next`, under `loads`; `work` is scratch storage.
 pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads, work: &mut Vec<f64>) {
-    let NodeLoads { external, damping, friction } = *loads;
+    let NodeLoads { external, damping, friction, springs } = *loads;
     let n = line.len();
     work.resize(n, 0.0);
     line.spring_forces(&s.u, s.top, work);
+    add_spring_forces(springs, &s.u, 0.0, work);
     for (w, e) in work.iter_mut().zip(external) {
         *w += e;
     }
@@ -321,6 +400,10 @@ pub fn explicit_step(line: &Line, s: &mut State, dt: f64, top_next: f64, loads: 
 pub trait ImplicitScheme {
     /// One step of `dt` s with the top moving to `top_next` under `loads`.
     fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads);
+
+    /// Takes `a` as the state's accelerations (zero in a steady state),
+    /// instead of those of the springs alone.
+    fn start_from(&mut self, a: &[f64]);
 }
 
 /// Generalised-α (Chung–Hulbert) for the linear chain with spectral radius
@@ -336,6 +419,7 @@ pub struct GeneralisedAlpha {
     gamma: f64,
     /// Accelerations of the last step.
     a: Vec<f64>,
+    scratch: Scratch,
 }
 
 impl GeneralisedAlpha {
@@ -351,38 +435,35 @@ impl GeneralisedAlpha {
         let mut f = vec![0.0; n];
         line.spring_forces(&s.u, s.top, &mut f);
         let a = (0..n).map(|i| f[i] / line.mass[i]).collect();
-        GeneralisedAlpha { alpha_m, alpha_f, beta, gamma, a }
+        GeneralisedAlpha { alpha_m, alpha_f, beta, gamma, a, scratch: Scratch::sized(n) }
     }
 }
 
 impl ImplicitScheme for GeneralisedAlpha {
     /// One step (friction kinetic, against the last velocity).
     fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads) {
-        let NodeLoads { external, damping, friction } = *loads;
+        let NodeLoads { external, damping, friction, springs } = *loads;
         let n = line.len();
         let (am, af, b, g) = (self.alpha_m, self.alpha_f, self.beta, self.gamma);
         // Unknown a_{n+1}; u_{n+1} = ũ + β dt² a, v_{n+1} = ṽ + γ dt a.
-        let ut: Vec<f64> = (0..n).map(|i| s.u[i] + dt * s.v[i] + dt * dt * (0.5 - b) * self.a[i]).collect();
-        let vt: Vec<f64> = (0..n).map(|i| s.v[i] + dt * (1.0 - g) * self.a[i]).collect();
+        let Scratch { ut, vt, at: mixed, rhs, .. } = &mut self.scratch;
+        for i in 0..n {
+            ut[i] = s.u[i] + dt * s.v[i] + dt * dt * (0.5 - b) * self.a[i];
+            vt[i] = s.v[i] + dt * (1.0 - g) * self.a[i];
+            mixed[i] = (1.0 - af) * ut[i] + af * s.u[i];
+        }
         let top_af = (1.0 - af) * top_next + af * s.top;
         // Residual at a = 0: M α_m a_n + C(...) + K((1−α_f) ũ + α_f u_n) − f = −rhs.
-        let mixed: Vec<f64> = (0..n).map(|i| (1.0 - af) * ut[i] + af * s.u[i]).collect();
-        let mut spring = vec![0.0; n];
-        line.spring_forces(&mixed, top_af, &mut spring);
-        let mut rhs: Vec<f64> = (0..n)
-            .map(|i| {
-                let c = damping.get(i).copied().unwrap_or(0.0);
-                let mut f = spring[i] + external.get(i).copied().unwrap_or(0.0) - am * line.mass[i] * self.a[i] - c * ((1.0 - af) * vt[i] + af * s.v[i]);
-                if let Some(fr) = friction.iter().find(|fr| fr.node == i + 1) {
-                    if s.v[i].abs() > 0.0 {
-                        f -= fr.limit(s.v[i]) * s.v[i].signum();
-                    }
-                }
-                f
-            })
-            .collect();
+        line.spring_forces(mixed, top_af, rhs);
+        add_spring_forces(springs, mixed, (1.0 - af) * dt, rhs);
+        add_lagged_friction(friction, &s.v, rhs);
+        for i in 0..n {
+            let c = damping.get(i).copied().unwrap_or(0.0);
+            rhs[i] += external.get(i).copied().unwrap_or(0.0) - am * line.mass[i] * self.a[i] - c * ((1.0 - af) * vt[i] + af * s.v[i]);
+        }
         // Matrix: M(1−α_m) + C(1−α_f)γ dt + K(1−α_f)β dt².
-        line.solve_shifted(1.0 - am, (1.0 - af) * g * dt, (1.0 - af) * b * dt * dt, damping, &mut rhs);
+        line.solve_shifted(1.0 - am, (1.0 - af) * g * dt, (1.0 - af) * b * dt * dt, damping, springs, &mut self.scratch);
+        let Scratch { ut, vt, rhs, .. } = &self.scratch;
         for i in 0..n {
             let a = rhs[i];
             s.u[i] = ut[i] + b * dt * dt * a;
@@ -392,21 +473,36 @@ impl ImplicitScheme for GeneralisedAlpha {
         s.top = top_next;
         s.time += dt;
     }
+
+    fn start_from(&mut self, a: &[f64]) {
+        self.a.copy_from_slice(a);
+    }
 }
 
 impl Line {
-    /// Solves (m_c M + c_c C + k_c K) x = b in place of `b`, C the nodal
-    /// viscous `damping` (diagonal), K the springs with the top held: the
-    /// tridiagonal system of the implicit schemes.
-    fn solve_shifted(&self, m_c: f64, c_c: f64, k_c: f64, damping: &[f64], b: &mut [f64]) {
+    /// Solves (m_c M + c_c C + k_c K) x = b in place of the scratch's
+    /// right-hand side, C the nodal viscous `damping` (diagonal), K the
+    /// springs with the top held and the node `springs`: the tridiagonal
+    /// system of the implicit schemes.
+    fn solve_shifted(&self, m_c: f64, c_c: f64, k_c: f64, damping: &[f64], springs: &[NodeSpring], scratch: &mut Scratch) {
         let n = self.len();
-        let diag: Vec<f64> = (0..n)
-            .map(|i| {
-                m_c * self.mass[i] + c_c * damping.get(i).copied().unwrap_or(0.0) + k_c * (self.spring[i] + if i + 1 < n { self.spring[i + 1] } else { 0.0 })
-            })
-            .collect();
-        let off: Vec<f64> = (0..n.saturating_sub(1)).map(|i| -k_c * self.spring[i + 1]).collect();
-        thomas(&diag, &off, b);
+        let Scratch { rhs, diag, off, factored, factor, inverse_pivot, .. } = scratch;
+        for i in 0..n {
+            diag[i] =
+                m_c * self.mass[i] + c_c * damping.get(i).copied().unwrap_or(0.0) + k_c * (self.spring[i] + if i + 1 < n { self.spring[i + 1] } else { 0.0 });
+            if i + 1 < n {
+                off[i] = -k_c * self.spring[i + 1];
+            }
+        }
+        for s in springs {
+            diag[s.node - 1] += k_c * s.stiffness;
+        }
+        if factored.0 != *diag || factored.1 != *off {
+            factor_tridiagonal(diag, off, factor, inverse_pivot);
+            factored.0.clone_from(diag);
+            factored.1.clone_from(off);
+        }
+        solve_tridiagonal(off, factor, inverse_pivot, rhs);
     }
 }
 
@@ -418,6 +514,7 @@ impl Line {
 pub struct WilsonTheta {
     theta: f64,
     a: Vec<f64>,
+    scratch: Scratch,
 }
 
 impl WilsonTheta {
@@ -427,39 +524,30 @@ impl WilsonTheta {
         let n = line.len();
         let mut f = vec![0.0; n];
         line.spring_forces(&s.u, s.top, &mut f);
-        WilsonTheta { theta, a: (0..n).map(|i| f[i] / line.mass[i]).collect() }
+        WilsonTheta { theta, a: (0..n).map(|i| f[i] / line.mass[i]).collect(), scratch: Scratch::sized(n) }
     }
 }
 
 impl ImplicitScheme for WilsonTheta {
     /// One step (friction kinetic, against the last velocity).
     fn step(&mut self, line: &Line, s: &mut State, dt: f64, top_next: f64, loads: &NodeLoads) {
-        let NodeLoads { external, damping, friction } = *loads;
-        let n = line.len();
+        let NodeLoads { external, damping, friction, springs } = *loads;
         let tau = self.theta * dt;
         let (a0, a1) = (6.0 / (tau * tau), 3.0 / tau);
         // (K + a0 M + a1 C) Δu = R_θ − K u + M(6/τ v + 2a) + C(2v + τ/2 a)
         // for the increment Δu over τ (Bathe's form), the top extrapolated
         // to t + τ inside the spring forces.
         let top_theta = s.top + self.theta * (top_next - s.top);
-        let mut spring = vec![0.0; n];
-        line.spring_forces(&s.u, top_theta, &mut spring);
-        let mut rhs: Vec<f64> = (0..n)
-            .map(|i| {
-                let c = damping.get(i).copied().unwrap_or(0.0);
-                let mut f = spring[i]
-                    + external.get(i).copied().unwrap_or(0.0)
-                    + line.mass[i] * (6.0 / tau * s.v[i] + 2.0 * self.a[i])
-                    + c * (2.0 * s.v[i] + 0.5 * tau * self.a[i]);
-                if let Some(fr) = friction.iter().find(|fr| fr.node == i + 1) {
-                    if s.v[i] != 0.0 {
-                        f -= fr.limit(s.v[i]) * s.v[i].signum();
-                    }
-                }
-                f
-            })
-            .collect();
-        line.solve_shifted(a0, a1, 1.0, damping, &mut rhs);
+        let rhs = &mut self.scratch.rhs;
+        line.spring_forces(&s.u, top_theta, rhs);
+        add_spring_forces(springs, &s.u, tau, rhs);
+        add_lagged_friction(friction, &s.v, rhs);
+        for (i, r) in rhs.iter_mut().enumerate() {
+            let c = damping.get(i).copied().unwrap_or(0.0);
+            *r += external.get(i).copied().unwrap_or(0.0) + line.mass[i] * (6.0 / tau * s.v[i] + 2.0 * self.a[i]) + c * (2.0 * s.v[i] + 0.5 * tau * self.a[i]);
+        }
+        line.solve_shifted(a0, a1, 1.0, damping, springs, &mut self.scratch);
+        let rhs = &self.scratch.rhs;
         for (i, &du) in rhs.iter().enumerate() {
             let a_theta = a0 * du - 6.0 / tau * s.v[i] - 2.0 * self.a[i];
             let a_new = self.a[i] + (a_theta - self.a[i]) / self.theta;
@@ -470,25 +558,36 @@ impl ImplicitScheme for WilsonTheta {
         s.top = top_next;
         s.time += dt;
     }
+
+    fn start_from(&mut self, a: &[f64]) {
+        self.a.copy_from_slice(a);
+    }
 }
 
-/// Solves the symmetric tridiagonal system (diagonal `d`, off-diagonal
-/// `e`) in place of `b`.
-fn thomas(d: &[f64], e: &[f64], b: &mut [f64]) {
+/// Factorises the symmetric tridiagonal matrix (diagonal `d`,
+/// off-diagonal `e`) by the Thomas algorithm: the multipliers c_i = e_i/p_i
+/// and the reciprocal pivots 1/p_i.
+fn factor_tridiagonal(d: &[f64], e: &[f64], c: &mut [f64], inverse_pivot: &mut [f64]) {
     let n = d.len();
+    let mut previous = 0.0;
+    for i in 0..n {
+        let piv = d[i] - if i > 0 { e[i - 1] * previous } else { 0.0 };
+        inverse_pivot[i] = 1.0 / piv;
+        previous = if i + 1 < n { e[i] / piv } else { 0.0 };
+        c[i] = previous;
+    }
+}
+
+/// Solves the factorised tridiagonal system (off-diagonal `e`, from
+/// [`factor_tridiagonal`]) in place of `b`.
+fn solve_tridiagonal(e: &[f64], c: &[f64], inverse_pivot: &[f64], b: &mut [f64]) {
+    let n = b.len();
     if n == 0 {
         return;
     }
-    let mut c = vec![0.0; n];
-    let mut piv = d[0];
-    c[0] = if n > 1 { e[0] / piv } else { 0.0 };
-    b[0] /= piv;
+    b[0] *= inverse_pivot[0];
     for i in 1..n {
-        piv = d[i] - e[i - 1] * c[i - 1];
-        if i + 1 < n {
-            c[i] = e[i] / piv;
-        }
-        b[i] = (b[i] - e[i - 1] * b[i - 1]) / piv;
+        b[i] = (b[i] - e[i - 1] * b[i - 1]) * inverse_pivot[i];
     }
     for i in (0..n - 1).rev() {
         b[i] -= c[i] * b[i + 1];
