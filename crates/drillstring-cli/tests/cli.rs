@@ -1034,7 +1034,7 @@ fn simulate_full_model_trips_a_stand_like_the_soft_string() {
     // within 2 % (-0.55 % when written: the static models' common limit),
     // the bit moves up at the block's speed within 3 % (the string still
     // stretching as the drag builds: -1.6 %); the series carries the block
-    // and bit speeds.
+    // and bit speeds, the swab and the bottom-hole pressure.
     let dir = tmp("full-trip");
     let case = data("small.toml");
     let out = run(&[
@@ -1062,7 +1062,37 @@ fn simulate_full_model_trips_a_stand_like_the_soft_string() {
     assert!((get("cruise_hookload_mean_n") / get("steady_soft_string_hookload_n") - 1.0).abs() < 0.02, "{trip}");
     assert!((get("cruise_bit_speed_mean_m_s") / get("trip_speed_m_s") - 1.0).abs() < 0.03, "{trip}");
     let header = std::fs::read_to_string(dir.join("simulate.csv")).unwrap();
-    assert!(header.lines().next().unwrap().ends_with("block_speed_m_s,bit_speed_m_s"), "{header}");
+    assert!(header.lines().next().unwrap().ends_with("block_speed_m_s,bit_speed_m_s,surge_pa,bhp_pa"), "{header}");
+    // The swab from every chain node's speed at each sample, as the
+    // reduced trip computes it: the same steady swab (the same annulus,
+    // 10⁻⁹), a swab at least that deep while the elastic string's bit
+    // overshoots the block, the BHP its hydrostatic plus the surge (1 Pa)
+    // and above the hydrostatic by no more than 1 % of the steady swab
+    // (the string's rebound as the stand stops: 286 Pa when written).
+    let reduced_dir = dir.join("reduced");
+    let out = run(&[
+        "simulate",
+        case.to_str().unwrap(),
+        "--trip",
+        "--stand",
+        "30 ft",
+        "--trip-speed",
+        "-120 ft/min",
+        "--duration",
+        "5",
+        "--json",
+        "--no-plots",
+        "--out",
+        reduced_dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let reduced: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let steady = get("steady_surge_pa");
+    assert!(steady < 0.0 && (steady / reduced["steady_surge_pa"].as_f64().unwrap() - 1.0).abs() < 1e-9, "{trip} {reduced}");
+    assert!(get("surge_min_pa") <= steady, "{trip}");
+    assert!((get("bhp_max_pa") - get("hydrostatic_bhp_pa") - get("surge_max_pa")).abs() < 1.0, "{trip}");
+    assert!((get("bhp_min_pa") - get("hydrostatic_bhp_pa") - get("surge_min_pa")).abs() < 1.0, "{trip}");
+    assert!(get("surge_max_pa") < 0.01 * steady.abs(), "{trip}");
 }
 
 #[test]

@@ -72,7 +72,16 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
             pb.set_message(format!("{t:.1} s simulated, {:.1}× real time", t / started.elapsed().as_secs_f64().max(1e-9)));
         }
     };
-    let run = model.run(&controls, a.duration, a.output_step, &mut tick).map_err(named)?;
+    // Tripping: the surge and swab at the bit from every chain node's speed
+    // at each sample, as the reduced trip computes them.
+    let mut hydraulics = if a.trip { Some(super::simulate_trip::TripHydraulics::new(a, case, mesh, &model.chains)?) } else { None };
+    let mut surges = Vec::new();
+    let mut observe = |time: f64, speeds: &[f64]| {
+        if let (Some(h), Some(t)) = (hydraulics.as_mut(), trip.as_ref()) {
+            surges.push(h.surge(t.profile.speed(time), speeds));
+        }
+    };
+    let run = model.run_observed(&controls, a.duration, a.output_step, &mut tick, &mut observe).map_err(named)?;
     if let Some(pb) = bar {
         pb.finish_and_clear();
     }
@@ -84,16 +93,17 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         columns.extend([("wob_n", 1), ("bit_torque_n_m", 1), ("drilled_m", 5)]);
     }
     if trip.is_some() {
-        columns.extend([("block_speed_m_s", 5), ("bit_speed_m_s", 5)]);
+        columns.extend([("block_speed_m_s", 5), ("bit_speed_m_s", 5), ("surge_pa", 1), ("bhp_pa", 1)]);
     }
     let mut series = TimeSeries::new(&columns);
-    for r in &run.samples {
+    for (k, r) in run.samples.iter().enumerate() {
         let mut row = vec![r.time, r.hookload, r.surface_torque, r.top_rpm, r.bit_rpm, r.wall_force, r.largest_offset];
         if on_bottom.is_some() {
             row.extend([r.wob, r.bit_torque, r.drilled]);
         }
-        if let Some(t) = &trip {
-            row.extend([t.profile.speed(r.time), r.bit_speed]);
+        if let (Some(t), Some(h)) = (&trip, &hydraulics) {
+            let surge = surges.get(k).copied().unwrap_or(f64::NAN);
+            row.extend([t.profile.speed(r.time), r.bit_speed, surge, h.hydrostatic + surge]);
         }
         series.push(&row);
     }
@@ -130,13 +140,15 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
             "bit_torque_mean_n_m": mean(&|s| s.bit_torque),
             "rop_mean_m_s": if span > 0.0 { half.last().zip(half.first()).map_or(0.0, |(l, f)| (l.drilled - f.drilled) / span) } else { 0.0 }})
     });
-    let tripping = trip.as_ref().map(|t| {
+    let tripping = trip.as_ref().zip(hydraulics.as_ref()).map(|(t, h)| {
         let cruise = t.cruise(&run.samples);
         let n = cruise.len().max(1) as f64;
-        json!({"stand_m": t.stand, "trip_speed_m_s": t.speed, "cruise_samples": cruise.len(),
+        let mut fields = json!({"stand_m": t.stand, "trip_speed_m_s": t.speed, "cruise_samples": cruise.len(),
             "cruise_hookload_mean_n": cruise.iter().map(|s| s.hookload).sum::<f64>() / n,
             "cruise_bit_speed_mean_m_s": cruise.iter().map(|s| s.bit_speed).sum::<f64>() / n,
-            "steady_soft_string_hookload_n": t.steady})
+            "steady_soft_string_hookload_n": t.steady});
+        super::simulate_trip::merge(&mut fields, &h.summary(t.speed, surges.iter().copied()));
+        fields
     });
     let summary = json!({
         "case": case.title, "model": "full: axial and torsional chains with the stiff string's lateral beam in time",
@@ -214,6 +226,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
                 cell(v["cruise_bit_speed_mean_m_s"].as_f64().unwrap_or(f64::NAN), 4),
                 f = d.force.0
             );
+            outln!("  {}", super::simulate_trip::TripHydraulics::line(v));
         }
         if on_bottom.is_some() {
             outln!(

@@ -300,6 +300,21 @@ impl FullModel {
     /// its static state under the hanging tension), writing a sample every
     /// `output_step` s.
     pub fn run(&self, controls: &FullControls, duration: f64, output_step: f64, progress: &mut dyn FnMut(f64)) -> Result<FullRun, ModelError> {
+        self.run_observed(controls, duration, output_step, progress, &mut |_, _| {})
+    }
+
+    /// [`FullModel::run`], showing `observe` at every sample the time (s)
+    /// and the axial speed of every chain node (m/s, down-hole positive;
+    /// node 0 below the top) — what the surge and swab along the string
+    /// are computed from.
+    pub fn run_observed(
+        &self,
+        controls: &FullControls,
+        duration: f64,
+        output_step: f64,
+        progress: &mut dyn FnMut(f64),
+        observe: &mut dyn FnMut(f64, &[f64]),
+    ) -> Result<FullRun, ModelError> {
         let p = &self.parameters;
         let bad = |m: String| Err(ModelError::Invalid { item: "full dynamics".into(), message: m });
         if !(duration > 0.0 && output_step > 0.0 && p.lateral_step > 0.0 && duration.is_finite() && p.lateral_step.is_finite()) {
@@ -477,6 +492,7 @@ impl FullModel {
                     bit_speed: a.v[last],
                     largest_offset: largest,
                 });
+                observe(t.time, &a.v);
                 progress(t.time);
             }
             if !(a.u[n - 1].is_finite() && t.u[n].is_finite() && wall_beam.iter().all(|f| f.is_finite())) {
