@@ -117,8 +117,8 @@ pub struct SimulateArgs {
     /// Model: the reduced chains (off bottom the torsional chain), or the full model (the chains with the stiff string's lateral beam in time, wall contact), off or on bottom.
     #[arg(long, value_enum, default_value_t = DynamicsModel::Reduced)]
     pub model: DynamicsModel,
-    /// Step of the full model's lateral integration, s (the chains' exchange with the beam; 10 ms resolves lateral motion to about 10 Hz).
-    #[arg(long, default_value_t = 0.01)]
+    /// Step of the full model's lateral integration, s (the chains' exchange with the beam; 20 ms resolves lateral motion to about 5 Hz — take 5–10 ms for whirl).
+    #[arg(long, default_value_t = 0.02)]
     pub lateral_step: f64,
     /// Fatigue (full model): the S–N curve's exponent m in σᵐ N = C.
     #[arg(long, default_value_t = 3.0)]
@@ -170,8 +170,8 @@ pub struct SweepArgs {
     /// Model of each run: the reduced chains from their steady state, or the full model (the chains with the stiff string's lateral beam) from hanging still, slacked off onto the bit.
     #[arg(long, value_enum, default_value_t = DynamicsModel::Reduced)]
     pub model: DynamicsModel,
-    /// Full model: step of the lateral integration, s.
-    #[arg(long, default_value_t = 0.01)]
+    /// Full model: step of the lateral integration, s (20 ms: about 5 Hz of lateral motion).
+    #[arg(long, default_value_t = 0.02)]
     pub lateral_step: f64,
     /// Full model: the time from the start to the slack-off onto the bit, s.
     #[arg(long, default_value_t = 5.0)]

@@ -49,9 +49,11 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let limits = SweepLimits { stick_slip: a.max_stick_slip, wob_fluctuation: a.max_wob_fluctuation };
     let started = std::time::Instant::now();
     let map = if a.model == DynamicsModel::Full {
-        if !(a.lateral_step.is_finite() && a.lateral_step > 0.0 && a.lateral_step <= FULL_OUTPUT_STEP) {
-            anyhow::bail!("--lateral-step must be positive and at most {FULL_OUTPUT_STEP} s, got {}", a.lateral_step);
+        if !(a.lateral_step.is_finite() && a.lateral_step > 0.0 && a.lateral_step < 0.5 * a.duration) {
+            anyhow::bail!("--lateral-step must be positive and below half the duration, got {} s", a.lateral_step);
         }
+        // A sample at every lateral step, or every 10 ms.
+        let output_step = a.lateral_step.max(FULL_OUTPUT_STEP);
         // Fatigue is not part of the map: the S–N curve is a placeholder.
         let full = super::simulate_full::model(&case, &mesh, &a.dynamics, a.lateral_step, SnCurve { m: 3.0, c: 1e30, endurance: 0.0 })?;
         let bottoms = wobs
@@ -61,7 +63,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         map_stability(&wobs, &rpms, &limits, |rpm, m| {
             let controls =
                 FullControls { rpm, block: drillstring::dynamics::block::BlockProfile::STILL, top_drive: base.top_drive, on_bottom: Some(bottoms[m]) };
-            Ok(full.run(&controls, a.duration, FULL_OUTPUT_STEP, &mut |_| {})?.stats(0.5 * a.duration))
+            Ok(full.run(&controls, a.duration, output_step, &mut |_| {})?.stats(0.5 * a.duration))
         })
     } else {
         sweep(&models, &rpms, &base, a.duration, &limits)
@@ -160,5 +162,5 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     Ok(())
 }
 
-/// Output step of the full model's runs, s.
+/// The shortest output step of the full model's runs, s.
 const FULL_OUTPUT_STEP: f64 = 0.01;

@@ -196,16 +196,20 @@ impl LateralStepper {
         let norm_inf = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let mut x1 = x.clone();
         let (mut a1, mut v1) = (a.clone(), v.clone());
+        let (inverse_beta_dt2, a_share) = (1.0 / (beta * dt * dt), 0.5 / beta - 1.0);
         let kinematics = |x1: &[f64], a1: &mut [f64], v1: &mut [f64]| {
             for d in 0..n {
-                a1[d] = (x1[d] - x[d] - dt * v[d]) / (beta * dt * dt) - (0.5 / beta - 1.0) * a[d];
+                a1[d] = (x1[d] - x[d] - dt * v[d]) * inverse_beta_dt2 - a_share * a[d];
                 v1[d] = v[d] + dt * ((1.0 - gamma) * a[d] + gamma * a1[d]);
             }
         };
         let mut report = StepReport { iterations: 0, factorisations: 0, residual: f64::INFINITY, converged: false };
+        let mut xm = vec![0.0; n];
         for _ in 0..STEP_ITERATIONS {
             kinematics(&x1, &mut a1, &mut v1);
-            let xm: Vec<f64> = x1.iter().zip(x).map(|(p, q)| (1.0 - af) * p + af * q).collect();
+            for ((m, p), q) in xm.iter_mut().zip(&x1).zip(x) {
+                *m = (1.0 - af) * p + af * q;
+            }
             // Tangential friction along τ = (n₂, −n₁) = −(t × n), against the
             // slip s = ω r + (t × n)·v at the α-point: the problem's rotating
             // friction factor becomes μ φ(s) (its force and its tangent in
