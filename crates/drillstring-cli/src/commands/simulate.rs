@@ -265,10 +265,11 @@ fn on_bottom(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
         ("top_rpm", 3),
         ("bit_rpm", 3),
         ("bit_axial_speed_m_s", 6),
+        ("bit_axial_displacement_m", 5),
         ("drilled_m", 5),
     ]);
     for r in &run.samples {
-        series.push(&[r.time, r.hookload, r.surface_torque, r.wob, r.bit_torque, r.top_rpm, r.bit_rpm, r.bit_speed, r.drilled]);
+        series.push(&[r.time, r.hookload, r.surface_torque, r.wob, r.bit_torque, r.top_rpm, r.bit_rpm, r.bit_speed, r.bit_displacement, r.drilled]);
     }
     series.write(&a.output.out, "simulate", a.arrow)?;
     let env = &run.envelope;

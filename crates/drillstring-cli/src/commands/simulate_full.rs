@@ -87,8 +87,17 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     }
     let wall_s = started.elapsed().as_secs_f64();
     out_dir(&a.output.out)?;
-    let mut columns =
-        vec![("time_s", 4), ("hookload_n", 1), ("surface_torque_n_m", 1), ("top_rpm", 3), ("bit_rpm", 3), ("wall_force_n", 1), ("largest_offset_share", 4)];
+    let mut columns = vec![
+        ("time_s", 4),
+        ("hookload_n", 1),
+        ("surface_torque_n_m", 1),
+        ("top_rpm", 3),
+        ("bit_rpm", 3),
+        ("wall_force_n", 1),
+        ("largest_offset_share", 4),
+        ("bit_axial_displacement_m", 5),
+        ("near_bit_lateral_offset_m", 5),
+    ];
     if on_bottom.is_some() {
         columns.extend([("wob_n", 1), ("bit_torque_n_m", 1), ("drilled_m", 5)]);
     }
@@ -97,7 +106,7 @@ pub fn run(a: &SimulateArgs, case: &Case, mesh: &Mesh) -> Result<()> {
     }
     let mut series = TimeSeries::new(&columns);
     for (k, r) in run.samples.iter().enumerate() {
-        let mut row = vec![r.time, r.hookload, r.surface_torque, r.top_rpm, r.bit_rpm, r.wall_force, r.largest_offset];
+        let mut row = vec![r.time, r.hookload, r.surface_torque, r.top_rpm, r.bit_rpm, r.wall_force, r.largest_offset, r.bit_displacement, r.near_bit_offset];
         if on_bottom.is_some() {
             row.extend([r.wob, r.bit_torque, r.drilled]);
         }

@@ -142,6 +142,8 @@ pub struct Sample {
     pub bit_speed: f64,
     /// Hole drilled since the start, m.
     pub drilled: f64,
+    /// The bit's axial displacement since the start, m (down-hole positive).
+    pub bit_displacement: f64,
 }
 
 /// Statistics of the second half of a run.
@@ -359,6 +361,7 @@ impl Drilling {
         td.integral = surface_torque / td.ki.max(f64::MIN_POSITIVE);
         let mut bottom = Bottom::start(rock, a.u[n], t.u[n], cut, wob);
         let start_bottom = bottom.depth();
+        let start_bit = a.u[n];
         let stable = axial.stable_step().min(torsion.stable_step()).min(rock.stable_step(&self.bit, axial.spring[n], axial.mass[n]));
         let (dt, mut implicit) = controls.stepping.schemes((&axial, &a), (&torsion, &t), stable);
         if !(dt.is_finite() && dt > 0.0) {
@@ -440,6 +443,7 @@ impl Drilling {
                     bit_rpm: t.v[n] * to_rpm,
                     bit_speed: a.v[n],
                     drilled: bottom.depth() - start_bottom,
+                    bit_displacement: a.u[n] - start_bit,
                 });
                 if t.time >= 0.5 * duration {
                     envelope.add(&axial, &a, &torsion, &t);

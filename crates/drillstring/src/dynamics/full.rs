@@ -198,6 +198,11 @@ pub struct FullSample {
     pub bit_speed: f64,
     /// Largest offset of the pipe from the hole's axis over its clearance.
     pub largest_offset: f64,
+    /// The bit's axial displacement since the start, m (down-hole positive).
+    pub bit_displacement: f64,
+    /// The lateral displacement from the hole's axis of the beam node next
+    /// above the bit (the bit itself is held centred), m.
+    pub near_bit_offset: f64,
 }
 
 /// A run's samples, the final wall forces and its cost.
@@ -232,6 +237,7 @@ impl FullRun {
                 bit_rpm: s.bit_rpm,
                 bit_speed: s.bit_speed,
                 drilled: s.drilled,
+                bit_displacement: s.bit_displacement,
             })
             .collect();
         RunStats::of(&samples, from)
@@ -374,6 +380,7 @@ impl FullModel {
         let mut hook_speed = 0.0;
         let mut bottom = controls.on_bottom.map(|b| Bottom::start(b.rock, a.u[last], t.u[n], 0.0, 0.0));
         let start_bottom = a.u[last];
+        let start_bit = a.u[last];
         let mut external = self.chains.gravity.clone();
         let (mut wob, mut bit_torque) = (0.0, 0.0);
         let bit_radius = self.chains.contact_radius[last].max(1e-3);
@@ -491,6 +498,8 @@ impl FullModel {
                     drilled: bottom.as_ref().map_or(0.0, |r| r.depth() - start_bottom),
                     bit_speed: a.v[last],
                     largest_offset: largest,
+                    bit_displacement: a.u[last] - start_bit,
+                    near_bit_offset: offsets.len().checked_sub(2).map_or(0.0, |k| offsets[k][0].hypot(offsets[k][1])),
                 });
                 observe(t.time, &a.v);
                 progress(t.time);
