@@ -280,28 +280,37 @@ fn gauge_stabiliser_and_bit_forces_follow_the_two_span_beam() {
 fn helical_range_mean_wall_force_follows_r_f2_over_4ei() {
     // The pipe of the Dawson–Paslay test (300 m of 5-in pipe, 60°, 8.5-in
     // hole, seeded imperfection), compression raised past the helical range:
-    // 0, 1, 2, 3 F_dp stay sinusoidal (the pipe snakes on the low side; its
-    // mean wall force is about half of the helix's), and at 5 and 6 F_dp the
-    // pipe winds round the hole (more than 5 turns over the middle 200 m) and
-    // its mean wall force per length there is within 10 % of Mitchell's
-    // r F²/(4EI) (seed 003; docs/soft-string.md). Measured: 0.93 and 0.94 of
-    // it (7 turns where a full helix of pitch √(8π²EI/F) would make 18: the
-    // winding is not complete over the span). Each solve starts from the last
-    // (0, 1, 2, 3, 3.5, 4, 5, 6 F_dp) and the state is path-dependent: with
-    // other iteration caps in the transition at 4 F_dp the ratio at 5 F_dp
-    // was 0.89–0.93. The transition needs many pseudo-time steps (2·10⁴ a
-    // stage allowed).
+    // 0, 1, 2, 3 F_dp stay sinusoidal (each solve from the last: the pipe
+    // snakes on the low side; its mean wall force is about half of the
+    // helix's), and at 5 and 6 F_dp the pipe winds round the hole (more than
+    // 5 turns over the middle 200 m) with a mean wall force per length there
+    // within 1 % of Mitchell's r F²/(4EI) (seed 003; docs/soft-string.md; the
+    // issue asks 10 %): measured 1.0003 and 1.0001 of it, 17.6 and 19.3 turns
+    // where Mitchell's pitch makes 18.0 and 19.7.
+    // The helical solves start from a helix on the wall of Mitchell's pitch,
+    // β = √(F/(2EI)) (u = r (−cos βs, sin βs)), not from the sinusoid: the
+    // way from the one branch to the other through the transition (about
+    // 4 F_dp) does not settle, and an answer reached through it depended on
+    // the iteration cap and on round-off (0.89–0.93 of the helix's force).
     let pipe = InclinedPipe::new();
     let (c, h, n, f_dp) = (pipe.clearance, pipe.h, pipe.n, pipe.f_dp);
     let mut start: Option<Vec<NodeState>> = None;
-    let options = LateralOptions { max_iterations: 20000, ..LateralOptions::default() };
-    for fraction in [0.0, 1.0, 2.0, 3.0, 3.5, 4.0, 5.0, 6.0] {
+    let options = LateralOptions::default();
+    for fraction in [0.0, 1.0, 2.0, 3.0, 5.0, 6.0] {
         let p = f_dp * fraction;
+        if fraction >= 5.0 {
+            let beta = (p / (2.0 * pipe.ei)).sqrt();
+            start = Some(
+                (0..=n)
+                    .map(|k| {
+                        let (sin, cos) = (beta * k as f64 * h).sin_cos();
+                        [-c * cos, c * beta * sin, c * sin, c * beta * cos]
+                    })
+                    .collect(),
+            );
+        }
         let sol = pipe.problem(p).solve(start.as_deref(), &options);
-        // At 4 F_dp the sinusoid is giving way to the helix: that solve is
-        // left where it stands (residual ≈ 0.1 N, not converged) and the next
-        // starts from it.
-        assert!(sol.converged || fraction == 4.0, "P = {fraction} F_dp: residual {}", sol.residual);
+        assert!(sol.converged, "P = {fraction} F_dp: residual {}", sol.residual);
         let (a, b) = (n / 6, 5 * n / 6);
         let mean = sol.wall_force[a..b].iter().map(|f| f[0].hypot(f[1])).sum::<f64>() / ((b - a) as f64 * h);
         let helix = c * p * p / (4.0 * pipe.ei);
@@ -312,9 +321,10 @@ fn helical_range_mean_wall_force_follows_r_f2_over_4ei() {
             .sum::<f64>()
             .abs()
             / std::f64::consts::TAU;
+        eprintln!("P = {fraction} F_dp: {turns:.1} turns, mean wall force {mean:.1} N/m = {:.4} r F²/(4EI)", mean / helix);
         if fraction >= 5.0 {
             assert!(turns > 5.0, "P = {fraction} F_dp: {turns:.1} turns");
-            assert!((mean / helix - 1.0).abs() < 0.1, "P = {fraction} F_dp: mean wall force {mean:.0} N/m vs r F²/(4EI) = {helix:.0}");
+            assert!((mean / helix - 1.0).abs() < 0.01, "P = {fraction} F_dp: mean wall force {mean:.0} N/m vs r F²/(4EI) = {helix:.0}");
         } else if fraction >= 2.0 {
             assert!(turns < 1.0 && mean < 0.7 * helix, "P = {fraction} F_dp: {turns:.1} turns, {mean:.0} vs {helix:.0} N/m");
         }
