@@ -662,7 +662,7 @@ impl LateralProblem {
                 // within bounds (the energy leaves out the rotating pipe's
                 // friction, so it alone is no guide).
                 let m0 = merit(&r);
-                let kdx = k.mul(&dx);
+                let kdx = stiffness_times_step(k, &r, &dx, &tangents, pseudo_inertia, held);
                 let mut step = 1.0;
                 let mut accepted = None;
                 for _ in 0..LINE_SEARCH_HALVINGS {
@@ -752,6 +752,31 @@ pub(super) fn factor_newton_matrix(
             }
         }
     })
+}
+
+/// K Δx for the Newton step Δx just solved from (K + T + s m) Δx = r (the
+/// matrix of [`factor_newton_matrix`] at k_scale 1): on the free unknowns
+/// r − T Δx − s m Δx, the banded product's work saved; on the held ones
+/// (their rows replaced in the Newton matrix) K's row times Δx.
+fn stiffness_times_step(k: &Matrix, r: &[f64], dx: &[f64], tangents: &[NodeTangent], diagonal: Option<(&[f64], f64)>, held: &[usize]) -> Vec<f64> {
+    let mut kdx = r.to_vec();
+    for (i, t) in tangents.iter().enumerate() {
+        if let Some(t) = t {
+            let (a, b) = (i * DOF, i * DOF + 2);
+            kdx[a] -= t[0] * dx[a] + t[1] * dx[b];
+            kdx[b] -= t[2] * dx[a] + t[3] * dx[b];
+        }
+    }
+    if let Some((m, s)) = diagonal {
+        for ((v, m), d) in kdx.iter_mut().zip(m).zip(dx) {
+            *v -= m * s * d;
+        }
+    }
+    let n = dx.len();
+    for &d in held {
+        kdx[d] = (d.saturating_sub(HALF_BANDWIDTH)..(d + HALF_BANDWIDTH + 1).min(n)).map(|j| k.get(d, j) * dx[j]).sum();
+    }
+    kdx
 }
 
 /// The wall touching a node.
