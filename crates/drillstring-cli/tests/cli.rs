@@ -1037,25 +1037,15 @@ fn simulate_full_model_trips_a_stand_like_the_soft_string() {
     // and bit speeds, the swab and the bottom-hole pressure.
     let dir = tmp("full-trip");
     let case = data("small.toml");
-    let out = run(&[
-        "simulate",
-        case.to_str().unwrap(),
-        "--model",
-        "full",
-        "--trip",
-        "--stand",
-        "30 ft",
-        "--trip-speed",
-        "-120 ft/min",
-        "--duration",
-        "20",
-        "--json",
-        "--no-plots",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // The stand pulled for `duration` s by `model`'s `simulate --trip`, its JSON.
+    let pull = |model: &str, duration: &str, out: &std::path::Path| -> serde_json::Value {
+        let stand = ["--trip", "--stand", "30 ft", "--trip-speed", "-120 ft/min", "--json", "--no-plots"];
+        let out =
+            run(&[&["simulate", case.to_str().unwrap(), "--model", model, "--duration", duration, "--out", out.to_str().unwrap()][..], &stand[..]].concat());
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let j = pull("full", "20", &dir);
     let trip = &j["trip"];
     let get = |k: &str| trip[k].as_f64().unwrap_or_else(|| panic!("{k} in {trip}"));
     assert!(get("cruise_samples") > 50.0, "{trip}");
@@ -1069,24 +1059,7 @@ fn simulate_full_model_trips_a_stand_like_the_soft_string() {
     // overshoots the block, the BHP its hydrostatic plus the surge (1 Pa)
     // and above the hydrostatic by no more than 1 % of the steady swab
     // (the string's rebound as the stand stops: 286 Pa when written).
-    let reduced_dir = dir.join("reduced");
-    let out = run(&[
-        "simulate",
-        case.to_str().unwrap(),
-        "--trip",
-        "--stand",
-        "30 ft",
-        "--trip-speed",
-        "-120 ft/min",
-        "--duration",
-        "5",
-        "--json",
-        "--no-plots",
-        "--out",
-        reduced_dir.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let reduced: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let reduced = pull("reduced", "5", &dir.join("reduced"));
     let steady = get("steady_surge_pa");
     assert!(steady < 0.0 && (steady / reduced["steady_surge_pa"].as_f64().unwrap() - 1.0).abs() < 1e-9, "{trip} {reduced}");
     assert!(get("surge_min_pa") <= steady, "{trip}");
