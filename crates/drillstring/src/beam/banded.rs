@@ -104,6 +104,7 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
         let mut filled = 0;
         let (ld, kv) = (Self::LD, Self::KV);
         let mut pivots = Vec::with_capacity(n);
+        let mut inverse_pivots = Vec::with_capacity(n);
         // The last column each row reaches: its band, widened by exchanges.
         let mut reach: Vec<usize> = (0..n).map(|i| (i + KU).min(n - 1)).collect();
         let mut upper = KU.min(n.saturating_sub(1));
@@ -130,6 +131,7 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
                     pivots.push(j);
                     scale = scale.max(diagonal.abs());
                     let inverse = 1.0 / diagonal;
+                    inverse_pivots.push(inverse);
                     let mut multipliers = [0.0; KL];
                     for (m, l) in multipliers.iter_mut().zip(&mut column[kv + 1..kv + 1 + KL]) {
                         *l *= inverse;
@@ -177,6 +179,7 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
             let right = reach[j];
             upper = upper.max(right - j);
             let inverse = 1.0 / self.data[below - 1];
+            inverse_pivots.push(inverse);
             self.data[below..below + rows].iter_mut().for_each(|l| *l *= inverse);
             // Row j's reach passes to the rows it updates (a no-op without exchanges).
             for r in &mut reach[j + 1..=last] {
@@ -194,7 +197,7 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
                 }
             }
         }
-        Some(BandedLu { a: self, pivots, upper })
+        Some(BandedLu { a: self, pivots, inverse_pivots, upper })
     }
 }
 
@@ -228,6 +231,8 @@ fn subtract_scaled<const R: usize>(y: &mut [f64], x: &[f64], s: f64) {
 pub struct BandedLu<const KL: usize, const KU: usize> {
     a: Banded<KL, KU>,
     pivots: Vec<usize>,
+    /// 1 / U's diagonal (the back substitution multiplies).
+    inverse_pivots: Vec<f64>,
     /// Super-diagonals of U in use (the band's, plus any fill-in).
     upper: usize,
 }
@@ -256,7 +261,7 @@ impl<const KL: usize, const KU: usize> BandedLu<KL, KU> {
         }
         // U: column j's entries above the diagonal, also contiguous.
         for j in (0..n).rev() {
-            b[j] /= data[j * ld + kv];
+            b[j] *= self.inverse_pivots[j];
             let first = j.saturating_sub(upper);
             let bj = b[j];
             let start = j * ld + kv + first - j;
