@@ -849,8 +849,11 @@ impl StiffStringModel {
             }
             base.clone_from(&tension);
             successes_in_a_row += 1;
+            // Moving down, a failure says the full change overshoots what
+            // the lateral solve can follow: the share stays at most half.
+            let ceiling = if load.axial_speed < 0.0 && failed_change.is_finite() { 0.5 } else { 1.0 };
             if successes_in_a_row >= 2 || failed_change.is_infinite() {
-                share = (2.0 * share).min(1.0);
+                share = (2.0 * share).min(ceiling);
             }
             let change = largest_change(&t_new, &base);
             while share * change >= FAILED_CHANGE_SHARE * failed_change && share > MIN_LOAD_SHARE {
