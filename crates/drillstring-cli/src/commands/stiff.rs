@@ -39,12 +39,13 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
                 "method": if r.solver.time_steps > 0 {
                     "damped dynamics of the lateral beam-column (generalised-α) until at rest, axial force and torque iterated to a fixed point"
                 } else {
-                    "Newton on the banded lateral beam-column, axial force and torque iterated to a fixed point"
+                    "Newton on the banded lateral beam-column; the tension by Newton on the lateral and axial balances together (the lateral unknowns eliminated by solving for them), the torque marched"
                 },
                 "time_steps": r.solver.time_steps,
                 "iterations": r.solver.outer_iterations,
                 "lateral_iterations": r.solver.lateral_iterations,
                 "coarse_iterations": r.solver.coarse_iterations,
+                "newton_steps": r.solver.newton_steps,
                 "wob_continuation_steps": r.solver.wob_steps,
                 "wall_climbing": r.solver.wall_climbing.name(),
                 "residual_n": r.solver.residual,

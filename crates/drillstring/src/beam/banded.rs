@@ -46,6 +46,13 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
         self.data[Self::index(i, j)] += v;
     }
 
+    /// Sets entry (i, j), which must lie inside the band.
+    #[inline]
+    pub fn set(&mut self, i: usize, j: usize, v: f64) {
+        debug_assert!(Self::in_band(i, j), "({i}, {j}) outside the band");
+        self.data[Self::index(i, j)] = v;
+    }
+
     /// Entry (i, j) (zero outside the band).
     pub fn get(&self, i: usize, j: usize) -> f64 {
         if Self::in_band(i, j) {

@@ -144,7 +144,7 @@ const FAINT: f64 = 1e-12;
 const PENALTY_LENGTH: f64 = 1.0;
 
 /// The unknowns (u, θ at both nodes) of element `e_idx` in `plane`.
-fn element_dofs(e_idx: usize, plane: usize) -> [usize; 4] {
+pub(super) fn element_dofs(e_idx: usize, plane: usize) -> [usize; 4] {
     [e_idx * DOF + 2 * plane, e_idx * DOF + 2 * plane + 1, (e_idx + 1) * DOF + 2 * plane, (e_idx + 1) * DOF + 2 * plane + 1]
 }
 
@@ -159,17 +159,11 @@ fn element_system(e: &LateralElement, plane: usize) -> ([[f64; 4]; 4], [f64; 4])
         [-12.0, -6.0 * h, 12.0, -6.0 * h],
         [6.0 * h, 2.0 * h * h, -6.0 * h, 4.0 * h * h],
     ];
-    let g = e.tension / (30.0 * h);
-    let geometric = [
-        [36.0, 3.0 * h, -36.0, 3.0 * h],
-        [3.0 * h, 4.0 * h * h, -3.0 * h, -h * h],
-        [-36.0, -3.0 * h, 36.0, -3.0 * h],
-        [3.0 * h, -h * h, -3.0 * h, 4.0 * h * h],
-    ];
+    let geometric = geometric_stiffness(h);
     let mut ke = [[0.0; 4]; 4];
     for r in 0..4 {
         for c in 0..4 {
-            ke[r][c] = b * bending[r][c] + g * geometric[r][c];
+            ke[r][c] = b * bending[r][c] + e.tension * geometric[r][c];
         }
     }
     // Uniform load (weight and the tension's pull round the bend).
@@ -177,6 +171,25 @@ fn element_system(e: &LateralElement, plane: usize) -> ([[f64; 4]; 4], [f64; 4])
     // The hole's curvature bends the pipe: end moments ±EI κ.
     let m = e.ei * e.curvature[plane];
     (ke, [q * h / 2.0, q * h * h / 12.0 + m, q * h / 2.0, -q * h * h / 12.0 - m])
+}
+
+/// The consistent geometric stiffness of a Hermite element of length `h`
+/// (m) per newton of tension: ∂K_e/∂T, 1/m.
+pub(super) fn geometric_stiffness(h: f64) -> [[f64; 4]; 4] {
+    let g = 1.0 / (30.0 * h);
+    [
+        [36.0 * g, 3.0 * h * g, -36.0 * g, 3.0 * h * g],
+        [3.0 * h * g, 4.0 * h * h * g, -3.0 * h * g, -h * h * g],
+        [-36.0 * g, -3.0 * h * g, 36.0 * g, -3.0 * h * g],
+        [3.0 * h * g, -h * h * g, -3.0 * h * g, 4.0 * h * h * g],
+    ]
+}
+
+/// The consistent load of the tension's pull round the bend per newton of
+/// tension, on one plane of an element of length `h` (m) and hole
+/// curvature `kappa` (1/m) in that plane: ∂f_e/∂T.
+pub(super) fn bend_load_per_tension(h: f64, kappa: f64) -> [f64; 4] {
+    [kappa * h / 2.0, kappa * h * h / 12.0, kappa * h / 2.0, -kappa * h * h / 12.0]
 }
 
 /// Degrees of freedom per node: u₁, θ₁, u₂, θ₂.
@@ -492,7 +505,7 @@ impl LateralProblem {
     }
 
     /// The wall's contact at node `i` of state `x`, if it touches.
-    fn contact(&self, wall: &Wall, x: &[f64], i: usize) -> Option<Contact> {
+    pub(super) fn contact(&self, wall: &Wall, x: &[f64], i: usize) -> Option<Contact> {
         let (u1, u2) = (x[i * DOF], x[i * DOF + 2]);
         // Offsets are millimetres to metres: no overflow to guard against.
         let norm = (u1 * u1 + u2 * u2).sqrt();
@@ -515,7 +528,7 @@ impl LateralProblem {
     }
 
     /// [`LateralProblem::residual`] with K x given.
-    fn residual_with(&self, kx: &[f64], f: &[f64], wall: &Wall, x: &[f64], held: &[usize]) -> (Vec<f64>, f64) {
+    pub(super) fn residual_with(&self, kx: &[f64], f: &[f64], wall: &Wall, x: &[f64], held: &[usize]) -> (Vec<f64>, f64) {
         let mut energy = 0.0;
         let mut r: Vec<f64> = f
             .iter()
@@ -780,12 +793,12 @@ fn stiffness_times_step(k: &Matrix, r: &[f64], dx: &[f64], tangents: &[NodeTange
 }
 
 /// The wall touching a node.
-struct Contact {
+pub(super) struct Contact {
     /// Its push, N, and stiffness, N/m.
-    push: f64,
-    stiffness: f64,
+    pub(super) push: f64,
+    pub(super) stiffness: f64,
     /// Unit direction of the offset in the frame.
-    normal: [f64; 2],
+    pub(super) normal: [f64; 2],
     /// The offset's length, m.
     offset: f64,
     /// Tangential friction factor of rotating pipe.

@@ -8,6 +8,7 @@
 //! unknowns a node (`docs/stiff-string.md`).
 
 pub mod banded;
+mod coupled;
 pub mod dynamic;
 pub mod lateral;
 pub mod model;

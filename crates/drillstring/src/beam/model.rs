@@ -3,8 +3,9 @@
 //! stiff-string statics — the lateral beam-column solve coupled to the axial
 //! force and torque by the wall's friction, iterated to a fixed point.
 
+use super::coupled::{self, AxialBalance};
 use super::dynamic::DynamicOptions;
-use super::lateral::{LateralElement, LateralOptions, LateralProblem, NodeState};
+use super::lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState};
 use crate::error::ModelError;
 use crate::mesh::Mesh;
 use crate::soft_string::LoadCase;
@@ -183,6 +184,10 @@ pub struct SolverReport {
     /// Where the rotating pipe's climb up the wall was in the lateral
     /// balance (less than asked for after a solve with it failed).
     pub wall_climbing: WallClimbing,
+    /// Outer iterations whose tension came from the coupled Newton step
+    /// (the lateral and axial balances linearised together); the others
+    /// took the fixed point's (the time-integration route always does).
+    pub newton_steps: usize,
 }
 
 /// How the lateral statics are solved.
@@ -661,6 +666,25 @@ impl StiffStringModel {
         })
     }
 
+    /// The tension Newton's method on the lateral and axial balances
+    /// together (`coupled`) moves to from the lateral solution `sol` under
+    /// `tension` (N); None when its matrix is singular.
+    fn newton_step(&self, load: &LoadCase, options: &StiffOptions, tension: &[f64], sol: &LateralSolution) -> Option<(Vec<f64>, Vec<f64>)> {
+        let n = self.nodes.len();
+        let rise: Vec<f64> = (0..n - 1).map(|k| self.elements[k].w * (self.nodes[k + 1].tvd - self.nodes[k].tvd)).collect();
+        let friction: Vec<f64> = self
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(k, node)| if k == 0 || k + 1 == n { 0.0 } else { node.mu_axial * load.friction_split(node.contact_radius).0 })
+            .collect();
+        let axial = AxialBalance { rise: &rise, friction: &friction, bottom: -load.wob };
+        let problem = self.lateral(load, tension, options.wall_climbing);
+        let sys = problem.prepare(Some(&sol.states()), &options.lateral);
+        let (lateral_step, step) = coupled::newton_step(&problem, &sys, &axial, tension)?;
+        Some((lateral_step, tension.iter().zip(&step).map(|(t, d)| t + d).collect()))
+    }
+
     /// [`StiffStringModel::solve_from`]; with `first_failure_ends`, the
     /// first lateral solve that fails ends it (no continuation in the axial
     /// load: the coarse model's attempt, which only saves time when it
@@ -774,6 +798,7 @@ impl StiffStringModel {
             coarse_iterations,
             wob_steps: 0,
             wall_climbing: options.wall_climbing,
+            newton_steps: 0,
         };
         let mut solution = None;
         // The tension of the last converged lateral solve (at first the
@@ -789,7 +814,15 @@ impl StiffStringModel {
         let mut share = 1.0;
         let mut failed_change = f64::INFINITY;
         let mut successes_in_a_row = 0;
+        let mut newton = true;
         let largest_change = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+        let locked = |hookload: f64, outer: usize| ModelError::Locked {
+            item: "stiff-string solve".into(),
+            message: format!(
+                "the wall's friction holds the string (the hookload would fall to {:.1} kN after {outer} outer iterations: the surface would have to push)",
+                hookload / 1e3
+            ),
+        };
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
             let problem = self.lateral(load, &tension, options.wall_climbing);
@@ -813,6 +846,10 @@ impl StiffStringModel {
                     break;
                 }
                 failed_change = failed_change.min(largest_change(&tension, &base));
+                // Moving down, Newton's longer steps towards a lock-up
+                // are what the lateral solve fails on: the fixed point's
+                // shorter ones from here on.
+                newton = load.axial_speed >= 0.0 || load.wob > 0.0;
                 successes_in_a_row = 0;
                 share *= 0.5;
                 for (t, b) in tension.iter_mut().zip(&base) {
@@ -826,25 +863,23 @@ impl StiffStringModel {
             // Moving down, compression raises the wall force and the wall's
             // friction raises compression: the iterates only grow. Once the
             // string would have to be pushed from surface, it is locked.
+            // Newton's iterates keep to that side too: the drag grows
+            // with the compression at an increasing rate (buckled pipe
+            // presses harder the more it is pushed), so the axial
+            // balance's residual is concave in the compression and each
+            // Newton step stops short of the balance (docs/stiff-string.md).
             if load.axial_speed < 0.0 && t_new[0] + options.block_weight < 0.0 {
-                return Err(ModelError::Locked {
-                    item: "stiff-string solve".into(),
-                    message: format!(
-                        "the wall's friction holds the string (the hookload would fall to {:.1} kN after {} outer iterations: the surface would have to push)",
-                        (t_new[0] + options.block_weight) / 1e3,
-                        report.outer_iterations
-                    ),
-                });
+                return Err(locked(t_new[0] + options.block_weight, report.outer_iterations));
             }
             report.axial_change = t_new.iter().zip(&tension).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
             torque = m_new;
             start = Some(sol.states());
             start_is_near = true;
             let done = report.axial_change <= options.tolerance * scale;
-            solution = Some(sol);
             if done {
                 tension = t_new;
                 report.converged = true;
+                solution = Some(sol);
                 break;
             }
             base.clone_from(&tension);
@@ -855,13 +890,35 @@ impl StiffStringModel {
             if successes_in_a_row >= 2 || failed_change.is_infinite() {
                 share = (2.0 * share).min(ceiling);
             }
-            let change = largest_change(&t_new, &base);
+            // Newton's step for the tension (direct route): the coupled
+            // step from this lateral solution; else the fixed point's.
+            let (target, lateral_step) = match route {
+                Route::Direct if newton => match self.newton_step(load, options, &base, &sol) {
+                    Some((lateral_step, target)) => {
+                        report.newton_steps += 1;
+                        (target, Some(lateral_step))
+                    }
+                    None => (t_new, None),
+                },
+                _ => (t_new, None),
+            };
+            let change = largest_change(&target, &base);
             while share * change >= FAILED_CHANGE_SHARE * failed_change && share > MIN_LOAD_SHARE {
                 share *= 0.5;
             }
-            for ((t, b), target) in tension.iter_mut().zip(&base).zip(&t_new) {
+            for ((t, b), target) in tension.iter_mut().zip(&base).zip(&target) {
                 *t = b + share * (target - b);
             }
+            // The lateral solve under the new tension starts from the
+            // coupled step's prediction of the lateral state.
+            if let (Some(step), Some(states)) = (lateral_step, start.as_mut()) {
+                for (state, d) in states.iter_mut().zip(step.chunks_exact(4)) {
+                    for (v, dv) in state.iter_mut().zip(d) {
+                        *v += share * dv;
+                    }
+                }
+            }
+            solution = Some(sol);
         }
         let sol = solution.expect("at least one outer iteration runs");
         if !report.converged {
