@@ -261,3 +261,42 @@ fn buckled_rotating_pipe_without_a_static_climb_is_solved_without_it() {
     let touching = r.nodes.iter().filter(|n| n.in_contact && n.md < 800.0).count();
     assert!(touching > 10, "{touching} nodes of the pipe touch the wall");
 }
+
+#[test]
+fn newton_on_both_balances_meets_the_fixed_point_in_fewer_outer_iterations() {
+    // The direct route's two tension updates on one case: Newton on the
+    // lateral and axial balances together and the fixed point (march of
+    // the last lateral solution's wall forces), both to 10⁻¹⁰ of the
+    // string's weight, on the jointed test well (1,900 m, build, tangent,
+    // drop-turn) picked up, rotated off bottom, slacked off and drilled.
+    // The same hookload and torque within 10⁻⁶ (the lateral solves' own
+    // tolerance, 10⁻⁹ of the largest nodal load, leaves each wall force
+    // uncertain by about a millinewton: measured up to 5·10⁻⁷); Newton in
+    // at most 4 outer iterations and never more than the fixed point.
+    use drillstring::beam::TensionUpdate;
+    let (traj, string, hole, fluid) = jointed_test_well();
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, 1900.0, &MeshOptions::default()).unwrap();
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let loads = [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(120.0), LoadCase::trip_in(0.3), LoadCase::rotary_drilling(100e3, 5e3, 120.0, 0.005)];
+    for load in &loads {
+        let options = |tension_update| StiffOptions { tolerance: 1e-10, tension_update, ..StiffOptions::default() };
+        let newton = model.solve(load, &options(TensionUpdate::Newton)).unwrap();
+        let fixed = model.solve(load, &options(TensionUpdate::FixedPoint)).unwrap();
+        eprintln!(
+            "{}: hookload {:.3} vs {:.3} N, torque {:.4} vs {:.4} N·m, outer iterations {} ({} Newton steps) vs {}",
+            load.name,
+            newton.hookload,
+            fixed.hookload,
+            newton.surface_torque,
+            fixed.surface_torque,
+            newton.solver.outer_iterations,
+            newton.solver.newton_steps,
+            fixed.solver.outer_iterations
+        );
+        assert!(rel(newton.hookload, fixed.hookload) < 1e-6, "{}: hookload {} vs {}", load.name, newton.hookload, fixed.hookload);
+        assert!((newton.surface_torque - fixed.surface_torque).abs() <= 1e-6 * fixed.surface_torque.abs().max(1.0), "{}: torque", load.name);
+        assert!(newton.solver.outer_iterations <= 4, "{}: {} outer iterations", load.name, newton.solver.outer_iterations);
+        assert!(newton.solver.outer_iterations <= fixed.solver.outer_iterations, "{}", load.name);
+        assert_eq!(fixed.solver.newton_steps, 0);
+    }
+}

@@ -155,3 +155,103 @@ fn add_in_band(a: &mut Matrix, r: usize, c: usize, v: f64) {
     assert!(Matrix::row_in_column(r, c).is_some(), "lateral entry ({r}, {c}) outside the coupled band");
     a.add(r, c, v);
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::beam::lateral::{LateralElement, LateralOptions};
+
+    /// One-metre elements of 5-in pipe (EI 6.4 MN·m²) in an 8.5-in hole
+    /// through a 3°/30 m build, weight 250 N/m across the hole, under the
+    /// node tensions `t`.
+    fn problem(t: &[f64]) -> LateralProblem {
+        let elements = t
+            .windows(2)
+            .map(|w| LateralElement { length: 1.0, ei: 6.4e6, tension: 0.5 * (w[0] + w[1]), lateral_weight: [-250.0, 30.0], curvature: [1.745e-3, 0.0] })
+            .collect();
+        LateralProblem { elements, clearance: vec![0.04; t.len()], rotation_friction: Vec::new() }
+    }
+
+    #[test]
+    fn coupled_matrix_is_the_jacobian_of_both_balances() {
+        // Central differences of both residuals (lateral and axial) along
+        // random directions against the coupled Newton matrix: the
+        // matrix is −∂r/∂(x, T). The pipe lies on the wall along the build
+        // (every node at least 10⁻⁹ m from the wall and from the end of
+        // its smooth onset, the two kinks of the wall's law, so that a
+        // difference step of 10⁻¹⁰ m crosses none); relative
+        // error within 10⁻⁶ (measured 10⁻⁷, round-off).
+        let n = 201;
+        let tension: Vec<f64> = (0..n).map(|k| 80e3 + 1e3 * k as f64).collect();
+        let p = problem(&tension);
+        // A softer wall than the default (10² EI/m³): deeper contacts, the
+        // same Jacobian.
+        let options = LateralOptions { penalty_factor: 1e2, ..LateralOptions::default() };
+        let sol = p.solve(None, &options);
+        assert!(sol.converged);
+        let sys = p.prepare(Some(&sol.states()), &options);
+        let rise = vec![-40.0; n - 1];
+        let friction: Vec<f64> = (0..n).map(|k| if k == 0 || k + 1 == n { 0.0 } else { -0.3 }).collect();
+        let axial = AxialBalance { rise: &rise, friction: &friction, bottom: 0.0 };
+        let held = p.centred_ends();
+        let wall_penalty = sys.penalty.clone();
+        let wall_width = sys.width.clone();
+        let wall = Wall { penalty: &wall_penalty, width: &wall_width };
+        let gaps: Vec<f64> = (1..n - 1).map(|i| sys.x[i * DOF].hypot(sys.x[i * DOF + 2]) - 0.04).collect();
+        let touching = gaps.iter().filter(|&&g| g > 0.0).count();
+        let clear_of_kinks = gaps.iter().zip(&wall_width[1..]).all(|(&g, &w)| g.abs() > 1e-9 && (g - w).abs() > 1e-9);
+        let near_kinks: Vec<(f64, f64)> =
+            gaps.iter().zip(&wall_width[1..]).filter(|(g, w)| g.abs() <= 1e-9 || (**g - **w).abs() <= 1e-9).map(|(g, w)| (*g, *w)).collect();
+        assert!(touching >= 100 && clear_of_kinks, "{touching} nodes touch; (gap, onset) near a kink of the wall's law: {near_kinks:?}");
+        let matrix = newton_matrix(&p, &sys, &wall, &held, &axial, n);
+        let residual = |x: &[f64], t: &[f64]| -> Vec<f64> {
+            let q = problem(t);
+            let (k, f) = q.assemble();
+            let (lateral, _) = q.residual(&k, &f, &wall, x, &held);
+            let pushes = q.wall_pushes(&wall, x);
+            let mut r = vec![0.0; n * NODE_DOF];
+            for i in 0..n {
+                r[i * NODE_DOF..i * NODE_DOF + DOF].copy_from_slice(&lateral[i * DOF..(i + 1) * DOF]);
+                r[i * NODE_DOF + DOF] = if i + 1 < n { t[i + 1] + rise[i] + friction[i] * pushes[i] - t[i] } else { -t[i] };
+            }
+            r
+        };
+        let mut seed = 12345u64;
+        let mut random = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut worst = 0.0f64;
+        for _ in 0..3 {
+            // A direction: 10⁻¹⁰ m and 10⁻¹⁰ rad on the lateral unknowns
+            // (none on the held ones), 10⁻³ N on the tension.
+            let v: Vec<f64> = (0..n * NODE_DOF)
+                .map(|d| {
+                    let lateral = d % NODE_DOF < DOF;
+                    let held_offset = held.contains(&((d / NODE_DOF) * DOF + d % NODE_DOF)) && lateral;
+                    if held_offset {
+                        0.0
+                    } else if lateral {
+                        1e-10 * random()
+                    } else {
+                        1e-3 * random()
+                    }
+                })
+                .collect();
+            let shifted = |s: f64| {
+                let x: Vec<f64> = (0..n * DOF).map(|d| sys.x[d] + s * v[(d / DOF) * NODE_DOF + d % DOF]).collect();
+                let t: Vec<f64> = (0..n).map(|i| tension[i] + s * v[i * NODE_DOF + DOF]).collect();
+                residual(&x, &t)
+            };
+            let (plus, minus) = (shifted(1.0), shifted(-1.0));
+            let av = matrix.mul(&v);
+            let scale = av.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+            for (d, a) in av.iter().enumerate() {
+                let fd = -(plus[d] - minus[d]) / 2.0;
+                worst = worst.max((fd - a).abs() / scale);
+                assert!((fd - a).abs() <= 1e-6 * scale, "row {d}: finite differences {fd} vs the matrix {a} (scale {scale})");
+            }
+        }
+        eprintln!("{touching} nodes on the wall; largest relative difference {worst:.1e}");
+    }
+}

@@ -15,4 +15,4 @@ pub mod model;
 
 pub use dynamic::{reference_frequency, DynamicOptions, DynamicReport, LateralStepper, StepReport, Tangential};
 pub use lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState};
-pub use model::{Route, SolverReport, StiffNode, StiffOptions, StiffResult, StiffStringModel, WallClimbing};
+pub use model::{Route, SolverReport, StiffNode, StiffOptions, StiffResult, StiffStringModel, TensionUpdate, WallClimbing};

@@ -93,6 +93,22 @@ pub struct StiffOptions {
     /// Where the rotating pipe's tangential wall friction, which makes it
     /// climb the wall, is in the lateral balance (default everywhere).
     pub wall_climbing: WallClimbing,
+    /// How the direct route moves the tension between outer iterations
+    /// (default Newton).
+    pub tension_update: TensionUpdate,
+}
+
+/// How the direct route moves the tension from one outer iteration (a
+/// lateral solve under the tension) to the next.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TensionUpdate {
+    /// Newton's step on the lateral and axial balances together (see
+    /// `coupled`): converges as Newton does. Moving down off bottom it
+    /// gives way to the fixed point once a lateral solve fails.
+    Newton,
+    /// The march of the last lateral solution's wall forces (a fixed
+    /// point, converging linearly), as the time-integration route does.
+    FixedPoint,
 }
 
 /// Where rotating pipe climbs the wall in the lateral balance. Without the
@@ -124,7 +140,14 @@ impl WallClimbing {
 
 impl Default for StiffOptions {
     fn default() -> Self {
-        StiffOptions { lateral: LateralOptions::default(), tolerance: 1e-8, max_iterations: 100, block_weight: 0.0, wall_climbing: WallClimbing::Everywhere }
+        StiffOptions {
+            lateral: LateralOptions::default(),
+            tolerance: 1e-8,
+            max_iterations: 100,
+            block_weight: 0.0,
+            wall_climbing: WallClimbing::Everywhere,
+            tension_update: TensionUpdate::Newton,
+        }
     }
 }
 
@@ -814,7 +837,7 @@ impl StiffStringModel {
         let mut share = 1.0;
         let mut failed_change = f64::INFINITY;
         let mut successes_in_a_row = 0;
-        let mut newton = true;
+        let mut newton = options.tension_update == TensionUpdate::Newton;
         let largest_change = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
         let locked = |hookload: f64, outer: usize| ModelError::Locked {
             item: "stiff-string solve".into(),
