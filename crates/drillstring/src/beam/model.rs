@@ -837,7 +837,7 @@ impl StiffStringModel {
         let mut share = 1.0;
         let mut failed_change = f64::INFINITY;
         let mut successes_in_a_row = 0;
-        let mut newton = options.tension_update == TensionUpdate::Newton;
+        let newton = options.tension_update == TensionUpdate::Newton;
         let largest_change = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
         let locked = |hookload: f64, outer: usize| ModelError::Locked {
             item: "stiff-string solve".into(),
@@ -869,10 +869,6 @@ impl StiffStringModel {
                     break;
                 }
                 failed_change = failed_change.min(largest_change(&tension, &base));
-                // Moving down, Newton's longer steps towards a lock-up
-                // are what the lateral solve fails on: the fixed point's
-                // shorter ones from here on.
-                newton = load.axial_speed >= 0.0 || load.wob > 0.0;
                 successes_in_a_row = 0;
                 share *= 0.5;
                 for (t, b) in tension.iter_mut().zip(&base) {
@@ -925,6 +921,11 @@ impl StiffStringModel {
                 },
                 _ => (t_new, None),
             };
+            // Newton's target is on that side too: moving down, a target
+            // that needs the surface to push is a lock-up.
+            if load.axial_speed < 0.0 && target[0] + options.block_weight < 0.0 {
+                return Err(locked(target[0] + options.block_weight, report.outer_iterations));
+            }
             let change = largest_change(&target, &base);
             while share * change >= FAILED_CHANGE_SHARE * failed_change && share > MIN_LOAD_SHARE {
                 share *= 0.5;
