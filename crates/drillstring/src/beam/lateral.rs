@@ -666,10 +666,15 @@ impl LateralProblem {
 
                 let descent: f64 =
                     r.iter().zip(&dx).map(|(a, b)| a * b).sum::<f64>() - if stable_column { self.friction_form(&stage_wall, x, &dx) } else { 0.0 };
-                if descent.is_nan() || descent <= 0.0 {
+                if descent.is_nan() {
                     dt *= 0.1;
                     continue;
                 }
+                // A step that does not descend the energy (the friction's
+                // tangent is not symmetric, so near a balance Newton's own
+                // step can have rᵀΔx < 0) is still taken whole where it
+                // lowers the residual; it is not cut.
+                let descends = descent > 0.0;
                 // Backtracking: the residual falls, or the energy falls by
                 // a share of its slope (Armijo) while the residual grows
                 // within bounds (the energy leaves out the rotating pipe's
@@ -678,12 +683,12 @@ impl LateralProblem {
                 let kdx = stiffness_times_step(k, &r, &dx, &tangents, pseudo_inertia, held);
                 let mut step = 1.0;
                 let mut accepted = None;
-                for _ in 0..LINE_SEARCH_HALVINGS {
+                for _ in 0..if descends { LINE_SEARCH_HALVINGS } else { 1 } {
                     let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
                     let kx_trial: Vec<f64> = kx.iter().zip(&kdx).map(|(a, d)| a + step * d).collect();
                     let (r_trial, e1) = self.residual_with(&kx_trial, f, &stage_wall, &trial, held);
                     let m1 = merit(&r_trial);
-                    if m1.is_finite() && (m1 < m0 || (m1 < RESIDUAL_GROWTH * m0 && e1 <= e0 - 1e-4 * step * descent)) {
+                    if m1.is_finite() && (m1 < m0 || (descends && m1 < RESIDUAL_GROWTH * m0 && e1 <= e0 - 1e-4 * step * descent)) {
                         accepted = Some((trial, kx_trial, r_trial, e1));
                         break;
                     }
