@@ -63,7 +63,9 @@ fn benches(c: &mut Criterion) {
     for (name, load) in [
         ("rotating_off_bottom_7000m", LoadCase::rotate_off_bottom(120.0)),
         ("pick_up_7000m", LoadCase::trip_out(0.3)),
-        ("rotary_drilling_7000m", LoadCase::rotary_drilling(222e3, 6.8e3, 120.0, 0.005)),
+        // 100 kN: at 222 kN (50 klbf) the buckled drill pipe has no static
+        // balance the direct route finds (docs/stiff-string.md).
+        ("rotary_drilling_100kn_7000m", LoadCase::rotary_drilling(100e3, 6.8e3, 120.0, 0.005)),
     ] {
         g.bench_function(name, |bench| bench.iter(|| stiff.solve(&load, &options).unwrap().hookload));
     }
