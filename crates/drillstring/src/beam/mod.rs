@@ -1,11 +1,12 @@
 //! The drillstring as a beam in the hole (issue 7, in progress): the lateral
 //! statics of a stepped beam-column along the hole with wall contact and the
 //! tangential friction of rotating pipe, on a banded system, coupled to the
-//! axial force and torque by the wall's friction (a fixed point outside the
-//! lateral Newton); solved directly (Newton, started from a coarse beam or a
-//! neighbouring solution) or by damped dynamics in time (`dynamic`), which
-//! the full transient model reuses. Not there yet: the Newton on all six
-//! unknowns a node (`docs/stiff-string.md`).
+//! axial force by the wall's friction — the tension moved by Newton's step
+//! on both balances together (`coupled`), the lateral problem re-solved
+//! under it — and the torque marched; solved directly (Newton, started from
+//! a coarse beam or a neighbouring solution) or by damped dynamics in time
+//! (`dynamic`), which the full transient model reuses
+//! (`docs/stiff-string.md`).
 
 pub mod banded;
 mod coupled;

@@ -1,7 +1,8 @@
 //! The string of a mesh as a beam in the hole: tool-joint segments carved
 //! out of jointed pipe, a rotation-minimising frame along the nodes, and the
 //! stiff-string statics — the lateral beam-column solve coupled to the axial
-//! force and torque by the wall's friction, iterated to a fixed point.
+//! force and torque by the wall's friction, the tension moved by Newton's
+//! step on both balances (or the fixed point's march) until it balances.
 
 use super::coupled::{self, AxialBalance};
 use super::dynamic::DynamicOptions;
@@ -103,8 +104,8 @@ pub struct StiffOptions {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TensionUpdate {
     /// Newton's step on the lateral and axial balances together (see
-    /// `coupled`): converges as Newton does. Moving down off bottom it
-    /// gives way to the fixed point once a lateral solve fails.
+    /// `coupled`): converges as Newton does; a target whose hookload needs
+    /// the surface to push, moving down, is a lock-up.
     Newton,
     /// The march of the last lateral solution's wall forces (a fixed
     /// point, converging linearly), as the time-integration route does.
@@ -193,7 +194,7 @@ pub struct SolverReport {
     pub axial_change: f64,
     /// Largest penetration of the wall, m.
     pub max_penetration: f64,
-    /// Both the lateral solve and the axial fixed point converged.
+    /// Both the lateral solve and the axial balance converged.
     pub converged: bool,
     /// Time steps of all lateral solves (time-integration route; 0 for the direct one).
     pub time_steps: usize,
@@ -581,9 +582,10 @@ impl StiffStringModel {
 
     /// Solves one load case: the lateral beam-column under the axial force,
     /// then the axial force and torque marched from the bit with the wall's
-    /// friction (split by the sliding velocity as in the soft string), until
-    /// the axial force stops changing. Fails with its report rather than
-    /// return an unconverged answer.
+    /// friction (split by the sliding velocity as in the soft string), the
+    /// tension moved by [`StiffOptions::tension_update`], until the march
+    /// gives back the tension it started from. Fails with its report rather
+    /// than return an unconverged answer.
     pub fn solve(&self, load: &LoadCase, options: &StiffOptions) -> Result<StiffResult, ModelError> {
         self.solve_by(load, options, Route::Direct)
     }
