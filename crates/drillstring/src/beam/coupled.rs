@@ -58,7 +58,7 @@ pub(super) struct AxialBalance<'a> {
 /// The coupled Newton step from the lateral state `sys.x` (the system of
 /// `problem`, the lateral problem under `tension`): the change of each
 /// node's lateral state (u₁, θ₁, u₂, θ₂) and of its tension, N. None when
-/// the matrix is singular.
+/// the matrix is singular or the step is not finite.
 pub(super) fn newton_step(problem: &LateralProblem, sys: &LateralSystem, axial: &AxialBalance, tension: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
     let n = tension.len();
     let held = problem.centred_ends();
@@ -72,6 +72,9 @@ pub(super) fn newton_step(problem: &LateralProblem, sys: &LateralSystem, axial: 
             if i + 1 < n { tension[i + 1] + axial.rise[i] + axial.friction[i] * pushes[i] - tension[i] } else { axial.bottom - tension[i] };
     }
     newton_matrix(problem, sys, &wall, &held, axial, n).factor()?.solve(&mut step);
+    if !step.iter().all(|v| v.is_finite()) {
+        return None;
+    }
     let lateral_step = (0..n * DOF).map(|d| step[(d / DOF) * NODE_DOF + d % DOF]).collect();
     let tension_step = (0..n).map(|i| step[i * NODE_DOF + DOF]).collect();
     Some((lateral_step, tension_step))
