@@ -238,7 +238,8 @@ const STAGE_TOLERANCE: f64 = 1e-6;
 /// staged solve takes over.
 const WARM_ATTEMPT: usize = 15;
 
-/// Growth of the squared residual allowed to a step that lowers the energy.
+/// Growth of the squared residual allowed to a step that lowers the energy
+/// of rotating pipe (whose friction the energy leaves out).
 const RESIDUAL_GROWTH: f64 = 4.0;
 
 /// Halvings of a step before the pseudo-time step is cut instead.
@@ -630,6 +631,9 @@ impl LateralProblem {
         let mut res = f64::INFINITY;
         let mut dt = dt_start;
         let stable_column = self.compression_below_euler();
+        // Without the rotating pipe's friction the residual is the
+        // energy's gradient, r = −∇Π, and the energy alone judges a step.
+        let conservative = self.rotation_friction.iter().all(|&m| m == 0.0);
         // The last factors' storage, filled again at the next step.
         let mut spare: Option<Matrix> = None;
         for stage in (0..=stages).rev() {
@@ -676,9 +680,13 @@ impl LateralProblem {
                 // lowers the residual; it is not cut.
                 let descends = descent > 0.0;
                 // Backtracking: the residual falls, or the energy falls by
-                // a share of its slope (Armijo) while the residual grows
-                // within bounds (the energy leaves out the rotating pipe's
-                // friction, so it alone is no guide).
+                // a share of its slope (Armijo) — for rotating pipe only
+                // while the residual grows within bounds (the energy
+                // leaves out its friction, so it alone is no guide). A
+                // conservative step may raise the residual as it crosses
+                // contacts that switch: capping that growth there cut
+                // steps and cost the example's locked slackoff's lateral
+                // solves about twice the steps (docs/stiff-string.md).
                 let m0 = merit(&r);
                 let kdx = stiffness_times_step(k, &r, &dx, &tangents, pseudo_inertia, held);
                 let mut step = 1.0;
@@ -688,7 +696,7 @@ impl LateralProblem {
                     let kx_trial: Vec<f64> = kx.iter().zip(&kdx).map(|(a, d)| a + step * d).collect();
                     let (r_trial, e1) = self.residual_with(&kx_trial, f, &stage_wall, &trial, held);
                     let m1 = merit(&r_trial);
-                    if m1.is_finite() && (m1 < m0 || (descends && m1 < RESIDUAL_GROWTH * m0 && e1 <= e0 - 1e-4 * step * descent)) {
+                    if m1.is_finite() && (m1 < m0 || (descends && (conservative || m1 < RESIDUAL_GROWTH * m0) && e1 <= e0 - 1e-4 * step * descent)) {
                         accepted = Some((trial, kx_trial, r_trial, e1));
                         break;
                     }
