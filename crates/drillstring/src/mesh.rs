@@ -199,15 +199,7 @@ fn equivalent_arcs_over(nodes: &mut [Node], dropped: &[f64]) {
         if dropped[next] >= bottom - 1e-9 {
             continue;
         }
-        let (ta, tb) = (nodes[i].tangent, nodes[i + 1].tangent);
-        let dogleg = wellpath::min_curve::dogleg_between(ta, tb);
-        let kappa = dogleg / (bottom - top);
-        let (at_top, at_bottom) = if dogleg > 1e-12 {
-            let c = ta.dot(tb);
-            ((tb - ta * c).normalized() * kappa, (tb * c - ta).normalized() * kappa)
-        } else {
-            (Vec3::ZERO, Vec3::ZERO)
-        };
+        let (at_top, at_bottom) = wellpath::min_curve::arc_end_curvatures(nodes[i].tangent, nodes[i + 1].tangent, bottom - top);
         nodes[i].curvature_below = at_top;
         nodes[i + 1].curvature_above = at_bottom;
     }

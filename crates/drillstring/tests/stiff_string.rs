@@ -3,7 +3,7 @@
 
 mod common;
 use common::*;
-use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffResult, StiffStringModel, WallClimbing};
+use drillstring::beam::{DynamicOptions, LateralOptions, Route, StiffOptions, StiffResult, StiffStringModel, WallClimbing};
 use drillstring::prelude::*;
 use wellpath::MinCurve;
 
@@ -11,17 +11,24 @@ use wellpath::MinCurve;
 /// string's for pickup, slackoff and rotating, and the rotating torque the
 /// soft string's over √(1 + μ²) within 1 %.
 fn check_limp_limit(traj: &dyn wellpath::Trajectory, l: f64, label: &str) {
+    let loads = [LoadCase::trip_out(0.3), LoadCase::trip_in(0.3), LoadCase::rotate_off_bottom(100.0)];
+    check_limp_limit_for(traj, l, label, &loads, 1e-3, &StiffOptions::default());
+}
+
+/// [`check_limp_limit`] for the operations `loads`, with `clearance` m of
+/// radial clearance, solved with `options`.
+fn check_limp_limit_for(traj: &dyn wellpath::Trajectory, l: f64, label: &str, loads: &[LoadCase], clearance: f64, options: &StiffOptions) {
     let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
     spec.material.youngs_modulus *= 1e-5;
     let string = DrillString::new(vec![spec]).unwrap();
-    let hole = Hole::new(vec![HoleSection::open(l, 0.127 + 0.002, 0.25)]).unwrap();
+    let hole = Hole::new(vec![HoleSection::open(l, 0.127 + 2.0 * clearance, 0.25)]).unwrap();
     let fluid = Fluid::uniform(1198.0);
     let mesh = Mesh::build(traj, &string, &hole, &fluid, l, &MeshOptions::default()).unwrap();
     let stiff = StiffStringModel::new(traj, &mesh).unwrap();
     let soft_opts = SoftStringOptions { buckling: false, ..SoftStringOptions::default() };
-    for load in [LoadCase::trip_out(0.3), LoadCase::trip_in(0.3), LoadCase::rotate_off_bottom(100.0)] {
-        let soft = soft_string::solve(&mesh, &load, &soft_opts).unwrap();
-        let r = stiff.solve(&load, &StiffOptions::default()).unwrap();
+    for load in loads {
+        let soft = soft_string::solve(&mesh, load, &soft_opts).unwrap();
+        let r = stiff.solve(load, options).unwrap();
         assert!(r.solver.converged);
         assert!(rel(r.hookload, soft.hookload_n) < 0.01, "{label} {}: stiff {} vs soft {}", load.name, r.hookload, soft.hookload_n);
         if soft.surface_torque_n_m > 1.0 {
@@ -30,7 +37,7 @@ fn check_limp_limit(traj: &dyn wellpath::Trajectory, l: f64, label: &str) {
             assert!(rel(r.surface_torque, climbing) < 0.01, "{label} {}: torque {} vs {climbing}", load.name, r.surface_torque);
             // Without the climb the normal force is the whole lateral load:
             // the soft string's torque.
-            let plain = stiff.solve(&load, &StiffOptions { wall_climbing: WallClimbing::Nowhere, ..StiffOptions::default() }).unwrap();
+            let plain = stiff.solve(load, &StiffOptions { wall_climbing: WallClimbing::Nowhere, ..*options }).unwrap();
             assert_eq!(plain.solver.wall_climbing, WallClimbing::Nowhere);
             assert!(
                 rel(plain.surface_torque, soft.surface_torque_n_m) < 0.01,
@@ -68,6 +75,29 @@ fn limp_pipe_follows_the_soft_string_on_random_3d_wells() {
 }
 
 #[test]
+fn limp_pipe_follows_the_soft_string_on_the_extended_reach_wells() {
+    // The limp-pipe limit, bit at 23,000 ft, pick-up and rotating off
+    // bottom, on the seed-001 plan (1 mm of clearance, as above) and on the
+    // embedded example's tortuous well. There the random tortuosity turns
+    // the hole by about 0.4° every 10 ft: arcs whose sagitta is about
+    // 2.5 mm, so pipe with 1 mm of room cuts their corners (pick-up
+    // 18 % below the soft string, which follows the centreline); the limit
+    // needs the clearance, and the wall's penetration, far below that
+    // sagitta: 1 µm and a penalty 10⁶ times the default (penetration
+    // 3·10⁻⁸ m) — measured 0.72 % on pick-up (docs/stiff-string.md).
+    // Slackoff is not this limit here: sliding down a 4,300 m lateral
+    // compresses the pipe up to about μ w L ≈ 250 kN, and a buckled limp
+    // pipe presses with r F²/(4 EI) (Chen–Cheatham), about 10³ times its
+    // weight at E × 10⁻⁵ and 1 mm; the short random wells' slackoff meets
+    // r F²/(4 EI) ≪ w, this one would not at any clearance the wall resolves.
+    let l = 23_000.0 * 0.3048;
+    let loads = [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(100.0)];
+    check_limp_limit_for(&er::er_plan(100.0 * 0.3048), l, "seed-001 plan", &loads, 1e-3, &StiffOptions::default());
+    let stiff_wall = StiffOptions { lateral: LateralOptions { penalty_factor: 1e10, ..LateralOptions::default() }, ..StiffOptions::default() };
+    check_limp_limit_for(&er::er_example_well(), l, "embedded example", &loads, 1e-6, &stiff_wall);
+}
+
+#[test]
 fn limp_pipe_in_a_tight_hole_is_the_soft_string() {
     // A 3-D well (build, turn, drop); 5-in pipe with E scaled by 10⁻⁵ (so EI
     // no longer matters) in a hole 2 mm wider than the pipe: the beam lies on
@@ -80,6 +110,59 @@ fn limp_pipe_in_a_tight_hole_is_the_soft_string() {
     let traj =
         MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (400.0, 0.0, 0.0), (900.0, 40.0, 30.0), (1400.0, 55.0, 80.0), (1800.0, 45.0, 100.0), (2200.0, 45.0, 100.0)]));
     check_limp_limit(&traj, 2200.0, "3-D well");
+}
+
+#[test]
+fn the_beam_turns_with_a_tortuous_hole() {
+    // A tortuous 600 m of hole (stations every 10 ft, inclination 30° and
+    // azimuth 0° each perturbed by up to ±0.4° at every station, seeded)
+    // and jointed pipe (tool joints 0.5 m long every 9.4 m). The beam keeps
+    // every survey station as a node but those within 5 cm of a tool
+    // joint's end (a closer mesh node gives way to the station), and its
+    // elements turn with the hole: Σ |κ_e| L_e is the survey's total
+    // dogleg within 5·10⁻⁴. An element over a dropped station takes the arc
+    // joining its end tangents (∫ κ ds = t₂ − t₁: the element's whole
+    // turn); measured 2.1·10⁻⁴ (the turn a chord cuts off at each dropped
+    // station). With the mean of the two arcs' end curvatures instead it
+    // was 6.7·10⁻⁴, and 1.2 % when stations next to mesh nodes were dropped.
+    let mut seed: u64 = 0x7047_2026;
+    let mut wiggle = move || {
+        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        0.8 * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+    };
+    let mut rows = vec![(0.0, 30.0, 0.0)];
+    while rows.len() < 197 {
+        let md = rows.len() as f64 * 3.048;
+        rows.push((md, 30.0 + wiggle(), wiggle()));
+    }
+    let traj = MinCurve::new(&survey(&rows));
+    let stations = wellpath::Trajectory::breakpoints(&traj);
+    let l = stations[stations.len() - 1];
+    let turn: f64 = rows
+        .windows(2)
+        .map(|w| {
+            let t = |&(_, i, a): &(f64, f64, f64)| wellpath::Vec3::from_inc_azi(i.to_radians(), a.to_radians());
+            wellpath::min_curve::dogleg_between(t(&w[0]), t(&w[1]))
+        })
+        .sum();
+    let mut spec = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT);
+    spec.joint_length = Some(9.4);
+    spec.tool_joint = Some(ToolJoint::new(0.168, 0.0699, 0.5));
+    let string = DrillString::new(vec![spec]).unwrap();
+    let mesh = Mesh::build(&traj, &string, &open_hole(l, 0.25), &Fluid::uniform(1198.0), l, &MeshOptions::default()).unwrap();
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let n = model.node_md().len();
+    let problem = model.lateral_problem(&vec![0.0; n], &vec![0.0; n]);
+    let mds = model.node_md();
+    let dropped: Vec<f64> = stations.iter().copied().filter(|&s| mds.iter().all(|&m| (m - s).abs() > 1e-9)).collect();
+    assert!(dropped.len() >= 3, "{} stations without a node: the test needs some", dropped.len());
+    let connections: Vec<f64> = mesh.elements.windows(2).zip(&mesh.nodes[1..]).filter(|(p, _)| p[0].joint != p[1].joint).map(|(_, n)| n.md).collect();
+    for s in &dropped {
+        assert!(connections.iter().any(|c| ((s - c).abs() - 0.25).abs() < 0.05), "station at {s} m dropped away from any tool joint's end");
+    }
+    let dropped = dropped.len();
+    let beam_turn: f64 = problem.elements.iter().map(|e| e.curvature[0].hypot(e.curvature[1]) * e.length).sum();
+    assert!(rel(beam_turn, turn) < 5e-4, "beam turns {beam_turn} rad, the hole {turn} rad ({dropped} stations dropped)");
 }
 
 #[test]

@@ -70,6 +70,22 @@ pub fn dogleg_between(t1: Vec3, t2: Vec3) -> f64 {
     2.0 * ((t2 - t1).norm() / 2.0).min(1.0).asin()
 }
 
+/// Curvature vectors (1/m) at the two ends of the circular arc of `length`
+/// m that joins unit tangents `t1` and `t2`: magnitude dogleg / length,
+/// directed towards the turn at each end (zero without a turn). What an
+/// element whose ends are all that is kept of a trajectory (survey
+/// stations between them dropped) carries as its curvature: the same
+/// total turn.
+pub fn arc_end_curvatures(t1: Vec3, t2: Vec3, length: f64) -> (Vec3, Vec3) {
+    let dogleg = dogleg_between(t1, t2);
+    if dogleg <= 1e-12 || length <= 0.0 {
+        return (Vec3::ZERO, Vec3::ZERO);
+    }
+    let kappa = dogleg / length;
+    let c = t1.dot(t2);
+    ((t2 - t1 * c).normalized() * kappa, (t2 * c - t1).normalized() * kappa)
+}
+
 impl Arc {
     /// The arc and its ratio factor, from one `asin`: with h = |t₂ − t₁|/2,
     /// β = 2 asin h, cos β = 1 − 2h², tan(β/2) = h/√(1 − h²).

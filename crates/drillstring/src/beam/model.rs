@@ -287,7 +287,24 @@ impl StiffStringModel {
             }
         }
         beam_mds.sort_by(f64::total_cmp);
-        beam_mds.dedup_by(|a, b| (*a - *b).abs() < MIN_ELEMENT);
+        // Of two nodes closer than MIN_ELEMENT the firm one stays, else the
+        // trajectory's breakpoint (an element over a survey station mixes
+        // two arcs' curvatures, below), else the first.
+        let breakpoints = traj.breakpoints();
+        let found = |list: &[f64], m: f64| list.binary_search_by(|b| b.total_cmp(&m)).is_ok();
+        let rank = |m: f64| if found(&firm, m) { 2 } else { u8::from(found(&breakpoints, m)) };
+        let mut deduplicated: Vec<f64> = Vec::with_capacity(beam_mds.len());
+        for m in beam_mds {
+            match deduplicated.last_mut() {
+                Some(last) if m - *last < MIN_ELEMENT => {
+                    if rank(m) > rank(*last) {
+                        *last = m;
+                    }
+                }
+                _ => deduplicated.push(m),
+            }
+        }
+        let beam_mds = deduplicated;
         let in_tool_joint = |md: f64| connections.iter().any(|&(c, half)| (md - c).abs() < half);
         let mesh_element = |md: f64| mds.partition_point(|&m| m <= md).saturating_sub(1).min(mesh.elements.len() - 1);
         let mut elements = Vec::with_capacity(beam_mds.len() - 1);
@@ -305,8 +322,17 @@ impl StiffStringModel {
                 _ => c.spec.od,
             };
             let section_modulus = 2.0 * ei / (c.spec.material.youngs_modulus * od);
-            let top = traj.point_at(w[0], Side::Below)?.curvature;
-            let bottom = traj.point_at(w[1], Side::Above)?.curvature;
+            let (top, bottom) = (traj.point_at(w[0], Side::Below)?, traj.point_at(w[1], Side::Above)?);
+            // An element over a breakpoint of the trajectory (a survey
+            // station whose node gave way to a tool joint's end) takes the
+            // arc joining its end tangents — its whole turn, ∫ κ ds =
+            // t₂ − t₁ — not the mean of the two arcs' end curvatures,
+            // which weighs them alike whatever their lengths.
+            let (top, bottom) = if breakpoints[breakpoints.partition_point(|&b| b <= w[0] + 1e-9)..].first().is_some_and(|&b| b < w[1] - 1e-9) {
+                wellpath::min_curve::arc_end_curvatures(top.tangent, bottom.tangent, w[1] - w[0])
+            } else {
+                (top.curvature, bottom.curvature)
+            };
             elements.push(BeamElement {
                 length: w[1] - w[0],
                 ei,

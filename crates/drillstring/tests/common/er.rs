@@ -5,6 +5,7 @@
 
 use drillstring::prelude::*;
 use wellpath::builders::ProfileBuilder;
+use wellpath::tortuosity::{self, Tortuosity, TortuosityKind};
 use wellpath::units::{rad_per_m_from_deg_per_100ft, DEG, FT, INCH};
 use wellpath::MinCurve;
 
@@ -25,6 +26,35 @@ pub fn er_plan(step: f64) -> MinCurve {
         .build()
         .unwrap();
     MinCurve::new(&survey)
+}
+
+/// The embedded example's well (`examples/er-well.toml`, its `[well]`
+/// table rebuilt here): the plan with stations every 100 ft (the second
+/// build at 3.744°/100 ft), resampled every 10 ft, with its two seeded
+/// random tortuosity intervals.
+pub fn er_example_well() -> MinCurve {
+    let plan = ProfileBuilder::new(100.0 * FT)
+        .unwrap()
+        .hold(1600.0 * FT)
+        .unwrap()
+        .curve_to(8.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(0.150_943))
+        .unwrap()
+        .curve_to(90.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(3.744))
+        .unwrap()
+        .hold_to(23_000.0 * FT)
+        .unwrap()
+        .build()
+        .unwrap();
+    let random = |top: f64, bottom: f64, amplitude: f64, seed: u64| Tortuosity {
+        top: top * FT,
+        bottom: bottom * FT,
+        kind: TortuosityKind::Random { amplitude: amplitude * DEG, seed },
+    };
+    let intervals = [random(5000.0, 8000.0, 0.38, 1), random(10_000.0, 12_000.0, 0.18, 2)];
+    let mc = MinCurve::new(&plan);
+    let keep: Vec<f64> = intervals.iter().flat_map(|t| [t.top, t.bottom]).collect();
+    let dense = mc.resample(&mc.resample_mds(10.0 * FT, &keep).unwrap()).unwrap();
+    MinCurve::new(&tortuosity::apply(&dense, &intervals).unwrap())
 }
 
 pub fn er_well() -> (MinCurve, DrillString, Hole, Fluid) {
