@@ -242,6 +242,14 @@ const WARM_ATTEMPT: usize = 15;
 /// of rotating pipe (whose friction the energy leaves out).
 const RESIDUAL_GROWTH: f64 = 4.0;
 
+/// Accepted steps of rotating pipe whose largest merit a step's trial must
+/// fall below (0: the monotone test). With 5 the example's rotary drilling
+/// solves with the climb everywhere (367 Newton steps) where the monotone
+/// test stalled (the pseudo-time step cut to nothing) and fell back twice
+/// (976 steps, the climb nowhere); its broomstick every 3,000 ft fell back
+/// on 10 points instead of 18.
+const NONMONOTONE_WINDOW: usize = 5;
+
 /// Halvings of a step before the pseudo-time step is cut instead.
 const LINE_SEARCH_HALVINGS: usize = 8;
 
@@ -634,6 +642,8 @@ impl LateralProblem {
         // Without the rotating pipe's friction the residual is the
         // energy's gradient, r = −∇Π, and the energy alone judges a step.
         let conservative = self.rotation_friction.iter().all(|&m| m == 0.0);
+        // Merits of the stage's accepted steps, for the non-monotone test.
+        let mut recent_merits: Vec<f64> = Vec::new();
         // The last factors' storage, filled again at the next step.
         let mut spare: Option<Matrix> = None;
         for stage in (0..=stages).rev() {
@@ -645,6 +655,7 @@ impl LateralProblem {
             let (mut r, mut e0) = self.residual_with(&kx, f, &stage_wall, x, held);
             res = norm_inf(&r);
             let stage_start = iterations;
+            recent_merits.clear();
             while res > stage_tol && iterations - stage_start < max_iterations && dt > PSEUDO_TIME_FLOOR {
                 iterations += 1;
                 let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
@@ -688,6 +699,12 @@ impl LateralProblem {
                 // steps and cost the example's locked slackoff's lateral
                 // solves about twice the steps (docs/stiff-string.md).
                 let m0 = merit(&r);
+                // Rotating pipe: the residual is judged against the largest
+                // of the stage's last few (non-monotone, Grippo,
+                // Lampariello & Lucidi 1986), so that a step may pass
+                // through a rise of the residual that the friction's
+                // unsymmetric tangent leads into.
+                let m_ref = if conservative { m0 } else { recent_merits.iter().rev().take(NONMONOTONE_WINDOW).fold(m0, |a, &b| a.max(b)) };
                 let kdx = stiffness_times_step(k, &r, &dx, &tangents, pseudo_inertia, held);
                 let mut step = 1.0;
                 let mut accepted = None;
@@ -696,7 +713,7 @@ impl LateralProblem {
                     let kx_trial: Vec<f64> = kx.iter().zip(&kdx).map(|(a, d)| a + step * d).collect();
                     let (r_trial, e1) = self.residual_with(&kx_trial, f, &stage_wall, &trial, held);
                     let m1 = merit(&r_trial);
-                    if m1.is_finite() && (m1 < m0 || (descends && (conservative || m1 < RESIDUAL_GROWTH * m0) && e1 <= e0 - 1e-4 * step * descent)) {
+                    if m1.is_finite() && (m1 < m_ref || (descends && (conservative || m1 < RESIDUAL_GROWTH * m0) && e1 <= e0 - 1e-4 * step * descent)) {
                         accepted = Some((trial, kx_trial, r_trial, e1));
                         break;
                     }
@@ -709,6 +726,7 @@ impl LateralProblem {
                 dt = if step == 1.0 { (dt * 10.0).min(PSEUDO_TIME_NEWTON) } else { dt * step.max(0.1) };
                 *x = trial;
                 kx = kx_trial;
+                recent_merits.push(m0);
                 res = norm_inf(&r_trial);
                 r = r_trial;
                 e0 = e1;
