@@ -63,9 +63,11 @@ fn benches(c: &mut Criterion) {
     for (name, load) in [
         ("rotating_off_bottom_7000m", LoadCase::rotate_off_bottom(120.0)),
         ("pick_up_7000m", LoadCase::trip_out(0.3)),
-        // 100 kN: at 222 kN (50 klbf) the buckled drill pipe has no static
-        // balance the direct route finds (docs/stiff-string.md).
         ("rotary_drilling_100kn_7000m", LoadCase::rotary_drilling(100e3, 6.8e3, 120.0, 0.005)),
+        // Seed 001's 50 klbf: the buckled drill pipe's balance is found
+        // with the climb only where the pipe is not buckled, after the
+        // attempt with it everywhere fails (docs/stiff-string.md).
+        ("rotary_drilling_222kn_7000m", LoadCase::rotary_drilling(222e3, 6.8e3, 120.0, 0.005)),
     ] {
         g.bench_function(name, |bench| bench.iter(|| stiff.solve(&load, &options).unwrap().hookload));
     }

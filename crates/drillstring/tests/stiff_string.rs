@@ -383,3 +383,24 @@ fn newton_on_both_balances_meets_the_fixed_point_in_fewer_outer_iterations() {
         assert_eq!(fixed.solver.newton_steps, 0);
     }
 }
+
+#[test]
+fn heavy_rotary_drilling_on_the_extended_reach_plan_finds_its_balance() {
+    // Seed 001's drilling case on its planned well: 222 kN (50 klbf) WOB,
+    // 120 rpm, bit at 22,840 ft. The soft string has the drill pipe
+    // buckled over kilometres of the lateral; the direct route found no
+    // balance before the non-monotone test of rotating pipe's steps
+    // (2026-12-20: with the climb up the wall where the pipe is not
+    // buckled, 5 s release). Converged, the hookload within 1 % of the soft
+    // string's (rotating pipe drags little: it is the weight less the WOB;
+    // measured −0.2 %; the torque 44.4 kN·m against the soft 41.4, the
+    // buckled pipe pressing harder).
+    let (traj, string, hole, fluid) = er::er_well();
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, 22_840.0 * 0.3048, &MeshOptions::default()).unwrap();
+    let load = LoadCase::rotary_drilling(222e3, 6.8e3, 120.0, 0.005);
+    let soft = soft_string::solve(&mesh, &load, &SoftStringOptions::default()).unwrap();
+    let r = StiffStringModel::new(&traj, &mesh).unwrap().solve(&load, &StiffOptions::default()).unwrap();
+    assert!(r.solver.converged);
+    assert!(rel(r.hookload, soft.hookload_n) < 0.01, "stiff {} vs soft {}", r.hookload, soft.hookload_n);
+    assert!(r.surface_torque.is_finite() && r.surface_torque > 0.0, "torque {}", r.surface_torque);
+}
