@@ -7,25 +7,31 @@ use drillstring::prelude::*;
 use wellpath::builders::ProfileBuilder;
 use wellpath::tortuosity::{self, Tortuosity, TortuosityKind};
 use wellpath::units::{rad_per_m_from_deg_per_100ft, DEG, FT, INCH};
-use wellpath::MinCurve;
+use wellpath::{MinCurve, Survey};
 
 const LB_PER_FT: f64 = 14.593_903;
 
-/// The well's plan with stations every `step` m.
-pub fn er_plan(step: f64) -> MinCurve {
-    let survey = ProfileBuilder::new(step)
+/// Vertical to 1,600 ft, a build to 8° at `first` °/100 ft, a second build
+/// to horizontal at `second` °/100 ft, horizontal to 23,000 ft; stations
+/// every `step` m.
+fn plan(step: f64, first: f64, second: f64) -> Survey {
+    ProfileBuilder::new(step)
         .unwrap()
         .hold(1600.0 * FT)
         .unwrap()
-        .curve_to(8.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(0.151))
+        .curve_to(8.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(first))
         .unwrap()
-        .curve_to(90.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(6.31))
+        .curve_to(90.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(second))
         .unwrap()
         .hold_to(23_000.0 * FT)
         .unwrap()
         .build()
-        .unwrap();
-    MinCurve::new(&survey)
+        .unwrap()
+}
+
+/// The well's plan with stations every `step` m.
+pub fn er_plan(step: f64) -> MinCurve {
+    MinCurve::new(&plan(step, 0.151, 6.31))
 }
 
 /// The embedded example's well (`examples/er-well.toml`, its `[well]`
@@ -33,18 +39,7 @@ pub fn er_plan(step: f64) -> MinCurve {
 /// build at 3.744°/100 ft), resampled every 10 ft, with its two seeded
 /// random tortuosity intervals.
 pub fn er_example_well() -> MinCurve {
-    let plan = ProfileBuilder::new(100.0 * FT)
-        .unwrap()
-        .hold(1600.0 * FT)
-        .unwrap()
-        .curve_to(8.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(0.150_943))
-        .unwrap()
-        .curve_to(90.0 * DEG, 0.0, rad_per_m_from_deg_per_100ft(3.744))
-        .unwrap()
-        .hold_to(23_000.0 * FT)
-        .unwrap()
-        .build()
-        .unwrap();
+    let plan = plan(100.0 * FT, 0.150_943, 3.744);
     let random = |top: f64, bottom: f64, amplitude: f64, seed: u64| Tortuosity {
         top: top * FT,
         bottom: bottom * FT,
