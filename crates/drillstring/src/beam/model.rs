@@ -198,8 +198,9 @@ pub struct SolverReport {
     pub converged: bool,
     /// Time steps of all lateral solves (time-integration route; 0 for the direct one).
     pub time_steps: usize,
-    /// Newton iterations (or time steps) of the coarse model's solve that
-    /// gave the start (0 when a neighbouring solution did, or none).
+    /// Newton iterations (or time steps) of the coarse model's solve, which
+    /// gives the start when it converges (0 when a neighbouring solution
+    /// gave it, or there is no coarse model).
     pub coarse_iterations: usize,
     /// Solves of the continuation in the weight on bit (0 when the full
     /// WOB was solved at once); the iterations of all of them, and of the
@@ -752,7 +753,7 @@ impl StiffStringModel {
         // Without a neighbouring solution, the coarse model's (when it
         // solves) starts a direct solve (the time-integration route, the
         // reference, starts from the guess at rest).
-        let coarse = match (previous, &self.coarse, route) {
+        let (coarse, coarse_failure) = match (previous, &self.coarse, route) {
             (None, Some(coarse), Route::Direct) => {
                 let quick = StiffOptions {
                     // On bottom, where the coarse attempt mostly fails on
@@ -772,11 +773,16 @@ impl StiffStringModel {
                     tolerance: options.tolerance.max(COARSE_TOLERANCE),
                     ..*options
                 };
-                coarse.solve_started(load, &quick, route, None, true).ok()
+                match coarse.solve_started(load, &quick, route, None, true) {
+                    Ok(r) => (Some(r), None),
+                    Err(ModelError::NotConverged { iterations, .. }) => (None, Some(iterations)),
+                    Err(_) => (None, None),
+                }
             }
-            _ => None,
+            _ => (None, None),
         };
-        let coarse_iterations = coarse.as_ref().map_or(0, |c| c.solver.lateral_iterations + c.solver.coarse_iterations);
+        // The coarse attempt's steps count whether it went through or not.
+        let coarse_iterations = coarse.as_ref().map_or(0, |c| c.solver.lateral_iterations + c.solver.coarse_iterations) + coarse_failure.unwrap_or(0);
         let previous = previous.or(coarse.as_ref());
         let mass: Vec<f64> = self.elements.iter().map(|e| e.mass).collect();
         let n = self.nodes.len();
@@ -867,6 +873,22 @@ impl StiffStringModel {
         let mut successes_in_a_row = 0;
         let newton = options.tension_update == TensionUpdate::Newton;
         let largest_change = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+        // Moving down, a coarse attempt that failed says the start's
+        // compression (the soft string's) is more than a lateral solve
+        // follows at once: the first outer iteration goes half-way, and
+        // no later one to a change as large, as after a failure of the
+        // full beam's own — which is spared (the example's locked
+        // slackoff: a 1,000-step failure) — but the share is not held at
+        // ½ after it (a slackoff that then converges keeps Newton's pace).
+        let mut lateral_failed = false;
+        let first_change = largest_change(&tension, &base);
+        if coarse_failure.is_some() && load.axial_speed < 0.0 && first_change > 0.0 {
+            share = 0.5;
+            failed_change = first_change;
+            for (t, b) in tension.iter_mut().zip(&base) {
+                *t = b + 0.5 * (*t - b);
+            }
+        }
         let locked = |hookload: f64, outer: usize| ModelError::Locked {
             item: "stiff-string solve".into(),
             message: format!(
@@ -897,6 +919,7 @@ impl StiffStringModel {
                     break;
                 }
                 failed_change = failed_change.min(largest_change(&tension, &base));
+                lateral_failed = true;
                 successes_in_a_row = 0;
                 share *= 0.5;
                 for (t, b) in tension.iter_mut().zip(&base) {
@@ -933,7 +956,7 @@ impl StiffStringModel {
             successes_in_a_row += 1;
             // Moving down, a failure says the full change overshoots what
             // the lateral solve can follow: the share stays at most half.
-            let ceiling = if load.axial_speed < 0.0 && failed_change.is_finite() { 0.5 } else { 1.0 };
+            let ceiling = if load.axial_speed < 0.0 && lateral_failed { 0.5 } else { 1.0 };
             if successes_in_a_row >= 2 || failed_change.is_infinite() {
                 share = (2.0 * share).min(ceiling);
             }
