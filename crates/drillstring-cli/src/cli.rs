@@ -559,7 +559,7 @@ pub enum ModelChoice {
 pub enum StiffRoute {
     /// Newton on the banded system.
     Direct,
-    /// Damped dynamics, generalised-α, until the kinetic energy is below 10⁻⁴ J.
+    /// Damped dynamics, generalised-α, until the kinetic energy is below 10⁻⁸ J.
     TimeIntegration,
 }
 

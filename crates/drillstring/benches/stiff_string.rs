@@ -2,12 +2,13 @@
 //! 1 m mesh plus tool-joint segments, about 11,500 beam nodes): the banded
 //! factorisation and solve at the lateral system's size, and one
 //! stiff-string solve of each kind of operation (rotating off bottom, pick
-//! up, rotary drilling).
+//! up, rotary drilling), by the direct route and (rotating, pick-up) by
+//! seed 000's damped dynamics.
 #![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use drillstring::beam::banded::Banded;
-use drillstring::beam::{StiffOptions, StiffStringModel};
+use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffStringModel};
 use drillstring::prelude::*;
 use wellpath::units::FT;
 
@@ -70,6 +71,12 @@ fn benches(c: &mut Criterion) {
         ("rotary_drilling_222kn_7000m", LoadCase::rotary_drilling(222e3, 6.8e3, 120.0, 0.005)),
     ] {
         g.bench_function(name, |bench| bench.iter(|| stiff.solve(&load, &options).unwrap().hookload));
+    }
+    // Seed 000's route on the same beam, the reference (its outer
+    // iteration to 10⁻⁴ of the string's weight, as the tests take it).
+    let timed = StiffOptions { tolerance: 1e-4, ..StiffOptions::default() };
+    for (name, load) in [("time_route_rotating_off_bottom_7000m", LoadCase::rotate_off_bottom(120.0)), ("time_route_pick_up_7000m", LoadCase::trip_out(0.3))] {
+        g.bench_function(name, |bench| bench.iter(|| stiff.solve_by(&load, &timed, Route::TimeIntegration(DynamicOptions::default())).unwrap().hookload));
     }
     g.finish();
 }

@@ -204,14 +204,15 @@ fn per_joint_wall_force_converges_with_the_mesh() {
 #[test]
 fn time_integration_and_direct_newton_agree() {
     // Seed 000's route (damped dynamics from rest until the kinetic energy is
-    // below 10⁻⁴ J; seed 000's own 0.01 J stops the rotating pipe's climb
+    // below 10⁻⁸ J; seed 000's own 0.01 J stops the rotating pipe's climb
     // early, 8 % off on torque here) and the direct Newton route on one discretisation:
     // jointed 5-in pipe (6.625-in tool joints) through a 3°/30 m build to
     // 60°, a 600 m tangent and a 2°/30 m drop-turn, picked up, rotated off
-    // bottom and drilled with 100 kN WOB. Hookload and torque within 1 %,
-    // per-joint wall force (sum over the tool joint's nodes) within 5 % on
-    // every joint carrying more than 1 % of the largest (measured: hookload
-    // 2·10⁻⁵, torque 10⁻⁶, joints 1.2, 3.6, 1.6 %).
+    // bottom and drilled with 100 kN WOB. Hookload and torque within 0.1 %
+    // (the issue asks 1 %), per-joint wall force (sum over the tool joint's
+    // nodes) within 1 % (the issue: 5 %) on every joint carrying more than
+    // 1 % of the largest (measured: hookload 5·10⁻⁶, torque < 10⁻⁵, joints
+    // 0.02, 0.13, 0.01 %; at 10⁻⁴ J they were 1.2, 3.6, 1.6 %).
     let (traj, string, hole, fluid) = jointed_test_well();
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, 1900.0, &MeshOptions::default()).unwrap();
     let loads = [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(120.0), LoadCase::rotary_drilling(100e3, 5e3, 120.0, 0.005)];
@@ -227,11 +228,9 @@ fn time_integration_and_direct_newton_agree_on_the_extended_reach_well() {
     // planned trajectory and Table 1 string, 1 m mesh: 7,000 m, about
     // 8,000 nodes), picked up, rotated off bottom and drilled with 100 kN
     // (slacking off, the string locks at that depth). Same tolerances
-    // (measured: hookload 4·10⁻⁵, torque < 10⁻⁵, joints 0.10, 0.76,
-    // 0.96 % over 194, 93 and 62 joints). The mesh without extra nodes at
-    // the joints' ends: with them a rotating tool joint in the near-vertical
-    // hole at 497 m settles so slowly that at 10⁻⁴ J its two nodes carry
-    // 4,315 N against Newton's 376 (5·10⁻⁸ m of penetration apart).
+    // (measured: hookload 1.1·10⁻⁵, torque < 10⁻⁵, joints 0.05, 0.02,
+    // 0.04 % over 194, 93 and 62 joints). The mesh without extra nodes at
+    // the joints' ends (the next test has them).
     let (traj, string, hole, fluid) = er::er_well();
     let bit = 22_840.0 * wellpath::units::FT;
     let mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions { step: 1.0, joint_nodes: false }).unwrap();
@@ -239,9 +238,27 @@ fn time_integration_and_direct_newton_agree_on_the_extended_reach_well() {
     routes_agree(&traj, &mesh, &loads, 60);
 }
 
+#[test]
+fn time_integration_and_direct_newton_agree_on_the_tortuous_example() {
+    // The embedded example's well (`examples/er-well.toml`: the seed-001
+    // plan with random 10-ft tortuosity from 5,000 to 8,000 ft and 10,000
+    // to 12,000 ft), the Table 1 string, bit at 22,840 ft, the case's 1 m
+    // mesh with nodes at the tool joints' ends: picked up and rotated off
+    // bottom. Same tolerances (measured: hookload 1.3·10⁻⁵ and < 10⁻⁶,
+    // torque < 10⁻⁵, joints within 0.17 and 0.01 % on the 164 and 100
+    // joints above 1 % of the largest; 583 and 679 time steps). Until the
+    // steps' Newton solves backtracked, no step settled here (two tool
+    // joints traded contact at every iteration).
+    let (_, string, hole, fluid) = er::er_well();
+    let traj = er::er_example_well();
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, 22_840.0 * wellpath::units::FT, &MeshOptions::default()).unwrap();
+    let loads = [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(120.0)];
+    routes_agree(&traj, &mesh, &loads, 100);
+}
+
 /// Both routes on `mesh` for each of `loads`: hookload and torque within
-/// 1 %, per-joint wall force (the sum over the nodes within 0.26 m of a
-/// connection) within 5 % on every joint carrying more than 1 % of the
+/// 0.1 %, per-joint wall force (the sum over the nodes within 0.26 m of a
+/// connection) within 1 % on every joint carrying more than 1 % of the
 /// largest, at least `joints` such joints.
 fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize) {
     let model = StiffStringModel::new(traj, mesh).unwrap();
@@ -252,7 +269,7 @@ fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize)
     for load in loads {
         let direct = model.solve(load, &StiffOptions::default()).unwrap();
         // The outer fixed point to 10⁻⁴ of the string's weight: the dynamic
-        // route stops at rest (10⁻⁴ J), not at a residual.
+        // route stops at rest (10⁻⁸ J), not at a residual.
         let timed =
             model.solve_by(load, &StiffOptions { tolerance: 1e-4, ..StiffOptions::default() }, Route::TimeIntegration(DynamicOptions::default())).unwrap();
         assert!(timed.solver.time_steps > 0);
@@ -260,9 +277,9 @@ fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize)
             "{}: hookload {:.0} (time, {} steps) vs {:.0} (Newton), torque {:.0} vs {:.0}",
             load.name, timed.hookload, timed.solver.time_steps, direct.hookload, timed.surface_torque, direct.surface_torque
         );
-        assert!(rel(timed.hookload, direct.hookload) < 0.01, "{}: hookload {} (time) vs {} (Newton)", load.name, timed.hookload, direct.hookload);
+        assert!(rel(timed.hookload, direct.hookload) < 1e-3, "{}: hookload {} (time) vs {} (Newton)", load.name, timed.hookload, direct.hookload);
         if direct.surface_torque > 1.0 {
-            assert!(rel(timed.surface_torque, direct.surface_torque) < 0.01, "{}: torque {} vs {}", load.name, timed.surface_torque, direct.surface_torque);
+            assert!(rel(timed.surface_torque, direct.surface_torque) < 1e-3, "{}: torque {} vs {}", load.name, timed.surface_torque, direct.surface_torque);
         }
         let (a, b) = (per_joint(&direct), per_joint(&timed));
         let largest = a.iter().copied().fold(0.0, f64::max);
@@ -270,7 +287,7 @@ fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize)
         let mut worst = 0.0f64;
         for ((c, fa), fb) in connections.iter().zip(&a).zip(&b) {
             if *fa > 0.01 * largest {
-                assert!((fa - fb).abs() < 0.05 * fa, "{}: joint at {c:.1} m: {fa} N (Newton) vs {fb} N (time)", load.name);
+                assert!((fa - fb).abs() < 0.01 * fa, "{}: joint at {c:.1} m: {fa} N (Newton) vs {fb} N (time)", load.name);
                 worst = worst.max((fa - fb).abs() / fa);
                 compared += 1;
             }

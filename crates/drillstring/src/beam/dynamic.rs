@@ -16,8 +16,11 @@ pub struct DynamicOptions {
     /// The wall and the residual tolerance of the steps' Newton solves
     /// (relative to the largest nodal load).
     pub lateral: LateralOptions,
-    /// Kinetic energy below which the beam is at rest, J (default 10⁻⁴ J;
-    /// seed 000's 0.01 J stops a rotating string's climb up the wall early).
+    /// Kinetic energy below which the beam is at rest, J (default 10⁻⁸ J:
+    /// at 10⁻⁴ J the extended-reach example's light contacts in its
+    /// tortuous zone were still moving, some joints' wall force 20–500 %
+    /// off Newton's; seed 000's 0.01 J stops a rotating string's climb up
+    /// the wall early).
     pub kinetic_energy_threshold: f64,
     /// Spectral radius at infinite frequency of generalised-α (0 to 1;
     /// default 0: the wall's stiff contact modes, ω Δt ≫ 1, damped in one
@@ -33,7 +36,7 @@ impl Default for DynamicOptions {
     fn default() -> Self {
         DynamicOptions {
             lateral: LateralOptions { tolerance: 1e-7, ..LateralOptions::default() },
-            kinetic_energy_threshold: 1e-4,
+            kinetic_energy_threshold: 1e-8,
             rho_infinity: 0.0,
             max_steps: 20_000,
         }
@@ -61,8 +64,13 @@ pub struct DynamicReport {
 /// where a one-joint span over-damps them into thousands).
 const REFERENCE_SPAN: f64 = 30.0;
 
-/// Newton iterations allowed within a step.
+/// Newton iterations allowed within a step (each trial of a halved step
+/// counts as one).
 const STEP_ITERATIONS: usize = 30;
+
+/// Smallest share of a Newton step the step's backtracking tries (then
+/// takes it whatever its residual).
+const SMALLEST_STEP_SHARE: f64 = 1.0 / 256.0;
 
 /// The lateral beam in time: lumped mass (half of each element's mass on
 /// its nodes, rotary inertia m h³/24 on the slopes), mass-proportional
@@ -181,7 +189,12 @@ impl LateralStepper {
     /// One step of `dt` s under `problem` (same nodes and wall as at the
     /// start), with the tangential friction `tangential` at each node (empty:
     /// the problem's own, from its rotating friction factors, as statics
-    /// take it).
+    /// take it). Newton on the step's dynamic balance; a full Newton step
+    /// that raises the residual's square is halved until it does not (a
+    /// node just off the stiff wall is linearised without it and sent deep
+    /// into it, then thrown back out: without the backtracking, two tool
+    /// joints of the example's tortuous zone traded contact at every
+    /// iteration and no step converged).
     pub fn step(&mut self, problem: &LateralProblem, dt: f64, tangential: &[Tangential]) -> StepReport {
         let n = self.x.len();
         let (k, f) = problem.assemble();
@@ -205,6 +218,9 @@ impl LateralStepper {
         };
         let mut report = StepReport { iterations: 0, factorisations: 0, residual: f64::INFINITY, converged: false };
         let mut xm = vec![0.0; n];
+        // The last full Newton step: where it started, the step, the
+        // residual's square there, the share of it now tried.
+        let mut backtrack: Option<(Vec<f64>, Vec<f64>, f64, f64)> = None;
         for _ in 0..STEP_ITERATIONS {
             kinematics(&x1, &mut a1, &mut v1);
             for ((m, p), q) in xm.iter_mut().zip(&x1).zip(x) {
@@ -254,6 +270,18 @@ impl LateralStepper {
                 break;
             }
             report.iterations += 1;
+            // The last full Newton step raised the residual: halve it.
+            let merit: f64 = r.iter().map(|v| v * v).sum();
+            if let Some((base, dx, m0, share)) = backtrack.as_mut() {
+                if merit > *m0 && *share > SMALLEST_STEP_SHARE {
+                    *share *= 0.5;
+                    for ((p, b), d) in x1.iter_mut().zip(base.iter()).zip(dx.iter()) {
+                        *p = b + *share * d;
+                    }
+                    continue;
+                }
+            }
+            backtrack = None;
             // Modified Newton: the last factorisation (of this step or an
             // earlier one) is kept while it cuts the residual fourfold an
             // iteration; otherwise the tangent is factorised afresh.
@@ -280,6 +308,7 @@ impl LateralStepper {
             let storage = self.factored.take().map_or_else(|| Matrix::zeros(n), Factors::into_storage);
             let Some(lu) = factor_newton_matrix(&k, 1.0 - af, &tangents, Some((&self.mass, inertia)), &held, storage) else { break };
             lu.solve(&mut r);
+            backtrack = Some((x1.clone(), r.clone(), merit, 1.0));
             for (p, dx) in x1.iter_mut().zip(&r) {
                 *p += dx;
             }
