@@ -45,6 +45,17 @@ fn benches(c: &mut Criterion) {
             storage = Some(lu.into_storage());
         })
     });
+    // The Newton step's path since 2026-12-20: the same, with the solve's
+    // forward half done during the elimination and the back substitution
+    // after (against factor_columns + solve).
+    g.bench_function("factor_columns_solving_46000_half_bandwidth_5", |bench| {
+        bench.iter(|| {
+            let mut x = b.clone();
+            let lu = storage.take().unwrap().factor_columns_solving(|c, column| column.copy_from_slice(a.column(c)), &mut x).unwrap();
+            storage = Some(lu.into_storage());
+            x
+        })
+    });
     g.bench_function("solve_46000_half_bandwidth_5", |bench| {
         bench.iter(|| {
             let mut x = b.clone();

@@ -106,7 +106,26 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
     /// just before the elimination first reaches it, so that the matrix
     /// is read once, not copied and then read (the systems are larger
     /// than the cache; their factorisation is bound by memory).
-    pub fn factor_columns(mut self, mut fill: impl FnMut(usize, &mut [f64])) -> Option<BandedLu<KL, KU>> {
+    pub fn factor_columns(self, fill: impl FnMut(usize, &mut [f64])) -> Option<BandedLu<KL, KU>> {
+        self.eliminate(fill, None)
+    }
+
+    /// Factorises as [`Banded::factor_columns`] does and solves A x = b
+    /// in place: the forward half of the solve (the row exchanges and L)
+    /// done on `b` as each column is eliminated, while its multipliers are
+    /// at hand, instead of in a second pass over the factors (which are
+    /// larger than the cache); then the back substitution. The same
+    /// operations in the same order as the factorisation followed by
+    /// [`BandedLu::solve`]: the same x to the last bit.
+    pub fn factor_columns_solving(self, fill: impl FnMut(usize, &mut [f64]), b: &mut [f64]) -> Option<BandedLu<KL, KU>> {
+        let lu = self.eliminate(fill, Some(&mut *b))?;
+        lu.back_substitute(b);
+        Some(lu)
+    }
+
+    /// The elimination of [`Banded::factor_columns`], with the forward
+    /// half of a solve on `rhs` when given.
+    fn eliminate(mut self, mut fill: impl FnMut(usize, &mut [f64]), mut rhs: Option<&mut [f64]>) -> Option<BandedLu<KL, KU>> {
         let n = self.n;
         let mut filled = 0;
         let (ld, kv) = (Self::LD, Self::KV);
@@ -143,6 +162,10 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
                     for (m, l) in multipliers.iter_mut().zip(&mut column[kv + 1..kv + 1 + KL]) {
                         *l *= inverse;
                         *m = *l;
+                    }
+                    if let Some(b) = rhs.as_deref_mut() {
+                        let bj = b[j];
+                        subtract_scaled::<KL>(&mut b[j + 1..j + 1 + KL], &multipliers, bj);
                     }
                     for (d, c) in right_part.chunks_exact_mut(ld).take(KU).enumerate() {
                         let u = c[kv - d - 1];
@@ -188,6 +211,13 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
             let inverse = 1.0 / self.data[below - 1];
             inverse_pivots.push(inverse);
             self.data[below..below + rows].iter_mut().for_each(|l| *l *= inverse);
+            if let Some(b) = rhs.as_deref_mut() {
+                if p != j {
+                    b.swap(j, p);
+                }
+                let bj = b[j];
+                subtract_scaled::<KL>(&mut b[j + 1..j + 1 + rows], &self.data[below..below + rows], bj);
+            }
             // Row j's reach passes to the rows it updates (a no-op without exchanges).
             for r in &mut reach[j + 1..=last] {
                 *r = (*r).max(right);
@@ -253,7 +283,7 @@ impl<const KL: usize, const KU: usize> BandedLu<KL, KU> {
 
     /// Solves A x = b in place.
     pub fn solve(&self, b: &mut [f64]) {
-        let (n, ld, kv, upper) = (self.a.n, Banded::<KL, KU>::LD, Banded::<KL, KU>::KV, self.upper);
+        let (n, ld, kv) = (self.a.n, Banded::<KL, KU>::LD, Banded::<KL, KU>::KV);
         let data = &self.a.data;
         // L: the multipliers of column j sit contiguously below its diagonal.
         for j in 0..n {
@@ -266,6 +296,13 @@ impl<const KL: usize, const KU: usize> BandedLu<KL, KU> {
             let start = j * ld + kv + 1;
             subtract_scaled::<KL>(&mut b[j + 1..j + 1 + rows], &data[start..start + rows], bj);
         }
+        self.back_substitute(b);
+    }
+
+    /// Solves U x = b in place (the second half of [`BandedLu::solve`]).
+    fn back_substitute(&self, b: &mut [f64]) {
+        let (n, ld, kv, upper) = (self.a.n, Banded::<KL, KU>::LD, Banded::<KL, KU>::KV, self.upper);
+        let data = &self.a.data;
         // U: column j's entries above the diagonal, also contiguous.
         for j in (0..n).rev() {
             b[j] *= self.inverse_pivots[j];
@@ -326,12 +363,16 @@ mod tests {
             }
             let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos()).collect();
             let mut b = a.mul(&x);
+            // The solve fused into the elimination: the same x to the bit.
+            let mut fused = b.clone();
+            a.clone().factor_columns_solving(|_, _| {}, &mut fused).expect("non-singular");
             let lu = a.factor().expect("non-singular");
             let exchanges = lu.pivots.iter().enumerate().filter(|(j, p)| *j != **p).count();
             assert_eq!(exchanges == 0, diagonal > 1.0, "{exchanges} exchanges at diagonal {diagonal}");
             lu.solve(&mut b);
             let err = x.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
             assert!(err < 1e-9, "max error {err} at diagonal {diagonal}");
+            assert!(fused.iter().zip(&b).all(|(p, q)| p.to_bits() == q.to_bits()), "the fused solve differs at diagonal {diagonal}");
         }
     }
 

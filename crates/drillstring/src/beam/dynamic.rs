@@ -6,9 +6,7 @@
 //! within each step, mass-proportional damping. The reference the direct
 //! Newton route is checked against (`docs/stiff-string.md`).
 
-use super::lateral::{
-    factor_newton_matrix, Factors, LateralOptions, LateralProblem, LateralSolution, LateralSystem, Matrix, NodeState, NodeTangent, Wall, DOF,
-};
+use super::lateral::{solve_newton_system, Factors, LateralOptions, LateralProblem, LateralSolution, LateralSystem, Matrix, NodeState, NodeTangent, Wall, DOF};
 
 /// Settings of the time integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -96,6 +94,9 @@ pub struct LateralStepper {
     /// Keep the factorisation between iterations and steps (modified
     /// Newton) instead of factorising at every iteration.
     modified_newton: bool,
+    /// Full Newton steps that raise the residual are halved (see
+    /// [`LateralStepper::with_backtracking`]).
+    backtracking: bool,
 }
 
 /// Residual contraction an iteration below which a kept factorisation is
@@ -170,6 +171,7 @@ impl LateralStepper {
             x: sys.x,
             factored: None,
             modified_newton: false,
+            backtracking: false,
         }
     }
 
@@ -189,12 +191,8 @@ impl LateralStepper {
     /// One step of `dt` s under `problem` (same nodes and wall as at the
     /// start), with the tangential friction `tangential` at each node (empty:
     /// the problem's own, from its rotating friction factors, as statics
-    /// take it). Newton on the step's dynamic balance; a full Newton step
-    /// that raises the residual's square is halved until it does not (a
-    /// node just off the stiff wall is linearised without it and sent deep
-    /// into it, then thrown back out: without the backtracking, two tool
-    /// joints of the example's tortuous zone traded contact at every
-    /// iteration and no step converged).
+    /// take it). Newton on the step's dynamic balance, backtracked if
+    /// [`LateralStepper::with_backtracking`].
     pub fn step(&mut self, problem: &LateralProblem, dt: f64, tangential: &[Tangential]) -> StepReport {
         let n = self.x.len();
         let (k, f) = problem.assemble();
@@ -306,9 +304,10 @@ impl LateralStepper {
             }
             let inertia = (1.0 - am) / (beta * dt * dt) + damping * (1.0 - af) * gamma / (beta * dt);
             let storage = self.factored.take().map_or_else(|| Matrix::zeros(n), Factors::into_storage);
-            let Some(lu) = factor_newton_matrix(&k, 1.0 - af, &tangents, Some((&self.mass, inertia)), &held, storage) else { break };
-            lu.solve(&mut r);
-            backtrack = Some((x1.clone(), r.clone(), merit, 1.0));
+            let Some(lu) = solve_newton_system(&k, 1.0 - af, &tangents, Some((&self.mass, inertia)), &held, storage, &mut r) else { break };
+            if self.backtracking {
+                backtrack = Some((x1.clone(), r.clone(), merit, 1.0));
+            }
             for (p, dx) in x1.iter_mut().zip(&r) {
                 *p += dx;
             }
@@ -325,6 +324,20 @@ impl LateralStepper {
     /// when the state changes slowly, more iterations when it does not).
     pub fn with_modified_newton(mut self) -> Self {
         self.modified_newton = true;
+        self
+    }
+
+    /// Halves a full Newton step that raises the residual's square until it
+    /// does not (down to SMALLEST_STEP_SHARE of it, then takes it). A node
+    /// just off the stiff wall is linearised without it and sent deep into
+    /// it, then thrown back out: without the backtracking, two tool joints
+    /// of the example's tortuous zone traded contact at every iteration and
+    /// no step of the settling beam converged. The transient full model
+    /// does without (its rotating pipe's velocity-dependent friction raises
+    /// the residual on the way to converging: backtracked, its benchmark
+    /// ran 3× slower).
+    pub fn with_backtracking(mut self) -> Self {
+        self.backtracking = true;
         self
     }
 
@@ -386,7 +399,7 @@ impl LateralProblem {
         let omega = reference_frequency(self, mass_per_length);
         let damping = 2.0 * omega;
         let dt = 0.25 / omega;
-        let mut stepper = LateralStepper::new(self, start, mass_per_length, damping, options.rho_infinity, &options.lateral);
+        let mut stepper = LateralStepper::new(self, start, mass_per_length, damping, options.rho_infinity, &options.lateral).with_backtracking();
         let mut iterations = 0;
         let mut report = DynamicReport { steps: 0, time_step: dt, time: 0.0, kinetic_energy: f64::INFINITY, damping };
         while report.steps < options.max_steps {

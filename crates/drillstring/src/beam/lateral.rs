@@ -661,12 +661,11 @@ impl LateralProblem {
                 let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
                 let pseudo_inertia = (dt < PSEUDO_TIME_NEWTON).then(|| (inertia.as_slice(), 1.0 / dt));
                 let tangents = self.wall_tangents(&stage_wall, x);
-                let Some(lu) = factor_newton_matrix(k, 1.0, &tangents, pseudo_inertia, held, storage) else {
+                let mut dx = r.clone();
+                let Some(lu) = solve_newton_system(k, 1.0, &tangents, pseudo_inertia, held, storage, &mut dx) else {
                     dt *= 0.1;
                     continue;
                 };
-                let mut dx = r.clone();
-                lu.solve(&mut dx);
                 spare = Some(lu.into_storage());
                 // The step must descend the energy (r = −∇Π): a tangent
                 // made indefinite by compression is regularised further.
@@ -752,54 +751,60 @@ pub(super) type NodeTangent = Option<[f64; 4]>;
 /// Factorises, into `storage`, the Newton matrix s_K K plus the 2×2
 /// `tangents` on each node's offsets plus s·m on the diagonal when
 /// `diagonal` gives (m, s), the `held` unknowns fixed (row and column
-/// cleared, the diagonal kept at its magnitude, at least 1): the matrix
-/// that those steps on a copy of K would give, built column by column as
-/// the elimination reaches it (`Banded::factor_columns`: the matrix is
-/// read once, not copied and then read).
-pub(super) fn factor_newton_matrix(
+/// cleared, the diagonal kept at its magnitude, at least 1), and solves it
+/// for `rhs` in place: the matrix that those steps on a copy of K would
+/// give, built column by column as the elimination reaches it, the solve's
+/// forward half done in the same pass (`Banded::factor_columns_solving`:
+/// the matrix is read once, not copied and then read). The factors are
+/// returned for further solves.
+pub(super) fn solve_newton_system(
     k: &Matrix,
     k_scale: f64,
     tangents: &[NodeTangent],
     diagonal: Option<(&[f64], f64)>,
     held: &[usize],
     storage: Matrix,
+    rhs: &mut [f64],
 ) -> Option<Factors> {
     let at = |i: usize, c: usize| Matrix::row_in_column(i, c).expect("a node's two offsets lie inside the band");
-    storage.factor_columns(|c, column| {
-        column.copy_from_slice(k.column(c));
-        if k_scale != 1.0 {
-            column.iter_mut().for_each(|v| *v *= k_scale);
-        }
-        if let Some(t) = tangents[c / DOF] {
-            match c % DOF {
-                0 => {
-                    column[at(c, c)] += t[0];
-                    column[at(c + 2, c)] += t[2];
-                }
-                2 => {
-                    column[at(c - 2, c)] += t[1];
-                    column[at(c, c)] += t[3];
-                }
-                _ => {}
+    storage.factor_columns_solving(
+        |c, column| {
+            column.copy_from_slice(k.column(c));
+            if k_scale != 1.0 {
+                column.iter_mut().for_each(|v| *v *= k_scale);
             }
-        }
-        if let Some((m, s)) = diagonal {
-            column[at(c, c)] += m[c] * s;
-        }
-        for &d in held {
-            if d == c {
-                let kept = column[at(c, c)].abs().max(1.0);
-                column.fill(0.0);
-                column[at(c, c)] = kept;
-            } else if let Some(r) = Matrix::row_in_column(d, c) {
-                column[r] = 0.0;
+            if let Some(t) = tangents[c / DOF] {
+                match c % DOF {
+                    0 => {
+                        column[at(c, c)] += t[0];
+                        column[at(c + 2, c)] += t[2];
+                    }
+                    2 => {
+                        column[at(c - 2, c)] += t[1];
+                        column[at(c, c)] += t[3];
+                    }
+                    _ => {}
+                }
             }
-        }
-    })
+            if let Some((m, s)) = diagonal {
+                column[at(c, c)] += m[c] * s;
+            }
+            for &d in held {
+                if d == c {
+                    let kept = column[at(c, c)].abs().max(1.0);
+                    column.fill(0.0);
+                    column[at(c, c)] = kept;
+                } else if let Some(r) = Matrix::row_in_column(d, c) {
+                    column[r] = 0.0;
+                }
+            }
+        },
+        rhs,
+    )
 }
 
 /// K Δx for the Newton step Δx just solved from (K + T + s m) Δx = r (the
-/// matrix of [`factor_newton_matrix`] at k_scale 1): on the free unknowns
+/// matrix of [`solve_newton_system`] at k_scale 1): on the free unknowns
 /// r − T Δx − s m Δx, the banded product's work saved; on the held ones
 /// (their rows replaced in the Newton matrix) K's row times Δx.
 fn stiffness_times_step(k: &Matrix, r: &[f64], dx: &[f64], tangents: &[NodeTangent], diagonal: Option<(&[f64], f64)>, held: &[usize]) -> Vec<f64> {
