@@ -841,7 +841,16 @@ impl StiffStringModel {
         }
         // A start interpolated from another beam (the coarse one's, or
         // another bit depth's) is rough: its contacts are not this beam's.
-        let mut start_is_near = same_beam.is_some();
+        // So is one from this beam where the load compresses no pipe (off
+        // bottom, not moving down): its one balance is reached sooner by
+        // the staged solve from it at once than by Newton with the final
+        // wall first (the example's broomstick every 3,000 ft: pick-up
+        // 4.2 → 2.6 s, rotating off bottom 4.3 → 2.2 s, the same answers
+        // to 10⁻⁶). Compressed pipe keeps the near start: its balances are
+        // several, and the staged solve from it moved 26 of 151 points to
+        // others (up to 7 %) for 7 % less time.
+        let compressing = load.wob > 0.0 || load.axial_speed < 0.0;
+        let mut start_is_near = same_beam.is_some() && compressing;
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
         let mut start: Option<Vec<NodeState>> = previous.map(|p| self.interpolated_states(p));
         let mut report = SolverReport {
