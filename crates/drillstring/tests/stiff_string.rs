@@ -305,10 +305,7 @@ fn whole_model_bha_follows_the_beam_closed_forms() {
     // mesh 0.1 m. (1) Slick: the bit's side force and the tangency length
     // follow Lubinski–Woods with q the collar's buoyed weight, WOB 0–100 kN,
     // within 2 % (measured: side force 2·10⁻⁵, tangency 1.1 %, the mesh's
-    // 0.1 m). A gauge stabiliser through the whole model is not checked
-    // against the point-pin two-span beam: its blades put two or more
-    // nodes at zero clearance, a short clamp that carries a couple (the
-    // point pin is checked at the lateral level, `beam_lateral.rs`).
+    // 0.1 m). A gauge stabiliser: the next test.
     let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (600.0, 0.0, 0.0), (900.0, 90.0, 0.0), (1200.0, 90.0, 0.0)]));
     let l = 1200.0;
     let hole = Hole::new(vec![HoleSection::open(l, 8.5 * 0.0254, 0.0)]).unwrap();
@@ -330,6 +327,51 @@ fn whole_model_bha_follows_the_beam_closed_forms() {
         let touching = r.nodes.iter().rev().skip(1).find(|n| n.in_contact).unwrap();
         assert!(rel(bit - touching.md, l_ref) < 0.02, "WOB {wob}: tangency {} m vs {l_ref} m", bit - touching.md);
         assert!(rel(r.bit_side_force, r_ref) < 0.02, "WOB {wob}: bit side force {} N vs {r_ref} N", r.bit_side_force);
+    }
+}
+
+#[test]
+fn whole_model_gauge_stabiliser_follows_the_two_span_beam() {
+    // The case path again, the same frictionless horizontal hole and
+    // collars, no WOB (so no axial force along the BHA), with a gauge
+    // stabiliser built as a component (1.5 m, the collar's section, 8.5-in
+    // blades) centred 3 m and 9 m above the bit. Its blades pin the collar
+    // at their centre (`StiffStringModel::new`): bit and stabiliser side
+    // forces within 3 % of the two-span beam (`common::bha::stabilised_collar`,
+    // derived in `stiff-string.md`; measured ≤ 3·10⁻⁵ on both forces, both
+    // positions). Blades at zero clearance along their length clamped the
+    // collar instead (±M/0.1 m, 195 kN each way, on the blades' two nodes).
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (600.0, 0.0, 0.0), (900.0, 90.0, 0.0), (1200.0, 90.0, 0.0)]));
+    let l = 1200.0;
+    let hole = Hole::new(vec![HoleSection::open(l, 8.5 * 0.0254, 0.0)]).unwrap();
+    let fluid = Fluid::uniform(1198.0);
+    let collar = |kind: ComponentKind, length: f64| ComponentSpec::pipe(kind, "DC", 6.5 * 0.0254, 2.8125 * 0.0254, length, 1500.0);
+    let stabiliser = ComponentSpec { blade_od: Some(8.5 * 0.0254), ..collar(ComponentKind::Stabilizer, 1.5) };
+    let pipe = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 1000.0, DP_WEIGHT);
+    let c = (8.5 - 6.5) * 0.0254 / 2.0;
+    for a in [3.0, 9.0] {
+        let string =
+            DrillString::new(vec![collar(ComponentKind::DrillCollar, a - 0.75), stabiliser.clone(), collar(ComponentKind::DrillCollar, 200.0), pipe.clone()])
+                .unwrap();
+        let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 0.1, ..MeshOptions::default() }).unwrap();
+        let (ei, q) = (mesh.elements.last().unwrap().ei, mesh.elements.last().unwrap().w_buoyed);
+        let model = StiffStringModel::new(&traj, &mesh).unwrap();
+        let r = model.solve(&LoadCase::rotary_drilling(0.0, 0.0, 60.0, 0.001), &StiffOptions::default()).unwrap();
+        let (bit_ref, stabiliser_ref) = common::bha::stabilised_collar(ei, q, c, a);
+        let centre = r.nodes.iter().min_by(|x, y| (x.md - (l - a)).abs().total_cmp(&(y.md - (l - a)).abs())).unwrap();
+        assert!((centre.md - (l - a)).abs() < 1e-9, "a node at the blades' centre: nearest {} m", centre.md);
+        let blades: f64 = r.nodes.iter().filter(|n| (n.md - (l - a)).abs() <= 0.75).map(|n| n.wall_force).sum();
+        eprintln!(
+            "stabiliser {a} m above the bit: bit {:.1} N vs {bit_ref:.1}, stabiliser {:.1} N (blades {blades:.1}) vs {stabiliser_ref:.1}",
+            r.bit_side_force, centre.wall_force
+        );
+        assert!(rel(r.bit_side_force, bit_ref.abs()) < 0.03, "stabiliser at {a} m: bit {} N vs {bit_ref} N", r.bit_side_force);
+        assert!(rel(centre.wall_force, stabiliser_ref.abs()) < 0.03, "stabiliser at {a} m: stabiliser {} N vs {stabiliser_ref} N", centre.wall_force);
+        assert!(
+            rel(blades, centre.wall_force) < 1e-6,
+            "the blades touch at their centre only: {blades} N over the blades, {} N at the centre",
+            centre.wall_force
+        );
     }
 }
 

@@ -254,10 +254,32 @@ pub struct StiffStringModel {
     coarse: Option<Box<StiffStringModel>>,
 }
 
+/// Where the stabilisers' blades touch the wall: (MD, blade OD), m, one
+/// point at the centre of each bladed component in the hole. A stabiliser
+/// is a point contact, as in the Lubinski–Woods BHA models and MADSim: its
+/// blades pin the collar at their centre and let it turn there; blades put
+/// at zero clearance along their whole length would clamp it instead.
+fn blade_centres(mesh: &Mesh) -> Vec<(f64, f64)> {
+    let mut centres = Vec::new();
+    let mut start = 0;
+    for k in 0..mesh.elements.len() {
+        let component = mesh.elements[k].component;
+        if mesh.elements.get(k + 1).is_some_and(|next| next.component == component) {
+            continue;
+        }
+        if let Some(blade) = mesh.components[component].spec.blade_od {
+            centres.push((0.5 * (mesh.nodes[start].md + mesh.nodes[k + 1].md), blade));
+        }
+        start = k + 1;
+    }
+    centres
+}
+
 impl StiffStringModel {
     /// Builds the beam of `mesh` (laid on `traj`): every mesh node, plus the
     /// two ends of every tool joint (centred on the joint's connection,
-    /// with the tool joint's OD, bore and stiffness).
+    /// with the tool joint's OD, bore and stiffness), plus the centre of
+    /// every stabiliser's blades, the one node with the blades' clearance.
     pub fn new(traj: &dyn Trajectory, mesh: &Mesh) -> Result<Self, ModelError> {
         if mesh.elements.is_empty() {
             return Err(ModelError::Invalid { item: "mesh".into(), message: "has no elements".into() });
@@ -276,7 +298,13 @@ impl StiffStringModel {
         // centimetre-long element next to a tool joint would make the
         // system badly conditioned for nothing).
         let (top, bottom) = (mds[0], mds[mds.len() - 1]);
-        let mut firm: Vec<f64> = connections.iter().flat_map(|&(c, half)| [c - half, c + half]).filter(|&m| m > top && m < bottom).collect();
+        let blade_centres = blade_centres(mesh);
+        let mut firm: Vec<f64> = connections
+            .iter()
+            .flat_map(|&(c, half)| [c - half, c + half])
+            .chain(blade_centres.iter().map(|&(c, _)| c))
+            .filter(|&m| m > top && m < bottom)
+            .collect();
         firm.extend([top, bottom]);
         firm.sort_by(f64::total_cmp);
         let mut beam_mds = firm.clone();
@@ -379,8 +407,9 @@ impl StiffStringModel {
             for &k in &adjacent {
                 let e = &mesh.elements[mesh_element(mid_of(k))];
                 let c = &mesh.components[e.component];
-                let od = if elements[k].tool_joint { c.spec.tool_joint.map_or(c.spec.od, |tj| tj.od) } else { c.spec.od.max(c.spec.blade_od.unwrap_or(0.0)) };
+                let od = if elements[k].tool_joint { c.spec.tool_joint.map_or(c.spec.od, |tj| tj.od) } else { c.spec.od };
                 let hole = 2.0 * e.clearance + c.contact_od;
+                let od = blade_centres.iter().find(|&&(c, _)| (c - md).abs() < 1e-9).map_or(od, |&(_, blade)| od.max(blade));
                 clearance = clearance.min((hole - od) / 2.0);
                 radius = radius.max(od / 2.0);
                 mu_a = mu_a.max(e.mu_axial);
