@@ -142,7 +142,7 @@ pub fn run_stiff(
     let task = |&(o, d): &(usize, f64)| -> Result<StiffSchedule, ModelError> {
         let load = &schedule.operations[o];
         let mut out = StiffSchedule::default();
-        let mut previous: Option<StiffResult> = None;
+        let mut previous: Option<(StiffResult, Option<FrictionOverride>)> = None;
         let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
         // Moving down, the drag grows with the friction: a string locked
         // under one pair is locked under every pair with no lower factor.
@@ -162,7 +162,16 @@ pub fn run_stiff(
                 }
             }
             let model = StiffStringModel::new(traj, &mesh)?;
-            let summary = match model.solve_from(load, &options, Route::Direct, previous.as_ref()) {
+            // A converged pair with no higher factors may prove this one
+            // locked at once (`StiffStringModel::locked_beyond`).
+            let raised = |p: &Option<FrictionOverride>| matches!((p, friction), (Some(p), Some(fr)) if fr.cased >= p.cased && fr.open >= p.open);
+            if previous.as_ref().is_some_and(|(p, pf)| raised(pf) && model.locked_beyond(load, &options, p).is_some()) {
+                locked_at = *friction;
+                out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary: LOCKED });
+                progress();
+                continue;
+            }
+            let summary = match model.solve_from(load, &options, Route::Direct, previous.as_ref().map(|(p, _)| p)) {
                 Ok(r) => {
                     if r.solver.wall_climbing != options.wall_climbing {
                         out.reduced_climb.push((d, f, o, r.solver.wall_climbing));
@@ -174,7 +183,7 @@ pub fn run_stiff(
                         wob: load.wob,
                         locked: false,
                     };
-                    previous = Some(r);
+                    previous = Some((r, *friction));
                     Some(s)
                 }
                 Err(ModelError::Locked { .. }) => {

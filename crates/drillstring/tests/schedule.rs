@@ -75,3 +75,40 @@ fn stiff_schedule_takes_a_lock_up_to_every_higher_friction_pair() {
     let direct = model.solve_from(&LoadCase::trip_in(0.3), &StiffOptions::default(), Route::Direct, None);
     assert!(matches!(direct, Err(ModelError::Locked { .. })), "{direct:?}");
 }
+
+#[test]
+fn a_balance_under_less_friction_proves_a_lock_up_the_direct_solve_finds() {
+    // The well and pipe above, tripped in. The balance under 0.1/0.1 is
+    // the neighbour (`StiffStringModel::locked_beyond`): one Newton step
+    // for the tension from it, under 0.5/0.6, needs the surface to push —
+    // locked, as the direct solve finds; under 0.15/0.15, which moves, the
+    // step proves nothing (no false lock-up); rotating pipe's lateral
+    // balance holds its friction, so no proof is drawn for it.
+    use drillstring::beam::{Route, StiffOptions, StiffStringModel};
+    let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 2540.0, 30.0).unwrap();
+    let traj = MinCurve::new(&survey);
+    let (string, hole, fluid) = (dp_string(2540.0), open_hole(2540.0, 0.3), Fluid::uniform(1150.0));
+    let model_at = |cased: f64, open: f64| {
+        let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, 2500.0, &MeshOptions::default()).unwrap();
+        for e in &mut mesh.elements {
+            let m = if e.cased { cased } else { open };
+            (e.mu_axial, e.mu_rotational) = (m, m);
+        }
+        StiffStringModel::new(&traj, &mesh).unwrap()
+    };
+    let options = StiffOptions::default();
+    let trip_in = LoadCase::trip_in(0.3);
+    let neighbour = model_at(0.1, 0.1).solve(&trip_in, &options).unwrap();
+    assert!(neighbour.hookload > 0.0);
+    let high = model_at(0.5, 0.6);
+    let proof = high.locked_beyond(&trip_in, &options, &neighbour);
+    assert!(proof.is_some_and(|h| h < 0.0), "{proof:?}");
+    let direct = high.solve_from(&trip_in, &options, Route::Direct, None);
+    assert!(matches!(direct, Err(ModelError::Locked { .. })), "{direct:?}");
+    let low = model_at(0.15, 0.15);
+    assert_eq!(low.locked_beyond(&trip_in, &options, &neighbour), None);
+    assert!(low.solve(&trip_in, &options).unwrap().hookload > 0.0);
+    let rotating = LoadCase::reaming(60.0, 0.3);
+    let spun = model_at(0.1, 0.1).solve(&rotating, &options).unwrap();
+    assert_eq!(high.locked_beyond(&rotating, &options, &spun), None);
+}

@@ -747,6 +747,33 @@ impl StiffStringModel {
         })
     }
 
+    /// Whether `neighbour`, this beam's converged solution of the same
+    /// operation under friction factors nowhere higher than this model's,
+    /// already proves this case locked, without a solve of its own: Some
+    /// with Newton's target hookload (N, below zero) when it does. Only for
+    /// pipe moving down without rotating, whose lateral balance holds no
+    /// friction: the neighbour's lateral solution is then this case's under
+    /// the neighbour's tension, and that tension is on the less compressed
+    /// side of this case's balance (less friction, less drag). From that
+    /// side Newton's step for the tension stops short of the balance (the
+    /// axial residual is concave in the compression, `docs/stiff-string.md`),
+    /// so a target the surface would have to push to hold is a lock-up — the
+    /// rule the outer iteration applies to its own iterates.
+    pub fn locked_beyond(&self, load: &LoadCase, options: &StiffOptions, neighbour: &StiffResult) -> Option<f64> {
+        let same_beam = neighbour.nodes.len() == self.nodes.len() && neighbour.nodes.iter().zip(&self.nodes).all(|(a, b)| a.md == b.md);
+        if load.axial_speed >= 0.0 || load.rpm != 0.0 || !neighbour.solver.converged || !same_beam {
+            return None;
+        }
+        let tension: Vec<f64> = neighbour.nodes.iter().map(|q| q.effective_tension).collect();
+        let sol = self.lateral(load, &tension, options.wall_climbing).solve(Some(&self.interpolated_states(neighbour)), &options.lateral);
+        if !sol.converged {
+            return None;
+        }
+        let (_, target) = self.newton_step(load, options, &tension, &sol)?;
+        let hookload = target[0] + options.block_weight;
+        (hookload < 0.0).then_some(hookload)
+    }
+
     /// The tension Newton's method on the lateral and axial balances
     /// together (`coupled`) moves to from the lateral solution `sol` under
     /// `tension` (N); None when its matrix is singular.
