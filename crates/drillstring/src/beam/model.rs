@@ -334,6 +334,16 @@ impl StiffStringModel {
             }
         }
         let beam_mds = deduplicated;
+        // Each stabiliser touches at the node nearest its blades' centre
+        // (the centre itself, unless a tool joint's end is that close).
+        let blade_nodes: Vec<(usize, f64)> = blade_centres
+            .iter()
+            .filter(|&&(c, _)| c > top && c < bottom)
+            .map(|&(c, blade)| {
+                let k = beam_mds.partition_point(|&m| m < c).clamp(1, beam_mds.len() - 1);
+                (if c - beam_mds[k - 1] < beam_mds[k] - c { k - 1 } else { k }, blade)
+            })
+            .collect();
         let in_tool_joint = |md: f64| connections.iter().any(|&(c, half)| (md - c).abs() < half);
         let mesh_element = |md: f64| mds.partition_point(|&m| m <= md).saturating_sub(1).min(mesh.elements.len() - 1);
         let mut elements = Vec::with_capacity(beam_mds.len() - 1);
@@ -409,7 +419,7 @@ impl StiffStringModel {
                 let c = &mesh.components[e.component];
                 let od = if elements[k].tool_joint { c.spec.tool_joint.map_or(c.spec.od, |tj| tj.od) } else { c.spec.od };
                 let hole = 2.0 * e.clearance + c.contact_od;
-                let od = blade_centres.iter().find(|&&(c, _)| (c - md).abs() < 1e-9).map_or(od, |&(_, blade)| od.max(blade));
+                let od = blade_nodes.iter().find(|&&(j, _)| j == i).map_or(od, |&(_, blade)| od.max(blade));
                 clearance = clearance.min((hole - od) / 2.0);
                 radius = radius.max(od / 2.0);
                 mu_a = mu_a.max(e.mu_axial);
