@@ -5,6 +5,7 @@ mod common;
 use common::*;
 use drillstring::beam::{DynamicOptions, LateralOptions, Route, StiffOptions, StiffResult, StiffStringModel, WallClimbing};
 use drillstring::prelude::*;
+use drillstring::soft_string::BuckledInterval;
 use wellpath::MinCurve;
 
 /// Checks the limp-pipe limit on `traj`: hookload within 1 % of the soft
@@ -462,4 +463,41 @@ fn heavy_rotary_drilling_on_the_extended_reach_plan_finds_its_balance() {
     assert!(r.solver.converged);
     assert!(rel(r.hookload, soft.hookload_n) < 0.01, "stiff {} vs soft {}", r.hookload, soft.hookload_n);
     assert!(r.surface_torque.is_finite() && r.surface_torque > 0.0, "torque {}", r.surface_torque);
+}
+
+#[test]
+fn stiff_solution_reports_where_its_own_shape_is_buckled() {
+    // The embedded example (its tortuous well, the Table 1 string, bit at
+    // 22,840 ft, the case's mesh). Rotary drilling with 50 klbf compresses
+    // the lateral past Dawson–Paslay's load (about −222 kN against 172 kN):
+    // the beam's own shape is buckled there (`beam::buckled`: the pipe's
+    // direction round the hole swings about its load's side by 20° or more
+    // over a pitch), over at least 3,000 m, and it covers at least 95 % of
+    // the length the soft string's criteria call buckled under the same
+    // load (measured: 4,867 m, 99.3 % of the soft string's 3,668 m; the
+    // stiff string's extra length is in the tortuous zone and the drop
+    // above the lateral). Rotating off bottom nothing is buckled (the
+    // pipe's mild compression in the tortuous zones is below half the
+    // onset: bridging doglegs is not buckling).
+    let (_, string, hole, fluid) = er::er_well();
+    let traj = er::er_example_well();
+    let mesh = Mesh::build(&traj, &string, &hole, &fluid, 22_840.0 * wellpath::units::FT, &MeshOptions::default()).unwrap();
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let rotating = model.solve(&LoadCase::rotate_off_bottom(120.0), &StiffOptions::default()).unwrap();
+    assert!(rotating.buckled.is_empty(), "{:?}", rotating.buckled);
+    let drilling = LoadCase::rotary_drilling(50.0 * 4_448.221_615_260_5, 0.0, 120.0, 0.005);
+    let stiff = model.solve(&drilling, &StiffOptions::default()).unwrap();
+    let soft = soft_string::solve(&mesh, &drilling, &SoftStringOptions::default()).unwrap();
+    let length = |runs: &[BuckledInterval]| runs.iter().map(|b| b.bottom_md - b.top_md).sum::<f64>();
+    let covered: f64 =
+        soft.buckled.iter().map(|s| stiff.buckled.iter().map(|b| (s.bottom_md.min(b.bottom_md) - s.top_md.max(b.top_md)).max(0.0)).sum::<f64>()).sum();
+    eprintln!(
+        "buckled: stiff {:.0} m in {} intervals, soft {:.0} m, covered {:.0} m",
+        length(&stiff.buckled),
+        stiff.buckled.len(),
+        length(&soft.buckled),
+        covered
+    );
+    assert!(length(&stiff.buckled) >= 3000.0, "{:.0} m", length(&stiff.buckled));
+    assert!(covered >= 0.95 * length(&soft.buckled), "{covered:.0} of {:.0} m", length(&soft.buckled));
 }

@@ -53,6 +53,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
                 "max_penetration_m": r.solver.max_penetration,
                 "converged": r.solver.converged,
             },
+            "buckled": super::td::buckled_json(&r.buckled),
             "joints": r.joints.iter().map(|&(md, f)| json!({"md_m": md, "wall_force_n": f})).collect::<Vec<_>>(),
             "profile": r.nodes.iter().map(|n| json!({
                 "md_m": n.md, "lateral_offset_m": n.lateral_offset, "contact_angle_deg": n.contact_angle_deg, "clearance_m": n.clearance,
@@ -68,17 +69,27 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
 pub fn print_table(case: &Case, results: &[Result<StiffResult, String>], d: &Display) -> anyhow::Result<()> {
     let (f, t) = (d.force.0, d.torque.0);
     outln!("stiff string (beam in the hole with wall contact and climbing friction):");
-    outln!("{:<22} {:>10} {:>10} {:>14} {:>16} {:>12}", "operation", format!("HL {f}"), format!("ST {t}"), "contact nodes", "outer/Newton it", "residual N");
+    outln!(
+        "{:<22} {:>10} {:>10} {:>14} {:>16} {:>12}  {}",
+        "operation",
+        format!("HL {f}"),
+        format!("ST {t}"),
+        "contact nodes",
+        "outer/Newton it",
+        "residual N",
+        format!("buckled by its shape ({})", d.length.0)
+    );
     for (op, r) in case.operations.iter().zip(results) {
         match r {
             Ok(r) => outln!(
-                "{:<22} {:>10.1} {:>10.2} {:>14} {:>16} {:>12.2e}",
+                "{:<22} {:>10.1} {:>10.2} {:>14} {:>16} {:>12.2e}  {}",
                 op.name,
                 d.force(r.hookload),
                 d.torque(r.surface_torque),
                 r.nodes.iter().filter(|n| n.in_contact).count(),
                 format!("{}/{}", r.solver.outer_iterations, r.solver.lateral_iterations),
-                r.solver.residual
+                r.solver.residual,
+                super::td::intervals(&r.buckled, d)
             ),
             Err(m) => match m.split_once(": locked: ") {
                 Some((_, why)) => outln!("{:<22} {:>10} {:>10}   {why}", op.name, "locked", "locked"),

@@ -7,7 +7,7 @@ use crate::display::{cell, Display};
 use crate::plot::{self, Chart, Series, Style};
 use anyhow::Result;
 use drillstring::prelude::*;
-use drillstring::soft_string::BucklingState;
+use drillstring::soft_string::{BuckledInterval, BucklingState};
 use rayon::prelude::*;
 use serde::Serialize;
 use serde_json::{json, Value};
@@ -44,7 +44,7 @@ pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
         "neutral_points_md_m": r.neutral_points_md,
         "max_wall_force_n_per_m": equilibrium.then_some(r.max_wall_force.0),
         "max_wall_force_md_m": equilibrium.then_some(r.max_wall_force.1),
-        "buckled": r.buckled.iter().map(|b| json!({"top_md_m": b.top_md, "bottom_md_m": b.bottom_md, "mode": state_name(b.state)})).collect::<Vec<_>>(),
+        "buckled": buckled_json(&r.buckled),
         "lifted_off": r.lifted_off.iter().map(|&(top, bottom)| json!({"top_md_m": top, "bottom_md_m": bottom})).collect::<Vec<_>>(),
         "lowest_safety_factor": r.worst.as_ref().map(|w| w.safety_factor),
         "lowest_safety_factor_md_m": r.worst.as_ref().map(|w| w.md),
@@ -183,14 +183,20 @@ struct TdDoc<'a> {
     spline_stiff_operations: Vec<Value>,
 }
 
-fn intervals(r: &SoftStringResult, d: &Display) -> String {
-    if r.buckled.is_empty() {
+/// JSON of buckled intervals (MDs in m, the mode by name).
+pub(crate) fn buckled_json(buckled: &[BuckledInterval]) -> Value {
+    buckled.iter().map(|b| json!({"top_md_m": b.top_md, "bottom_md_m": b.bottom_md, "mode": state_name(b.state)})).collect()
+}
+
+/// The first three buckled intervals for a table cell ("sin 2306–7000; …").
+pub(crate) fn intervals(buckled: &[BuckledInterval], d: &Display) -> String {
+    if buckled.is_empty() {
         return "none".into();
     }
     let mut parts: Vec<String> =
-        r.buckled.iter().take(3).map(|b| format!("{} {:.0}–{:.0}", &state_name(b.state)[..3], d.len(b.top_md), d.len(b.bottom_md))).collect();
-    if r.buckled.len() > 3 {
-        parts.push(format!("+{} more", r.buckled.len() - 3));
+        buckled.iter().take(3).map(|b| format!("{} {:.0}–{:.0}", &state_name(b.state)[..3], d.len(b.top_md), d.len(b.bottom_md))).collect();
+    if buckled.len() > 3 {
+        parts.push(format!("+{} more", buckled.len() - 3));
     }
     parts.join("; ")
 }
@@ -313,7 +319,7 @@ pub fn run(a: &TdArgs) -> Result<()> {
                 d.force(r.load.wob),
                 np,
                 max_wall,
-                intervals(r, &d),
+                intervals(&r.buckled, &d),
                 worst,
                 tj
             );

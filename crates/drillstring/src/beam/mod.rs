@@ -9,6 +9,7 @@
 //! (`docs/stiff-string.md`).
 
 pub mod banded;
+pub mod buckled;
 mod coupled;
 pub mod dynamic;
 pub mod lateral;

@@ -4,12 +4,13 @@
 //! force and torque by the wall's friction, the tension moved by Newton's
 //! step on both balances (or the fixed point's march) until it balances.
 
+use super::buckled::{self, ShapeSample};
 use super::coupled::{self, AxialBalance};
 use super::dynamic::DynamicOptions;
 use super::lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState};
 use crate::error::ModelError;
 use crate::mesh::Mesh;
-use crate::soft_string::LoadCase;
+use crate::soft_string::{BuckledInterval, LoadCase};
 use wellpath::trajectory::Side;
 use wellpath::{Trajectory, Vec3};
 
@@ -56,6 +57,10 @@ struct BeamElement {
 /// Smallest share of an outer iteration's change of the axial force tried
 /// when the lateral solve fails under it.
 const MIN_LOAD_SHARE: f64 = 1.0 / 64.0;
+
+/// Reach either side of a node over which its buckling onset is the
+/// smallest, m (half a joint: the pipe body's, at a tool joint).
+const BODY_REACH: f64 = 5.0;
 
 /// Largest node spacing of the coarse model that starts a cold solve, m
 /// (about three nodes a joint of pipe: the tool joints' ends and one
@@ -238,6 +243,10 @@ pub struct StiffResult {
     /// Wall force on each tool joint (the sum over its nodes), from surface
     /// to bit: (connection MD m, force N).
     pub joints: Vec<(f64, f64)>,
+    /// Where the solution's own shape is buckled, surface to bit: pipe in
+    /// compression on the wall swinging about, or winding round, the side
+    /// its load presses it to ([`buckled::buckled_runs`]).
+    pub buckled: Vec<BuckledInterval>,
     /// The solver's report.
     pub solver: SolverReport,
 }
@@ -566,6 +575,14 @@ impl StiffStringModel {
     /// either element next to it, r the larger radial clearance of the
     /// element's nodes (a node without clearance never buckles).
     fn sinusoidally_buckled(&self, tension: &[f64]) -> Vec<bool> {
+        self.dawson_paslay_loads().iter().zip(tension).map(|(&load, &t)| -t > load).collect()
+    }
+
+    /// Each node's sinusoidal buckling load 2 √(EI w sin θ / r)
+    /// (Dawson–Paslay), N: the smaller of its two elements', r the larger
+    /// radial clearance of the element's nodes (infinite where there is
+    /// none).
+    fn dawson_paslay_loads(&self) -> Vec<f64> {
         let critical: Vec<f64> = self
             .elements
             .iter()
@@ -582,10 +599,7 @@ impl StiffStringModel {
             })
             .collect();
         (0..self.nodes.len())
-            .map(|k| {
-                let below = [k.checked_sub(1).map(|j| critical[j]), critical.get(k).copied()].into_iter().flatten().fold(f64::INFINITY, f64::min);
-                -tension[k] > below
-            })
+            .map(|k| [k.checked_sub(1).map(|j| critical[j]), critical.get(k).copied()].into_iter().flatten().fold(f64::INFINITY, f64::min))
             .collect()
     }
 
@@ -1133,13 +1147,64 @@ impl StiffStringModel {
                 (c, nodes[lo..hi].iter().map(|n| n.wall_force).sum())
             })
             .collect();
+        let buckled = self.buckled_runs(&sol, &tension);
         Ok(StiffResult {
             nodes,
             hookload: tension[0] + options.block_weight,
             surface_torque: torque[0],
             bit_side_force: bit[0].hypot(bit[1]),
             joints,
+            buckled,
             solver: report,
         })
+    }
+
+    /// Where the lateral solution `sol` under `tension` (N) is buckled by
+    /// its own shape ([`buckled::buckled_runs`]): each node's push is its
+    /// elements' mean weight across the hole plus the tension's pull round
+    /// the bend, T κ, the side the soft string presses it to.
+    fn buckled_runs(&self, sol: &LateralSolution, tension: &[f64]) -> Vec<BuckledInterval> {
+        // The body's onset about each node (a tool joint's own is higher:
+        // the soft string too buckles on the body's clearance).
+        let loads = self.dawson_paslay_loads();
+        let onsets: Vec<f64> = self
+            .nodes
+            .iter()
+            .map(|node| {
+                let (lo, hi) = (self.nodes.partition_point(|n| n.md < node.md - BODY_REACH), self.nodes.partition_point(|n| n.md <= node.md + BODY_REACH));
+                loads[lo..hi].iter().copied().fold(f64::INFINITY, f64::min)
+            })
+            .collect();
+        // Each element's push (per length) across the hole, then each
+        // node's as the length-weighted mean over BODY_REACH either side: the
+        // side a stiff pipe is pressed to, which does not follow doglegs
+        // shorter than its bending length.
+        let pushes: Vec<Vec3> = self
+            .elements
+            .iter()
+            .enumerate()
+            .map(|(k, e)| (Vec3::DOWN * e.w).reject(self.nodes[k].tangent) + e.curvature * (0.5 * (tension[k] + tension[k + 1])))
+            .collect();
+        let samples: Vec<ShapeSample> = self
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(k, node)| {
+                let adjacent: Vec<&BeamElement> =
+                    [k.checked_sub(1), (k < self.elements.len()).then_some(k)].into_iter().flatten().map(|j| &self.elements[j]).collect();
+                let (lo, hi) = (self.nodes.partition_point(|n| n.md < node.md - BODY_REACH), self.nodes.partition_point(|n| n.md <= node.md + BODY_REACH));
+                let push = (lo..hi.max(lo + 1).min(self.elements.len())).fold(Vec3::new(0.0, 0.0, 0.0), |p, j| p + pushes[j] * self.elements[j].length);
+                ShapeSample {
+                    md: node.md,
+                    offset: sol.offset[k],
+                    push: [push.dot(node.e1), push.dot(node.e2)],
+                    clearance: node.clearance,
+                    tension: tension[k],
+                    ei: adjacent.iter().map(|e| e.ei).fold(f64::INFINITY, f64::min),
+                    onset: onsets[k],
+                }
+            })
+            .collect();
+        buckled::buckled_runs(&samples)
     }
 }
