@@ -298,6 +298,37 @@ fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize)
     }
 }
 
+/// The whole-model BHA tests' case: a frictionless 8.5-in hole turning
+/// horizontal at 900 m to 1,200 m (the bit's depth), mud of 1,198 kg/m³,
+/// 6.5 × 2.8125-in collars and 5-in pipe, mesh 0.1 m.
+struct HorizontalBha {
+    traj: MinCurve,
+    hole: Hole,
+    fluid: Fluid,
+    /// Bit depth, m.
+    l: f64,
+    /// The collars' radial clearance, m.
+    c: f64,
+}
+
+impl HorizontalBha {
+    fn new() -> Self {
+        let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (600.0, 0.0, 0.0), (900.0, 90.0, 0.0), (1200.0, 90.0, 0.0)]));
+        let hole = Hole::new(vec![HoleSection::open(1200.0, 8.5 * 0.0254, 0.0)]).unwrap();
+        HorizontalBha { traj, hole, fluid: Fluid::uniform(1198.0), l: 1200.0, c: (8.5 - 6.5) * 0.0254 / 2.0 }
+    }
+    fn collar(&self, kind: ComponentKind, length: f64) -> ComponentSpec {
+        ComponentSpec::pipe(kind, "DC", 6.5 * 0.0254, 2.8125 * 0.0254, length, 1500.0)
+    }
+    fn pipe(&self) -> ComponentSpec {
+        ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 1000.0, DP_WEIGHT)
+    }
+    fn mesh(&self, components: Vec<ComponentSpec>) -> Mesh {
+        let string = DrillString::new(components).unwrap();
+        Mesh::build(&self.traj, &string, &self.hole, &self.fluid, self.l, &MeshOptions { step: 0.1, ..MeshOptions::default() }).unwrap()
+    }
+}
+
 #[test]
 fn whole_model_bha_follows_the_beam_closed_forms() {
     // The case path (components → mesh → beam): a horizontal hole, 8.5 in,
@@ -307,18 +338,11 @@ fn whole_model_bha_follows_the_beam_closed_forms() {
     // follow Lubinski–Woods with q the collar's buoyed weight, WOB 0–100 kN,
     // within 2 % (measured: side force 2·10⁻⁵, tangency 1.1 %, the mesh's
     // 0.1 m). A gauge stabiliser: the next test.
-    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (600.0, 0.0, 0.0), (900.0, 90.0, 0.0), (1200.0, 90.0, 0.0)]));
-    let l = 1200.0;
-    let hole = Hole::new(vec![HoleSection::open(l, 8.5 * 0.0254, 0.0)]).unwrap();
-    let fluid = Fluid::uniform(1198.0);
-    let collar = |length: f64| ComponentSpec::pipe(ComponentKind::DrillCollar, "DC", 6.5 * 0.0254, 2.8125 * 0.0254, length, 1500.0);
-    let pipe = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 1000.0, DP_WEIGHT);
-    let c = (8.5 - 6.5) * 0.0254 / 2.0;
-    let options = MeshOptions { step: 0.1, ..MeshOptions::default() };
-    let slick = DrillString::new(vec![collar(200.0), pipe]).unwrap();
-    let mesh = Mesh::build(&traj, &slick, &hole, &fluid, l, &options).unwrap();
+    let bha = HorizontalBha::new();
+    let (traj, c) = (&bha.traj, bha.c);
+    let mesh = bha.mesh(vec![bha.collar(ComponentKind::DrillCollar, 200.0), bha.pipe()]);
     let (ei, q) = (mesh.elements.last().unwrap().ei, mesh.elements.last().unwrap().w_buoyed);
-    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let model = StiffStringModel::new(traj, &mesh).unwrap();
     for wob in [0.0, 50e3, 100e3] {
         let load = LoadCase::rotary_drilling(wob, 0.0, 60.0, 0.001);
         let r = model.solve(&load, &StiffOptions::default()).unwrap();
@@ -342,21 +366,14 @@ fn whole_model_gauge_stabiliser_follows_the_two_span_beam() {
     // derived in `stiff-string.md`; measured ≤ 3·10⁻⁵ on both forces, both
     // positions). Blades at zero clearance along their length clamped the
     // collar instead (±M/0.1 m, 195 kN each way, on the blades' two nodes).
-    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (600.0, 0.0, 0.0), (900.0, 90.0, 0.0), (1200.0, 90.0, 0.0)]));
-    let l = 1200.0;
-    let hole = Hole::new(vec![HoleSection::open(l, 8.5 * 0.0254, 0.0)]).unwrap();
-    let fluid = Fluid::uniform(1198.0);
-    let collar = |kind: ComponentKind, length: f64| ComponentSpec::pipe(kind, "DC", 6.5 * 0.0254, 2.8125 * 0.0254, length, 1500.0);
-    let stabiliser = ComponentSpec { blade_od: Some(8.5 * 0.0254), ..collar(ComponentKind::Stabilizer, 1.5) };
-    let pipe = ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, 1000.0, DP_WEIGHT);
-    let c = (8.5 - 6.5) * 0.0254 / 2.0;
+    let bha = HorizontalBha::new();
+    let (l, c) = (bha.l, bha.c);
+    let stabiliser = ComponentSpec { blade_od: Some(8.5 * 0.0254), ..bha.collar(ComponentKind::Stabilizer, 1.5) };
     for a in [3.0, 9.0] {
-        let string =
-            DrillString::new(vec![collar(ComponentKind::DrillCollar, a - 0.75), stabiliser.clone(), collar(ComponentKind::DrillCollar, 200.0), pipe.clone()])
-                .unwrap();
-        let mesh = Mesh::build(&traj, &string, &hole, &fluid, l, &MeshOptions { step: 0.1, ..MeshOptions::default() }).unwrap();
+        let mesh =
+            bha.mesh(vec![bha.collar(ComponentKind::DrillCollar, a - 0.75), stabiliser.clone(), bha.collar(ComponentKind::DrillCollar, 200.0), bha.pipe()]);
         let (ei, q) = (mesh.elements.last().unwrap().ei, mesh.elements.last().unwrap().w_buoyed);
-        let model = StiffStringModel::new(&traj, &mesh).unwrap();
+        let model = StiffStringModel::new(&bha.traj, &mesh).unwrap();
         let r = model.solve(&LoadCase::rotary_drilling(0.0, 0.0, 60.0, 0.001), &StiffOptions::default()).unwrap();
         let (bit_ref, stabiliser_ref) = common::bha::stabilised_collar(ei, q, c, a);
         let centre = r.nodes.iter().min_by(|x, y| (x.md - (l - a)).abs().total_cmp(&(y.md - (l - a)).abs())).unwrap();
