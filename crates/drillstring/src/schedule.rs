@@ -171,7 +171,9 @@ pub fn run_stiff(
                 progress();
                 continue;
             }
-            let summary = match model.solve_from(load, &options, Route::Direct, previous.as_ref().map(|(p, _)| p)) {
+            let t0 = std::time::Instant::now();
+            let res = model.solve_from(load, &options, Route::Direct, previous.as_ref().map(|(p, _)| p));
+            let summary = match res {
                 Ok(r) => {
                     if r.solver.wall_climbing != options.wall_climbing {
                         out.reduced_climb.push((d, f, o, r.solver.wall_climbing));

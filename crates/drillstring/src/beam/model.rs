@@ -970,11 +970,6 @@ impl StiffStringModel {
         // slackoff: a 1,000-step failure) — but the share is not held at
         // ½ after it (a slackoff that then converges keeps Newton's pace).
         let mut lateral_failed = false;
-        // The last converged lateral state: a retry under half the change
-        // of the tension starts from it with half the coupled step's
-        // predicted move (the prediction for the whole change, which had
-        // failed, moved nodes that far through the wall again).
-        let mut converged_states: Option<Vec<NodeState>> = None;
         let first_change = largest_change(&tension, &base);
         if coarse_failure.is_some() && load.axial_speed < 0.0 && first_change > 0.0 {
             share = 0.5;
@@ -1019,13 +1014,6 @@ impl StiffStringModel {
                 for (t, b) in tension.iter_mut().zip(&base) {
                     *t = b + 0.5 * (*t - b);
                 }
-                if let (Some(converged), Some(states)) = (&converged_states, start.as_mut()) {
-                    for (state, c) in states.iter_mut().zip(converged) {
-                        for (v, cv) in state.iter_mut().zip(c) {
-                            *v = cv + 0.5 * (*v - cv);
-                        }
-                    }
-                }
                 continue;
             }
             let wall: Vec<f64> = sol.wall_force.iter().map(|f| f[0].hypot(f[1])).collect();
@@ -1045,7 +1033,6 @@ impl StiffStringModel {
             report.axial_change = t_new.iter().zip(&tension).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
             torque = m_new;
             start = Some(sol.states());
-            converged_states.clone_from(&start);
             start_is_near = true;
             let done = report.axial_change <= options.tolerance * scale;
             if done {
