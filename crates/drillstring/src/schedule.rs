@@ -171,9 +171,7 @@ pub fn run_stiff(
                 progress();
                 continue;
             }
-            let t0 = std::time::Instant::now();
-            let res = model.solve_from(load, &options, Route::Direct, previous.as_ref().map(|(p, _)| p));
-            let summary = match res {
+            let summary = match model.solve_from(load, &options, Route::Direct, previous.as_ref().map(|(p, _)| p)) {
                 Ok(r) => {
                     if r.solver.wall_climbing != options.wall_climbing {
                         out.reduced_climb.push((d, f, o, r.solver.wall_climbing));
