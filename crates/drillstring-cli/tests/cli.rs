@@ -283,8 +283,8 @@ fn closed_pipe_does_not_panic() {
 
 #[test]
 fn td_runs_the_stiff_string_beside_the_soft_one() {
-    // `--model all`: the stiff operations carry their solver report and
-    // per-node offsets; on this smooth J-well in tension the beam's and the
+    // `--model all`: the stiff operations carry their solver report,
+    // per-node offsets and buckled intervals; on this smooth J-well in tension the beam's and the
     // spline stiff string's hookloads are within 3 % of the soft string's.
     let dir = tmp("stiff");
     let v = json(&run(&["td", data("small.toml").to_str().unwrap(), "--model", "all", "--json", "--out", dir.to_str().unwrap()]));
@@ -300,6 +300,13 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
         assert!((ha - hb).abs() < 0.03 * ha, "{}: soft {ha} N, stiff {hb} N", a["name"]);
         // Per tool joint: the sum of its nodes' wall forces.
         assert!(!b["joints"].as_array().unwrap().is_empty());
+        // Where the beam's own shape is buckled, as the soft string's list
+        // (this J-well's operations are in tension or lightly compressed:
+        // the list is there, and every entry has its MDs and mode).
+        for run in b["buckled"].as_array().unwrap() {
+            assert!(run["top_md_m"].as_f64().unwrap() <= run["bottom_md_m"].as_f64().unwrap());
+            assert!(["sinusoidal", "helical"].contains(&run["mode"].as_str().unwrap()), "{run}");
+        }
         let node = &b["profile"][500];
         for key in ["md_m", "lateral_offset_m", "in_contact", "clearance_m", "wall_force_node_n", "effective_tension_n"] {
             assert!(!node[key].is_null(), "{key}");
