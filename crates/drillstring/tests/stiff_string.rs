@@ -337,11 +337,18 @@ fn whole_model_bha_follows_the_beam_closed_forms() {
     // mesh 0.1 m. (1) Slick: the bit's side force and the tangency length
     // follow Lubinski–Woods with q the collar's buoyed weight, WOB 0–100 kN,
     // within 2 % (measured: side force 2·10⁻⁵, tangency 1.1 %, the mesh's
-    // 0.1 m). A gauge stabiliser: the next test.
+    // 0.1 m), below a 0.3 m gauge bit built as a component: the bit
+    // touches at its face, so it stays a moment-free pin (with its body's
+    // nodes at the gauge clearance it clamped the collar: the first contact
+    // 0.1 m above the bit instead of at the tangency). A gauge stabiliser:
+    // the next test.
     let bha = HorizontalBha::new();
     let (traj, c) = (&bha.traj, bha.c);
-    let mesh = bha.mesh(vec![bha.collar(ComponentKind::DrillCollar, 200.0), bha.pipe()]);
-    let (ei, q) = (mesh.elements.last().unwrap().ei, mesh.elements.last().unwrap().w_buoyed);
+    let bit = ComponentSpec::pipe(ComponentKind::Bit, "gauge bit", 8.5 * 0.0254, 2.8125 * 0.0254, 0.3, 1500.0);
+    let mesh = bha.mesh(vec![bit, bha.collar(ComponentKind::DrillCollar, 199.7), bha.pipe()]);
+    // The collar's section (the last element is the bit's).
+    let collar = mesh.elements.iter().rev().find(|e| mesh.components[e.component].spec.kind == ComponentKind::DrillCollar).unwrap();
+    let (ei, q) = (collar.ei, collar.w_buoyed);
     let model = StiffStringModel::new(traj, &mesh).unwrap();
     for wob in [0.0, 50e3, 100e3] {
         let load = LoadCase::rotary_drilling(wob, 0.0, 60.0, 0.001);

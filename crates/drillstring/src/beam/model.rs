@@ -8,6 +8,7 @@ use super::buckled::{self, ShapeSample};
 use super::coupled::{self, AxialBalance};
 use super::dynamic::DynamicOptions;
 use super::lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState};
+use crate::component::ComponentKind;
 use crate::error::ModelError;
 use crate::mesh::Mesh;
 use crate::soft_string::{BuckledInterval, LoadCase};
@@ -394,6 +395,7 @@ impl StiffStringModel {
         // Nodes: geometry, the rotation-minimising frame carried from node
         // to node by double reflection (Wang et al. 2008), and the clearance
         // of the largest diameter touching there.
+        let bit_shank = mesh.elements.iter().rev().find(|e| mesh.components[e.component].spec.kind != ComponentKind::Bit);
         let mut nodes: Vec<BeamNode> = Vec::with_capacity(beam_mds.len());
         for (i, &md) in beam_mds.iter().enumerate() {
             let p = traj.point_at(md, Side::Below)?;
@@ -424,7 +426,12 @@ impl StiffStringModel {
             let adjacent: Vec<usize> = [i.checked_sub(1), (i + 1 < beam_mds.len()).then_some(i)].into_iter().flatten().collect();
             let (mut clearance, mut radius, mut mu_a, mut mu_r) = (f64::INFINITY, 0.0f64, 0.0f64, 0.0f64);
             for &k in &adjacent {
+                // The bit touches the wall at its face, the held end (a
+                // centred, moment-free gauge bit): its body's elements take
+                // the clearance of the component above it, or a gauge bit
+                // would clamp the string over its length.
                 let e = &mesh.elements[mesh_element(mid_of(k))];
+                let e = if mesh.components[e.component].spec.kind == ComponentKind::Bit { bit_shank.unwrap_or(e) } else { e };
                 let c = &mesh.components[e.component];
                 let od = if elements[k].tool_joint { c.spec.tool_joint.map_or(c.spec.od, |tj| tj.od) } else { c.spec.od };
                 let hole = 2.0 * e.clearance + c.contact_od;
