@@ -295,6 +295,7 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
     assert_eq!(soft.len(), stiff.len());
     for (a, b) in soft.iter().zip(stiff) {
         assert_eq!(b["model"], "stiff");
+        assert_eq!(b["locked"], false);
         assert_eq!(b["solver"]["converged"], true, "{}", b["solver"]);
         let (ha, hb) = (a["hookload_n"].as_f64().unwrap(), b["hookload_n"].as_f64().unwrap());
         assert!((ha - hb).abs() < 0.03 * ha, "{}: soft {ha} N, stiff {hb} N", a["name"]);
@@ -316,9 +317,27 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
     assert_eq!(soft.len(), spline.len());
     for (a, c) in soft.iter().zip(spline) {
         assert_eq!(c["model"], "spline-stiff");
+        assert_eq!(c["locked"], false);
         let (ha, hc) = (a["hookload_n"].as_f64().unwrap(), c["hookload_n"].as_f64().unwrap());
         assert!((ha - hc).abs() < 0.03 * ha, "{}: soft {ha} N, spline stiff {hc} N", a["name"]);
     }
+}
+
+#[test]
+fn a_model_beside_the_soft_string_reports_a_lock_up_as_locked() {
+    // The embedded example's sliding cannot move the string down (the soft
+    // string locks it, docs/stiff-string.md); the spline stiff string's balance would need the
+    // surface to push (−217 kN): locked, with no hookload, as the soft one.
+    let dir = tmp("spline-locked");
+    let v = json(&run(&["td", "--example", "--model", "spline-stiff", "--json", "--no-plots", "--out", dir.to_str().unwrap()]));
+    let by_kind = |list: &str, kind: &str| v[list].as_array().unwrap().iter().find(|o| o["kind"] == kind).unwrap().clone();
+    let sliding = by_kind("spline_stiff_operations", "slide_drilling");
+    assert_eq!(sliding["locked"], true, "{sliding}");
+    assert!(sliding["hookload_n"].is_null());
+    assert_eq!(sliding["solver"]["converged"], false);
+    let pickup = by_kind("spline_stiff_operations", "trip_out");
+    assert_eq!(pickup["locked"], false);
+    assert!(pickup["hookload_n"].as_f64().unwrap() > 0.0);
 }
 
 #[test]

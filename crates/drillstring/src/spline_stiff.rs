@@ -18,6 +18,8 @@
 //! `docs/stiff-string.md`. Meaningful on a trajectory with continuous
 //! curvature (the spline): minimum curvature's jumps in κ at stations are
 //! concentrated forces EI Δκ / ds here.
+//! A balance that would need the surface to push (hookload below zero) is
+//! reported as a lock-up, [`ModelError::Locked`].
 
 use crate::error::ModelError;
 use crate::mesh::Mesh;
@@ -140,5 +142,15 @@ pub fn solve(traj: &dyn Trajectory, mesh: &Mesh, load: &LoadCase, block_weight: 
         });
     }
     let nodes: Vec<SplineStiffNode> = out.into_iter().flatten().collect();
-    Ok(SplineStiffResult { hookload: nodes[0].effective_tension + block_weight, surface_torque: nodes[0].torque, nodes, residual })
+    let hookload = nodes[0].effective_tension + block_weight;
+    // The derrick only pulls: a balance that needs the surface to push the
+    // string down is a lock-up (moving down or on bottom, the wall's
+    // friction holds more than the string's weight), as in the other models.
+    if hookload < 0.0 {
+        return Err(ModelError::Locked {
+            item: "spline stiff-string solve".into(),
+            message: format!("the wall's friction holds the string (the hookload would be {:.1} kN: the surface would have to push)", hookload / 1e3),
+        });
+    }
+    Ok(SplineStiffResult { hookload, surface_torque: nodes[0].torque, nodes, residual })
 }

@@ -125,3 +125,27 @@ fn stiffness_changes_the_answer_where_curvature_changes() {
     let p = traj.point_at(node.md, Side::Below).unwrap();
     assert!(rel(node.bending_moment, mesh.elements[600].ei * p.curvature.norm()) < 1e-3);
 }
+
+#[test]
+fn a_balance_the_surface_would_have_to_push_is_a_lock_up() {
+    // Straight hole at 80° from surface: no curvature, so the stiffness
+    // terms vanish and tripping in leaves the hookload w L (cos θ − μ sin θ)
+    // (w the buoyed weight per length): 0.076 w L for μ = 0.1, within 10⁻⁶;
+    // for μ = 0.3 that is −0.121 w L, which the derrick cannot hold — a
+    // lock-up, as the soft string reports it.
+    let l = 1500.0;
+    let traj = SplineTrajectory::new(&survey(&[(0.0, 80.0, 0.0), (l, 80.0, 0.0)]));
+    let string = plain_string(l, 1.0);
+    let fluid = Fluid::uniform(1198.0);
+    let inc = 80f64.to_radians();
+    for mu in [0.1, 0.3] {
+        let mesh = Mesh::build(&traj, &string, &open_hole(l, mu), &fluid, l, &MeshOptions::default()).unwrap();
+        let w = mesh.elements[0].w_buoyed;
+        let expected = w * l * (inc.cos() - mu * inc.sin());
+        match spline_stiff::solve(&traj, &mesh, &LoadCase::trip_in(0.3), 0.0) {
+            Ok(r) => assert!(expected > 0.0 && rel(r.hookload, expected) < 1e-6, "μ {mu}: {} vs {expected}", r.hookload),
+            Err(ModelError::Locked { .. }) => assert!(expected < 0.0, "μ {mu}: locked, expected {expected}"),
+            Err(e) => panic!("μ {mu}: {e}"),
+        }
+    }
+}

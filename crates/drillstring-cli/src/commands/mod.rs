@@ -104,6 +104,25 @@ pub fn write_file(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))
 }
 
+/// The JSON body of an operation a model beside the soft string did not
+/// solve: `locked` (the wall's friction holds the string) or not, and the
+/// solver's message.
+fn failed_operation_json(e: &drillstring::error::ModelError) -> serde_json::Value {
+    let locked = matches!(e, drillstring::error::ModelError::Locked { .. });
+    serde_json::json!({"locked": locked, "solver": {"converged": false, "message": e.to_string()}})
+}
+
+/// The table row of an operation a model beside the soft string did not
+/// solve: "locked" in its hookload and torque columns with the reason, or
+/// "not solved" with the solver's message.
+fn print_failed_operation(name: &str, e: &drillstring::error::ModelError) -> anyhow::Result<()> {
+    match e {
+        drillstring::error::ModelError::Locked { message, .. } => outln!("{:<22} {:>10} {:>10}   {message}", name, "locked", "locked"),
+        other => outln!("{:<22} not solved: {other}", name),
+    }
+    Ok(())
+}
+
 /// One operation of a model beside the soft string: its name, kind and
 /// model, then `body`'s entries, nulls left out.
 fn model_operation_json(load: &drillstring::soft_string::LoadCase, model: &str, body: serde_json::Value) -> serde_json::Value {

@@ -3,6 +3,7 @@
 
 use crate::case::Case;
 use crate::display::Display;
+use drillstring::error::ModelError;
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::LoadCase;
 use drillstring::spline_stiff::{self, SplineStiffResult};
@@ -10,15 +11,16 @@ use rayon::prelude::*;
 use serde_json::{json, Value};
 
 /// Every operation of the case on the spline stiff string, or why it failed.
-pub fn solve(case: &Case, mesh: &Mesh) -> Vec<Result<SplineStiffResult, String>> {
-    case.operations.par_iter().map(|op| spline_stiff::solve(case.trajectory.as_dyn(), mesh, op, case.soft.block_weight).map_err(|e| e.to_string())).collect()
+pub fn solve(case: &Case, mesh: &Mesh) -> Vec<Result<SplineStiffResult, ModelError>> {
+    case.operations.par_iter().map(|op| spline_stiff::solve(case.trajectory.as_dyn(), mesh, op, case.soft.block_weight)).collect()
 }
 
 /// JSON of one operation (SI, unit in every key).
-pub fn operation_json(load: &LoadCase, r: &Result<SplineStiffResult, String>) -> Value {
+pub fn operation_json(load: &LoadCase, r: &Result<SplineStiffResult, ModelError>) -> Value {
     let body = match r {
-        Err(message) => json!({"solver": {"converged": false, "message": message}}),
+        Err(e) => super::failed_operation_json(e),
         Ok(r) => json!({
+            "locked": false,
             "hookload_n": r.hookload,
             "surface_torque_n_m": r.surface_torque,
             "solver": {"method": "continuous contact marched from the bit, tension, torque and wall force solved together at each node", "residual_n": r.residual, "converged": true},
@@ -32,7 +34,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<SplineStiffResult, String>) ->
 }
 
 /// The table printed by `td`.
-pub fn print_table(case: &Case, results: &[Result<SplineStiffResult, String>], d: &Display) -> anyhow::Result<()> {
+pub fn print_table(case: &Case, results: &[Result<SplineStiffResult, ModelError>], d: &Display) -> anyhow::Result<()> {
     let (f, t) = (d.force.0, d.torque.0);
     outln!("spline stiff string (continuous contact with bending shear, seed 001):");
     if case.trajectory.name() != "spline" {
@@ -51,7 +53,7 @@ pub fn print_table(case: &Case, results: &[Result<SplineStiffResult, String>], d
                 d.torque(r.surface_torque),
                 d.force(r.nodes.iter().map(|n| n.wall_force.norm()).fold(0.0, f64::max))
             ),
-            Err(m) => outln!("{:<22} not solved: {m}", op.name),
+            Err(e) => super::print_failed_operation(&op.name, e)?,
         }
     }
     Ok(())

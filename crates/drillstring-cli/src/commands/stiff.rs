@@ -7,6 +7,7 @@ use crate::cli::StiffRoute;
 use crate::display::Display;
 use crate::plot::{self, Chart, Series, Style};
 use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffResult, StiffStringModel};
+use drillstring::error::ModelError;
 use drillstring::mesh::Mesh;
 use drillstring::soft_string::LoadCase;
 use drillstring::soft_string::SoftStringResult;
@@ -15,7 +16,7 @@ use serde_json::{json, Value};
 
 /// Every operation of the case on the stiff string: the result, or why the
 /// solve failed (it says so, with its residual, rather than answer).
-pub fn solve(case: &Case, mesh: &Mesh, route: StiffRoute) -> anyhow::Result<Vec<Result<StiffResult, String>>> {
+pub fn solve(case: &Case, mesh: &Mesh, route: StiffRoute) -> anyhow::Result<Vec<Result<StiffResult, ModelError>>> {
     let model = StiffStringModel::new(case.trajectory.as_dyn(), mesh).map_err(|e| anyhow::anyhow!("{}: stiff string: {e}", case.file))?;
     let (route, tolerance) = match route {
         StiffRoute::Direct => (Route::Direct, StiffOptions::default().tolerance),
@@ -23,15 +24,16 @@ pub fn solve(case: &Case, mesh: &Mesh, route: StiffRoute) -> anyhow::Result<Vec<
         StiffRoute::TimeIntegration => (Route::TimeIntegration(DynamicOptions::default()), 1e-4),
     };
     let options = StiffOptions { block_weight: case.soft.block_weight, tolerance, ..StiffOptions::default() };
-    Ok(case.operations.par_iter().map(|op| model.solve_by(op, &options, route).map_err(|e| e.to_string())).collect())
+    Ok(case.operations.par_iter().map(|op| model.solve_by(op, &options, route)).collect())
 }
 
 /// JSON of one stiff-string operation (SI, unit in every key; a contact
 /// angle that does not apply, on the axis or in a vertical hole, is absent).
-pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value {
+pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, ModelError>) -> Value {
     let body = match r {
-        Err(message) => json!({"solver": {"converged": false, "message": message}}),
+        Err(e) => super::failed_operation_json(e),
         Ok(r) => json!({
+            "locked": false,
             "hookload_n": r.hookload,
             "surface_torque_n_m": r.surface_torque,
             "bit_side_force_n": r.bit_side_force,
@@ -66,7 +68,7 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, String>) -> Value
 }
 
 /// The stiff-string table printed by `td`.
-pub fn print_table(case: &Case, results: &[Result<StiffResult, String>], d: &Display) -> anyhow::Result<()> {
+pub fn print_table(case: &Case, results: &[Result<StiffResult, ModelError>], d: &Display) -> anyhow::Result<()> {
     let (f, t) = (d.force.0, d.torque.0);
     outln!("stiff string (beam in the hole with wall contact and climbing friction):");
     outln!(
@@ -91,10 +93,7 @@ pub fn print_table(case: &Case, results: &[Result<StiffResult, String>], d: &Dis
                 r.solver.residual,
                 super::td::intervals(&r.buckled, d)
             ),
-            Err(m) => match m.split_once(": locked: ") {
-                Some((_, why)) => outln!("{:<22} {:>10} {:>10}   {why}", op.name, "locked", "locked"),
-                None => outln!("{:<22} not solved: {m}", op.name),
-            },
+            Err(e) => super::print_failed_operation(&op.name, e)?,
         }
     }
     Ok(())
@@ -107,7 +106,7 @@ const BODY_WINDOW: f64 = 5.0;
 /// Plots of the stiff string: the pipe's offset from the hole's axis along
 /// MD (its position in the hole, in units of length), and the wall force
 /// per node of both models (soft where it ran, dashed) side by side.
-pub fn plots(case: &Case, soft: &[SoftStringResult], stiff: &[Result<StiffResult, String>], d: &Display, out: &std::path::Path) -> anyhow::Result<()> {
+pub fn plots(case: &Case, soft: &[SoftStringResult], stiff: &[Result<StiffResult, ModelError>], d: &Display, out: &std::path::Path) -> anyhow::Result<()> {
     let l = d.length.0;
     let title = |s: &str| format!("{s} — {}", if case.title.is_empty() { &case.file } else { &case.title });
     let solved: Vec<(usize, &LoadCase, &StiffResult)> =
