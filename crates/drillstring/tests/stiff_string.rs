@@ -5,7 +5,7 @@ mod common;
 use common::*;
 use drillstring::beam::{DynamicOptions, LateralOptions, Route, StiffOptions, StiffResult, StiffStringModel, WallClimbing};
 use drillstring::prelude::*;
-use drillstring::soft_string::BuckledInterval;
+use drillstring::soft_string::{BuckledInterval, BucklingState};
 use wellpath::MinCurve;
 
 /// Checks the limp-pipe limit on `traj`: hookload within 1 % of the soft
@@ -524,4 +524,40 @@ fn stiff_solution_reports_where_its_own_shape_is_buckled() {
     );
     assert!(length(&stiff.buckled) >= 3000.0, "{:.0} m", length(&stiff.buckled));
     assert!(covered >= 0.95 * length(&soft.buckled), "{covered:.0} of {:.0} m", length(&soft.buckled));
+}
+
+#[test]
+fn pipe_in_a_vertical_hole_buckles_from_lubinskis_load() {
+    // A straight vertical hole has no load across it: compressed pipe on
+    // the axis is a balance, unstable past Lubinski's critical load
+    // 1.94 (EI w²)^⅓ (seed 003, Eq. 34) — the beam must leave it through
+    // its seeded imperfection (the guess winds unloaded compressed pipe
+    // round the wall). 1,000 m of plain 5-in pipe, 8.5-in frictionless
+    // hole, sliding on bottom. (1) 0.9 of that load: the pipe keeps to
+    // the axis; 1.1 of it: it touches the wall (buckling begins within
+    // 10 %; measured between 1.00 and 1.05). (2) 10 and 20 times it: the
+    // lower pipe is helical by its own shape, and its mean wall force over
+    // 40–140 m above the bit follows Mitchell's r F²/(4EI) within 5 %
+    // (measured 0.990 of it at both).
+    let l = 1000.0;
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (l, 0.0, 0.0)]));
+    let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT)]).unwrap();
+    let mesh = Mesh::build(&traj, &string, &open_hole(l, 0.0), &Fluid::uniform(1198.0), l, &MeshOptions::default()).unwrap();
+    let (ei, w) = (mesh.elements[0].ei, mesh.elements[0].w_buoyed);
+    let r = (0.2159 - 0.127) / 2.0;
+    let lubinski = 1.94 * (ei * w * w).cbrt();
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let solve = |share: f64| model.solve(&LoadCase::slide_drilling(share * lubinski, 0.0, 0.001), &StiffOptions::default()).unwrap();
+    let contacts = |res: &StiffResult| res.nodes.iter().filter(|n| n.in_contact).count();
+    assert_eq!(contacts(&solve(0.9)), 0, "below Lubinski's load the pipe keeps to the axis");
+    assert!(contacts(&solve(1.1)) > 0, "past Lubinski's load the pipe buckles onto the wall");
+    for share in [10.0, 20.0] {
+        let res = solve(share);
+        let bottom = res.buckled.last().unwrap();
+        assert!(bottom.state == BucklingState::Helical && bottom.bottom_md > l - 40.0 && bottom.top_md < l - 140.0, "{:?}", res.buckled);
+        let window: Vec<_> = res.nodes.iter().filter(|n| n.md > l - 140.0 && n.md < l - 40.0).collect();
+        let mean_force = window.iter().map(|n| n.wall_force).sum::<f64>() / 100.0;
+        let mitchell = window.iter().map(|n| r * n.effective_tension.powi(2) / (4.0 * ei)).sum::<f64>() / window.len() as f64;
+        assert!(rel(mean_force, mitchell) < 0.05, "{share} × Lubinski: mean wall force {mean_force} N/m vs r F²/(4EI) {mitchell} N/m");
+    }
 }

@@ -260,6 +260,17 @@ const PSEUDO_TIME_FLOOR: f64 = 1e-8;
 /// Pseudo-time step beyond which the step is plain Newton.
 const PSEUDO_TIME_NEWTON: f64 = 1e12;
 
+/// Share of a compressed run's Euler load from which the guess winds its
+/// unloaded pipe round the wall. Lubinski's critical load of a vertical
+/// string compressed by its own weight w from the bit, 1.94 (EI w²)^⅓,
+/// is 0.74 of the Euler load of the run it compresses, L = F / w
+/// (`docs/stiff-string.md`): from 0.7 the seed covers it.
+const SEEDED_EULER_SHARE: f64 = 0.7;
+
+/// A node whose load across the hole is below this share of the largest
+/// node's is taken to have none (a vertical hole's round-off) by the guess.
+const UNLOADED_SHARE: f64 = 1e-9;
+
 /// Half-width of the window over which the starting guess takes the
 /// smallest clearance, m (about a joint of pipe).
 const GUESS_SPAN: f64 = 6.0;
@@ -311,7 +322,13 @@ impl LateralProblem {
     /// soft-string load (weight plus the tension's pull) presses it to, the
     /// pipe laid straight on its largest diameters (at each node the
     /// smallest clearance within GUESS_SPAN: tool joints hold the body off
-    /// the wall); the ends on the axis.
+    /// the wall); the ends on the axis. Where nothing presses the pipe
+    /// across the hole (a straight vertical hole), pipe in a compressed run
+    /// past SEEDED_EULER_SHARE of its Euler load ([`LateralProblem::may_buckle`]) starts wound
+    /// round the wall with Mitchell's pitch for its compression F, the
+    /// turn's rate β = √(F / (2 EI)): the seeded imperfection without which
+    /// it would keep to the axis, an unstable balance once F passes its
+    /// buckling load; below it the solve returns the pipe to the axis.
     fn guess(&self) -> Vec<NodeState> {
         let nodes = self.nodes();
         let mut s_at = Vec::with_capacity(nodes);
@@ -319,7 +336,21 @@ impl LateralProblem {
         for e in &self.elements {
             s_at.push(s_at[s_at.len() - 1] + e.length);
         }
+        let loads: Vec<[f64; 2]> = (0..nodes)
+            .map(|i| {
+                let mut load = [0.0; 2];
+                for e in [i.checked_sub(1).and_then(|j| self.elements.get(j)), self.elements.get(i)].into_iter().flatten() {
+                    for (p, l) in load.iter_mut().enumerate() {
+                        *l += e.lateral_weight[p] + e.tension * e.curvature[p];
+                    }
+                }
+                load
+            })
+            .collect();
+        let largest = loads.iter().fold(0.0f64, |m, l| m.max(l[0].hypot(l[1])));
+        let buckling = self.may_buckle(SEEDED_EULER_SHARE);
         let mut lo = 0;
+        let mut turn = 0.0;
         (0..nodes)
             .map(|i| {
                 while s_at[i] - s_at[lo] > GUESS_SPAN {
@@ -331,15 +362,20 @@ impl LateralProblem {
                     reach = reach.min(self.clearance[j]);
                     j += 1;
                 }
-                let mut load = [0.0; 2];
-                for e in [i.checked_sub(1).and_then(|j| self.elements.get(j)), self.elements.get(i)].into_iter().flatten() {
-                    for (p, l) in load.iter_mut().enumerate() {
-                        *l += e.lateral_weight[p] + e.tension * e.curvature[p];
+                if let Some(e) = i.checked_sub(1).map(|k| &self.elements[k]) {
+                    if e.tension < 0.0 && e.ei > 0.0 {
+                        turn += (-e.tension / (2.0 * e.ei)).sqrt() * e.length;
                     }
                 }
+                let load = loads[i];
                 let norm = load[0].hypot(load[1]);
-                if norm > 0.0 && i > 0 && i + 1 < nodes {
+                let compressed = [i.checked_sub(1), Some(i)].into_iter().flatten().any(|k| buckling.get(k).copied().unwrap_or(false));
+                if i == 0 || i + 1 == nodes {
+                    [0.0; DOF]
+                } else if norm > UNLOADED_SHARE * largest {
                     [reach * load[0] / norm, 0.0, reach * load[1] / norm, 0.0]
+                } else if compressed {
+                    [reach * turn.cos(), 0.0, reach * turn.sin(), 0.0]
                 } else {
                     [0.0; DOF]
                 }
@@ -578,18 +614,33 @@ impl LateralProblem {
             .collect()
     }
 
-    /// True when every run of compressed elements carries less than the
-    /// Euler load π² EI / L² of the whole run (L its length, EI its
-    /// softest section's): such a run cannot buckle, whatever the wall,
-    /// so the conservative tangent stays positive definite.
+    /// Per element: whether it lies in a run of compressed elements that
+    /// carries at least `share` of the Euler load π² EI / L² of the whole
+    /// run (L its length, EI its softest section's). A run below the whole
+    /// of it cannot buckle, whatever the wall.
+    fn may_buckle(&self, share: f64) -> Vec<bool> {
+        let mut out = vec![false; self.elements.len()];
+        let mut start = 0;
+        while start < self.elements.len() {
+            let end = start + self.elements[start..].iter().take_while(|e| e.tension < 0.0).count();
+            if end > start {
+                let run = &self.elements[start..end];
+                let length: f64 = run.iter().map(|e| e.length).sum();
+                let load = run.iter().fold(0.0f64, |m, e| m.max(-e.tension));
+                let ei = run.iter().fold(f64::INFINITY, |m, e| m.min(e.ei));
+                let buckles = load >= share * std::f64::consts::PI.powi(2) * ei / (length * length);
+                out[start..end].fill(buckles);
+            }
+            start = end + 1;
+        }
+        out
+    }
+
+    /// True when no run of compressed elements reaches its Euler load
+    /// ([`LateralProblem::may_buckle`]): the conservative tangent then
+    /// stays positive definite.
     fn compression_below_euler(&self) -> bool {
-        let euler = |run: &[LateralElement]| {
-            let length: f64 = run.iter().map(|e| e.length).sum();
-            let load = run.iter().fold(0.0f64, |m, e| m.max(-e.tension));
-            let ei = run.iter().fold(f64::INFINITY, |m, e| m.min(e.ei));
-            load < std::f64::consts::PI.powi(2) * ei / (length * length)
-        };
-        self.elements.split(|e| e.tension >= 0.0).filter(|run| !run.is_empty()).all(euler)
+        !self.may_buckle(1.0).contains(&true)
     }
 
     /// Δxᵀ J_f Δx of the rotating pipe's friction tangent J_f = −μ R M at
