@@ -538,7 +538,8 @@ fn pipe_in_a_vertical_hole_buckles_from_lubinskis_load() {
     // 10 %; measured between 1.00 and 1.05). (2) 10 and 20 times it: the
     // lower pipe is helical by its own shape, and its mean wall force over
     // 40–140 m above the bit follows Mitchell's r F²/(4EI) within 5 %
-    // (measured 0.990 of it at both).
+    // (measured 0.990 of it at both), its contact angle, read from north
+    // where there is no high side, round every quadrant.
     let l = 1000.0;
     let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (l, 0.0, 0.0)]));
     let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT)]).unwrap();
@@ -558,6 +559,10 @@ fn pipe_in_a_vertical_hole_buckles_from_lubinskis_load() {
         let window: Vec<_> = res.nodes.iter().filter(|n| n.md > l - 140.0 && n.md < l - 40.0).collect();
         let mean_force = window.iter().map(|n| n.wall_force).sum::<f64>() / 100.0;
         let mitchell = window.iter().map(|n| r * n.effective_tension.powi(2) / (4.0 * ei)).sum::<f64>() / window.len() as f64;
+        // No high side here: the contact angle is read from north, and
+        // the helix passes through every quadrant of it.
+        let quadrants: std::collections::BTreeSet<i64> = window.iter().filter(|n| n.in_contact).map(|n| (n.contact_angle_deg / 90.0).floor() as i64).collect();
+        assert_eq!(quadrants.into_iter().collect::<Vec<_>>(), vec![0, 1, 2, 3], "{share} × Lubinski: contact angles");
         assert!(rel(mean_force, mitchell) < 0.05, "{share} × Lubinski: mean wall force {mean_force} N/m vs r F²/(4EI) {mitchell} N/m");
     }
 }

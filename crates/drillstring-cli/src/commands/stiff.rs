@@ -28,7 +28,8 @@ pub fn solve(case: &Case, mesh: &Mesh, route: StiffRoute) -> anyhow::Result<Vec<
 }
 
 /// JSON of one stiff-string operation (SI, unit in every key; a contact
-/// angle that does not apply, on the axis or in a vertical hole, is absent).
+/// angle that does not apply, on the axis, is absent; in a vertical hole
+/// it is read from north).
 pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, ModelError>) -> Value {
     let body = match r {
         Err(e) => super::failed_operation_json(e),
@@ -150,7 +151,8 @@ pub fn plots(case: &Case, soft: &[SoftStringResult], stiff: &[Result<StiffResult
         });
     }
     // Side and top views: the offset's components towards the high side
-    // and towards the right looking down-hole, inside the clearance.
+    // and towards the right looking down-hole, inside the clearance (in a
+    // vertical hole towards north and east).
     let view = |component: fn(f64, f64) -> f64| -> Vec<Series> {
         let mut series: Vec<Series> = solved
             .iter()
@@ -197,7 +199,7 @@ pub fn plots(case: &Case, soft: &[SoftStringResult], stiff: &[Result<StiffResult
         (
             "stiff_side_view",
             Chart::depth(
-                title("Side view: pipe towards the high side (stiff string)"),
+                title("Side view: pipe towards the high side (north where vertical) (stiff string)"),
                 format!("Offset to the high side ({length_unit})"),
                 format!("MD ({l})"),
                 view(|u, angle| u * angle.cos()),
@@ -206,7 +208,7 @@ pub fn plots(case: &Case, soft: &[SoftStringResult], stiff: &[Result<StiffResult
         (
             "stiff_top_view",
             Chart::depth(
-                title("Top view: pipe towards the right, looking down-hole (stiff string)"),
+                title("Top view: pipe towards the right, looking down-hole (east where vertical) (stiff string)"),
                 format!("Offset to the right ({length_unit})"),
                 format!("MD ({l})"),
                 view(|u, angle| u * angle.sin()),

@@ -166,7 +166,8 @@ pub struct StiffNode {
     /// Offset of the pipe's centre from the hole's, m.
     pub lateral_offset: f64,
     /// Direction of the offset from the high side, clockwise looking
-    /// down-hole, degrees (NaN in a vertical hole or on the axis).
+    /// down-hole, degrees; in a vertical hole, which has no high side, from
+    /// north (towards east at 90°); NaN on the axis.
     pub contact_angle_deg: f64,
     /// The wall touches the pipe here.
     pub in_contact: bool,
@@ -1108,11 +1109,14 @@ impl StiffStringModel {
             .enumerate()
             .map(|(k, node)| {
                 let u = node.e1 * sol.offset[k][0] + node.e2 * sol.offset[k][1];
+                // From the high side; in a vertical hole, which has none,
+                // from north (as a magnetic toolface is read there).
                 let high = (-Vec3::DOWN).reject(node.tangent);
-                let angle = if high.norm() > 1e-9 && u.norm() > 0.0 {
-                    let high = high.normalized();
-                    let right = node.tangent.cross(high);
-                    u.dot(right).atan2(u.dot(high)).to_degrees().rem_euclid(360.0)
+                let reference = if high.norm() > 1e-9 { high } else { Vec3::new(1.0, 0.0, 0.0).reject(node.tangent) };
+                let angle = if reference.norm() > 1e-9 && u.norm() > 0.0 {
+                    let reference = reference.normalized();
+                    let right = node.tangent.cross(reference);
+                    u.dot(right).atan2(u.dot(reference)).to_degrees().rem_euclid(360.0)
                 } else {
                     f64::NAN
                 };
