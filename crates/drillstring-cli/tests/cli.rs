@@ -309,7 +309,19 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
             assert!(["sinusoidal", "helical"].contains(&run["mode"].as_str().unwrap()), "{run}");
         }
         let node = &b["profile"][500];
-        for key in ["md_m", "lateral_offset_m", "in_contact", "clearance_m", "wall_force_node_n", "effective_tension_n"] {
+        for key in [
+            "md_m",
+            "lateral_offset_m",
+            "in_contact",
+            "clearance_m",
+            "wall_force_node_n",
+            "wall_force_n_per_m",
+            "effective_tension_n",
+            "true_tension_n",
+            "bending_stress_pa",
+            "von_mises_pa",
+            "safety_factor",
+        ] {
             assert!(!node[key].is_null(), "{key}");
         }
     }

@@ -566,3 +566,52 @@ fn pipe_in_a_vertical_hole_buckles_from_lubinskis_load() {
         assert!(rel(mean_force, mitchell) < 0.05, "{share} × Lubinski: mean wall force {mean_force} N/m vs r F²/(4EI) {mitchell} N/m");
     }
 }
+
+#[test]
+fn stiff_stresses_come_from_the_beams_own_bending() {
+    // Plain 5-in pipe (no tool joints) picked up through a 3°/30 m build
+    // (300–900 m, then a 60° tangent to 1,500 m), mud 1,198 kg/m³, friction
+    // 0.25, mesh 1 m. In the build's middle (500–700 m) the pipe lies on
+    // the wall with the hole's curvature, so the beam's own bending stress
+    // is E κ OD/2 (within 1.5 %; measured 0.93 % at worst: the nodes carry
+    // the contact, and a node's moment keeps the q h²/12 of its 1 m
+    // elements' load, q = T κ − w sin θ, beside EI κ); the true force is
+    // the effective tension less the pressure-area term
+    // π/4 (p_o OD² − p_i ID²) (10⁻⁹: the same closed form); the wall force
+    // per length is the soft string's |T κ − w sin θ| (2 %; measured
+    // 0.75 %) and von Mises the soft string's at the same MD (2 %; measured
+    // 0.14 %: the soft string's pipe has no joints to magnify its bending).
+    let l = 1500.0;
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (300.0, 0.0, 0.0), (900.0, 60.0, 0.0), (l, 60.0, 0.0)]));
+    let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT)]).unwrap();
+    let fluid = Fluid::uniform(1198.0);
+    let mesh = Mesh::build(&traj, &string, &open_hole(l, 0.25), &fluid, l, &MeshOptions::default()).unwrap();
+    let load = LoadCase::trip_out(0.3);
+    let stiff = StiffStringModel::new(&traj, &mesh).unwrap().solve(&load, &StiffOptions::default()).unwrap();
+    let soft = soft_string::solve(&mesh, &load, &SoftStringOptions { buckling: false, ..SoftStringOptions::default() }).unwrap();
+    let (od, id) = (0.127, 0.108_61);
+    let e_modulus = string.components()[0].spec.material.youngs_modulus;
+    let kappa = 3f64.to_radians() / 30.0;
+    let mut checked = 0;
+    for n in stiff.nodes.iter().filter(|n| n.md > 500.0 && n.md < 700.0) {
+        let k = soft.nodes.partition_point(|s| s.md < n.md - 1e-9);
+        let s = &soft.nodes[k];
+        assert!((s.md - n.md).abs() < 1e-6, "the soft string's node at {} m", n.md);
+        assert!(rel(n.stress.bending, e_modulus * kappa * od / 2.0) < 0.015, "{} m: bending {} Pa", n.md, n.stress.bending);
+        let tvd = wellpath::Trajectory::point_at(&traj, n.md, wellpath::trajectory::Side::Below).unwrap().position.tvd;
+        let (p_i, p_o) = (fluid.inside_pressure(tvd), fluid.annulus_pressure(tvd));
+        let expected_true = n.effective_tension - std::f64::consts::FRAC_PI_4 * (p_o * od * od - p_i * id * id);
+        assert!((n.true_tension - expected_true).abs() < 1e-9 * n.effective_tension.abs(), "{} m: true force {} N", n.md, n.true_tension);
+        assert!(
+            rel(n.wall_force_per_length, s.wall_force_per_length) < 0.02,
+            "{} m: wall force {} vs soft {} N/m",
+            n.md,
+            n.wall_force_per_length,
+            s.wall_force_per_length
+        );
+        assert!(rel(n.stress.von_mises, s.stress.von_mises) < 0.02, "{} m: von Mises {} vs soft {} Pa", n.md, n.stress.von_mises, s.stress.von_mises);
+        assert!(rel(n.stress.safety_factor, string.components()[0].spec.material.yield_strength / n.stress.von_mises) < 1e-12);
+        checked += 1;
+    }
+    assert!(checked > 150, "{checked} nodes checked");
+}

@@ -61,7 +61,11 @@ pub fn operation_json(load: &LoadCase, r: &Result<StiffResult, ModelError>) -> V
             "profile": r.nodes.iter().map(|n| json!({
                 "md_m": n.md, "lateral_offset_m": n.lateral_offset, "contact_angle_deg": n.contact_angle_deg, "clearance_m": n.clearance,
                 "in_contact": n.in_contact, "wall_force_node_n": n.wall_force,
-                "effective_tension_n": n.effective_tension, "torque_n_m": n.torque, "bending_moment_n_m": n.bending_moment,
+                "wall_force_n_per_m": n.wall_force_per_length,
+                "effective_tension_n": n.effective_tension, "true_tension_n": n.true_tension, "torque_n_m": n.torque, "bending_moment_n_m": n.bending_moment,
+                "axial_stress_pa": n.stress.axial, "bending_stress_pa": n.stress.bending, "shear_stress_pa": n.stress.shear,
+                "hoop_stress_pa": n.stress.hoop, "radial_stress_pa": n.stress.radial, "von_mises_pa": n.stress.von_mises,
+                "percent_yield": n.stress.percent_yield, "safety_factor": n.stress.safety_factor,
             })).collect::<Vec<_>>(),
         }),
     };

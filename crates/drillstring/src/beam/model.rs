@@ -11,6 +11,7 @@ use super::lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolu
 use crate::component::ComponentKind;
 use crate::error::ModelError;
 use crate::mesh::Mesh;
+use crate::soft_string::stress::{self, NodeLoads, Section, Stresses};
 use crate::soft_string::{BuckledInterval, LoadCase};
 use wellpath::trajectory::Side;
 use wellpath::{Trajectory, Vec3};
@@ -37,6 +38,9 @@ struct BeamNode {
     /// Friction factors of the hole at the node.
     mu_axial: f64,
     mu_rotational: f64,
+    /// Pressure inside the pipe and in the annulus at the node, Pa.
+    inside_pressure: f64,
+    outside_pressure: f64,
 }
 
 /// One element of the beam.
@@ -48,8 +52,9 @@ struct BeamElement {
     w: f64,
     /// Mass per length of the steel, kg/m.
     mass: f64,
-    /// Section modulus I/c of the outer fibre, m³.
-    section_modulus: f64,
+    /// The steel section (the tool joint's over a tool joint), for stresses
+    /// and the section modulus.
+    section: Section,
     /// Hole curvature vector over the element, 1/m.
     curvature: Vec3,
     tool_joint: bool,
@@ -186,6 +191,17 @@ pub struct StiffNode {
     pub torque: f64,
     /// Bending moment, N·m (magnitude).
     pub bending_moment: f64,
+    /// True axial force, N (tension positive): the effective tension less
+    /// the pressures on the section of the element above the node,
+    /// T − π/4 (p_o OD² − p_i ID²).
+    pub true_tension: f64,
+    /// Wall force per length over the node's share of its elements, N/m.
+    pub wall_force_per_length: f64,
+    /// Stresses from the true force, the beam's own bending moment (no
+    /// magnification: the beam's curvature is its own), the torque and the
+    /// pressures: of whichever section next to the node (pipe body or tool
+    /// joint) has the higher von Mises.
+    pub stress: Stresses,
 }
 
 /// How a stiff-string solve went.
@@ -367,11 +383,18 @@ impl StiffStringModel {
                 (true, Some(tj)) => c.spec.material.youngs_modulus * std::f64::consts::PI / 64.0 * (tj.od.powi(4) - tj.id.powi(4)),
                 _ => c.ei,
             };
-            let od = match (tool_joint, c.spec.tool_joint) {
-                (true, Some(tj)) => tj.od,
-                _ => c.spec.od,
+            let (od, id) = match (tool_joint, c.spec.tool_joint) {
+                (true, Some(tj)) => (tj.od, tj.id),
+                _ => (c.spec.od, c.spec.id),
             };
-            let section_modulus = 2.0 * ei / (c.spec.material.youngs_modulus * od);
+            let section = Section {
+                od,
+                id,
+                inertia: ei / c.spec.material.youngs_modulus,
+                youngs_modulus: c.spec.material.youngs_modulus,
+                yield_strength: c.spec.material.yield_strength,
+                joints: None,
+            };
             let (top, bottom) = (traj.point_at(w[0], Side::Below)?, traj.point_at(w[1], Side::Above)?);
             // An element over a breakpoint of the trajectory (a survey
             // station whose node gave way to a tool joint's end) takes the
@@ -388,7 +411,7 @@ impl StiffStringModel {
                 ei,
                 w: e.w_buoyed,
                 mass: e.w_air / crate::GRAVITY,
-                section_modulus,
+                section,
                 curvature: (top + bottom) * 0.5,
                 tool_joint,
             });
@@ -453,6 +476,8 @@ impl StiffStringModel {
                 contact_radius: radius,
                 mu_axial: mu_a,
                 mu_rotational: mu_r,
+                inside_pressure: mesh.fluid.inside_pressure(p.position.tvd),
+                outside_pressure: mesh.fluid.annulus_pressure(p.position.tvd),
             });
         }
         let mut model = StiffStringModel { connections, nodes, elements, coarse: None };
@@ -475,7 +500,7 @@ impl StiffStringModel {
         let mut keep = vec![0usize];
         for i in 1..n - 1 {
             let (a, b) = (&self.elements[i - 1], &self.elements[i]);
-            let section = a.ei != b.ei || a.w != b.w || a.mass != b.mass || a.tool_joint != b.tool_joint || a.section_modulus != b.section_modulus;
+            let section = a.ei != b.ei || a.w != b.w || a.mass != b.mass || a.tool_joint != b.tool_joint || a.section != b.section;
             let (before, node, after) = (&self.nodes[i - 1], &self.nodes[i], &self.nodes[i + 1]);
             let hole = |p: &BeamNode| (p.clearance, p.contact_radius, p.mu_axial, p.mu_rotational);
             let wall = hole(before) != hole(node) || hole(after) != hole(node);
@@ -655,7 +680,7 @@ impl StiffStringModel {
 
     /// Section modulus I/c of each beam element's outer fibre, m³.
     pub fn element_section_modulus(&self) -> Vec<f64> {
-        self.elements.iter().map(|e| e.section_modulus).collect()
+        self.elements.iter().map(|e| e.section.inertia / (0.5 * e.section.od)).collect()
     }
 
     /// MD of each beam element's middle, m.
@@ -1121,6 +1146,7 @@ impl StiffStringModel {
                     f64::NAN
                 };
                 let f = sol.wall_force[k][0].hypot(sol.wall_force[k][1]);
+                let (true_tension, stress) = self.node_stresses(k, tension[k], torque[k], sol.bending_moment[k]);
                 StiffNode {
                     md: node.md,
                     lateral_offset: u.norm(),
@@ -1133,6 +1159,9 @@ impl StiffStringModel {
                     effective_tension: tension[k],
                     torque: torque[k],
                     bending_moment: sol.bending_moment[k],
+                    true_tension,
+                    wall_force_per_length: f / self.tributary_length(k),
+                    stress,
                 }
             })
             .collect();
@@ -1155,6 +1184,49 @@ impl StiffStringModel {
             buckled,
             solver: report,
         })
+    }
+
+    /// Half the length of the elements next to node `k`, m: the share of
+    /// the string its wall force acts on.
+    fn tributary_length(&self, k: usize) -> f64 {
+        let side = |e: Option<&BeamElement>| e.map_or(0.0, |e| 0.5 * e.length);
+        side(k.checked_sub(1).and_then(|j| self.elements.get(j))) + side(self.elements.get(k))
+    }
+
+    /// The true axial force (N) at node `k` under effective `tension` (N),
+    /// and the stresses there with `torque` (N·m) and the beam's own
+    /// `bending_moment` (N·m): the true force from the pressures on the
+    /// section of the element above (the soft string's convention), the
+    /// stresses of whichever adjacent section (pipe body or tool joint)
+    /// has the higher von Mises, each with its own true force.
+    fn node_stresses(&self, k: usize, tension: f64, torque: f64, bending_moment: f64) -> (f64, Stresses) {
+        let node = &self.nodes[k];
+        let true_force = |s: &Section| tension - std::f64::consts::FRAC_PI_4 * (node.outside_pressure * s.od * s.od - node.inside_pressure * s.id * s.id);
+        let at = |s: &Section| {
+            let loads = NodeLoads {
+                true_tension: true_force(s),
+                effective_tension: tension,
+                torque,
+                // The hole's bending term E κ c of a section without joints
+                // is the beam's own M c / I with κ = M / (EI).
+                curvature: bending_moment / (s.youngs_modulus * s.inertia),
+                inside_pressure: node.inside_pressure,
+                outside_pressure: node.outside_pressure,
+                ..NodeLoads::default()
+            };
+            stress::stresses(s, &loads)
+        };
+        let above = &self.elements[k.saturating_sub(1).min(self.elements.len() - 1)].section;
+        let stress = [k.checked_sub(1), (k < self.elements.len()).then_some(k)]
+            .into_iter()
+            .flatten()
+            .map(|j| at(&self.elements[j].section))
+            .fold(None, |worst: Option<Stresses>, s| match worst {
+                Some(w) if w.von_mises >= s.von_mises => Some(w),
+                _ => Some(s),
+            })
+            .unwrap_or_else(|| at(above));
+        (true_force(above), stress)
     }
 
     /// Where the lateral solution `sol` under `tension` (N) is buckled by

@@ -6,7 +6,7 @@
 //! `docs/soft-string.md`.
 
 /// Inputs describing the pipe at the node.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Section {
     /// Body OD, m.
     pub od: f64,
