@@ -77,27 +77,37 @@ pub fn print_table(case: &Case, results: &[Result<StiffResult, ModelError>], d: 
     let (f, t) = (d.force.0, d.torque.0);
     outln!("stiff string (beam in the hole with wall contact and climbing friction):");
     outln!(
-        "{:<22} {:>10} {:>10} {:>14} {:>16} {:>12}  {}",
+        "{:<22} {:>10} {:>10} {:>14} {:>16} {:>12} {:>14}  {}",
         "operation",
         format!("HL {f}"),
         format!("ST {t}"),
         "contact nodes",
         "outer/Newton it",
         "residual N",
+        format!("min SF @{}", d.length.0),
         format!("buckled by its shape ({})", d.length.0)
     );
     for (op, r) in case.operations.iter().zip(results) {
         match r {
-            Ok(r) => outln!(
-                "{:<22} {:>10.1} {:>10.2} {:>14} {:>16} {:>12.2e}  {}",
-                op.name,
-                d.force(r.hookload),
-                d.torque(r.surface_torque),
-                r.nodes.iter().filter(|n| n.in_contact).count(),
-                format!("{}/{}", r.solver.outer_iterations, r.solver.lateral_iterations),
-                r.solver.residual,
-                super::td::intervals(&r.buckled, d)
-            ),
+            Ok(r) => {
+                // The least safety factor (von Mises against yield) along the string.
+                let worst =
+                    r.nodes.iter().filter(|n| n.stress.safety_factor.is_finite()).min_by(|a, b| a.stress.safety_factor.total_cmp(&b.stress.safety_factor));
+                outln!(
+                    "{:<22} {:>10.1} {:>10.2} {:>14} {:>16} {:>12.2e} {:>14}  {}",
+                    op.name,
+                    d.force(r.hookload),
+                    d.torque(r.surface_torque),
+                    r.nodes.iter().filter(|n| n.in_contact).count(),
+                    format!("{}/{}", r.solver.outer_iterations, r.solver.lateral_iterations),
+                    r.solver.residual,
+                    worst.map_or("-".into(), |n| format!("{:.2} @{:.0}", n.stress.safety_factor, d.len(n.md))),
+                    super::td::intervals(&r.buckled, d)
+                );
+                if let Some(n) = worst.filter(|n| n.stress.safety_factor < 1.0) {
+                    outln!("  warning: {} exceeds yield at {:.0} {} ({:.0}% of yield)", op.name, d.len(n.md), d.length.0, n.stress.percent_yield);
+                }
+            }
             Err(e) => super::print_failed_operation(&op.name, e)?,
         }
     }
