@@ -283,7 +283,7 @@ fn closed_pipe_does_not_panic() {
 
 #[test]
 fn td_runs_the_stiff_string_beside_the_soft_one() {
-    // `--model all`: the stiff operations carry their solver report,
+    // `--model all`: a table of the three models side by side; the stiff operations carry their solver report,
     // per-node offsets and buckled intervals; on this smooth J-well in tension the beam's and the
     // spline stiff string's hookloads are within 3 % of the soft string's.
     let dir = tmp("stiff");
@@ -291,6 +291,12 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
     for f in ["stiff_offset.png", "stiff_wall_force.svg", "stiff_side_view.png", "stiff_top_view.svg"] {
         assert!(dir.join(f).exists(), "{f} written");
     }
+    // The text run: the three models' hookloads and torques in one table.
+    let out = run(&["td", data("small.toml").to_str().unwrap(), "--model", "all", "--no-plots", "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let side_by_side = text.split("models side by side:").nth(1).expect("a side-by-side table");
+    assert!(side_by_side.lines().any(|l| l.starts_with("rotary_drilling") && l.split_whitespace().count() == 7), "{side_by_side}");
     let (soft, stiff) = (v["operations"].as_array().unwrap(), v["stiff_operations"].as_array().unwrap());
     assert_eq!(soft.len(), stiff.len());
     for (a, b) in soft.iter().zip(stiff) {

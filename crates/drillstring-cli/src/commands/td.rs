@@ -374,10 +374,52 @@ pub fn run(a: &TdArgs) -> Result<()> {
     if !stiff_results.is_empty() {
         super::stiff::print_table(&case, &stiff_results, &d)?;
     }
+    if !results.is_empty() && !spline_results.is_empty() && !stiff_results.is_empty() {
+        print_side_by_side(&case, &results, &spline_results, &stiff_results, &d)?;
+    }
     for w in &case.warnings {
         outln!("warning: {w}");
     }
     outln!("profiles, JSON and plots in {}", a.output.out.display());
+    Ok(())
+}
+
+/// `td --model all`: each operation's hookload and surface torque by the
+/// three models in one table (seed 000's model comparison); "locked" where
+/// a model finds the string held, "-" where it did not solve.
+fn print_side_by_side(
+    case: &Case,
+    soft: &[SoftStringResult],
+    spline: &[Result<drillstring::spline_stiff::SplineStiffResult, ModelError>],
+    stiff: &[Result<drillstring::beam::StiffResult, ModelError>],
+    d: &Display,
+) -> Result<()> {
+    let (f, t) = (d.force.0, d.torque.0);
+    let shown = |v: Option<f64>, decimals: usize, locked: bool| match v {
+        Some(v) => format!("{v:.decimals$}"),
+        None if locked => "locked".into(),
+        None => "-".into(),
+    };
+    let other = |r: Result<(f64, f64), &ModelError>| -> [String; 2] {
+        let locked = matches!(r, Err(ModelError::Locked { .. }));
+        let r = r.ok();
+        [shown(r.map(|v| d.force(v.0)), 1, locked), shown(r.map(|v| d.torque(v.1)), 2, locked)]
+    };
+    outln!("models side by side:");
+    outln!("{:<22} {:>30} {:>30}", "", format!("HL {f}"), format!("ST {t}"));
+    let models = format!("{:>9} {:>9} {:>9}", "soft", "spline", "stiff");
+    outln!("{:<22} {:>30} {:>30}", "operation", models, models);
+    for (((op, s), p), b) in case.operations.iter().zip(soft).zip(spline).zip(stiff) {
+        let no_hookload = s.lockup.is_some() && !(s.valid && s.hookload_n >= 0.0);
+        let soft_cells = [
+            shown((!no_hookload).then(|| d.force(s.hookload_n)), 1, s.lockup.is_some()),
+            shown(s.valid.then(|| d.torque(s.surface_torque_n_m)), 2, s.lockup.is_some()),
+        ];
+        let spline_cells = other(p.as_ref().map(|r| (r.hookload, r.surface_torque)));
+        let stiff_cells = other(b.as_ref().map(|r| (r.hookload, r.surface_torque)));
+        let column = |i: usize| format!("{:>9} {:>9} {:>9}", soft_cells[i], spline_cells[i], stiff_cells[i]);
+        outln!("{:<22} {:>30} {:>30}", op.name, column(0), column(1));
+    }
     Ok(())
 }
 
