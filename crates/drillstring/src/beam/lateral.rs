@@ -63,16 +63,31 @@ pub struct LateralOptions {
     pub tolerance: f64,
     /// Newton iterations allowed a stage of the wall's stiffening (default 200).
     pub max_iterations: usize,
-    /// Give up at the first stage that does not converge within its
-    /// iterations (default false: the next, stiffer stage takes over from
-    /// where it stands). For an attempt that only pays when it goes
-    /// through at once (the coarse beam's start).
-    pub stages_must_converge: bool,
+    /// What a stage of the wall's stiffening does when it does not
+    /// converge within its iterations (default: the next, stiffer stage
+    /// takes over from where it stands).
+    pub stage_shortfall: StageShortfall,
+}
+
+/// What a lateral solve does when a stage of the wall's stiffening runs out
+/// of iterations without converging.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StageShortfall {
+    /// The next, stiffer stage takes over from where it stands.
+    Continue,
+    /// The solve gives up: for an attempt that only pays when it goes
+    /// through at once (the coarse beam's warm solves on bottom).
+    GiveUp,
+    /// The solve gives up at any stage but the softest, which only finds
+    /// which nodes touch: a compressed lateral's buckled shape forms there
+    /// from a straight start and may settle only in the next stage (the
+    /// coarse beam's cold start on bottom).
+    GiveUpPastTheSoftest,
 }
 
 impl Default for LateralOptions {
     fn default() -> Self {
-        LateralOptions { penalty_factor: 1e4, tolerance: 1e-9, max_iterations: 200, stages_must_converge: false }
+        LateralOptions { penalty_factor: 1e4, tolerance: 1e-9, max_iterations: 200, stage_shortfall: StageShortfall::Continue }
     }
 }
 
@@ -417,7 +432,7 @@ impl LateralProblem {
         for &(stages, dt, budget) in warm.iter().chain(&[(STIFFENING_STAGES, first_dt, usize::MAX)]) {
             sys.x.clone_from(&x0);
             let (its, res) =
-                self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, dt, sys.tol, options.max_iterations.min(budget), options.stages_must_converge);
+                self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, dt, sys.tol, options.max_iterations.min(budget), options.stage_shortfall);
             iterations += its;
             if res <= sys.tol || stages == STIFFENING_STAGES {
                 return self.finish(&sys, iterations, res);
@@ -679,7 +694,7 @@ impl LateralProblem {
         dt_start: f64,
         tol: f64,
         max_iterations: usize,
-        stages_must_converge: bool,
+        shortfall: StageShortfall,
     ) -> (usize, f64) {
         let n = x.len();
         let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
@@ -781,7 +796,12 @@ impl LateralProblem {
                 r = r_trial;
                 e0 = e1;
             }
-            if stages_must_converge && res > stage_tol {
+            let gives_up = match shortfall {
+                StageShortfall::Continue => false,
+                StageShortfall::GiveUp => true,
+                StageShortfall::GiveUpPastTheSoftest => stage < stages,
+            };
+            if gives_up && res > stage_tol {
                 break;
             }
         }

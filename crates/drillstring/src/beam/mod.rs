@@ -16,5 +16,5 @@ pub mod lateral;
 pub mod model;
 
 pub use dynamic::{reference_frequency, DynamicOptions, DynamicReport, LateralStepper, StepReport, Tangential};
-pub use lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState};
+pub use lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState, StageShortfall};
 pub use model::{Route, SolverReport, StiffNode, StiffOptions, StiffResult, StiffStringModel, TensionUpdate, WallClimbing};

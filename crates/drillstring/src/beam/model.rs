@@ -7,7 +7,7 @@
 use super::buckled::{self, ShapeSample};
 use super::coupled::{self, AxialBalance};
 use super::dynamic::DynamicOptions;
-use super::lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState};
+use super::lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState, StageShortfall};
 use crate::component::ComponentKind;
 use crate::error::ModelError;
 use crate::mesh::Mesh;
@@ -76,6 +76,13 @@ const COARSE_SPACING: f64 = 4.0;
 /// Newton iterations a stage of the coarse model's lateral solve may take
 /// (it saves time only when it goes through at once).
 const COARSE_STAGE_BUDGET: usize = 60;
+
+/// Newton iterations a stage of the coarse model's first lateral solve on
+/// bottom may take, its softest stage allowed to run out (from the guess,
+/// where a compressed lateral's buckled shape forms: the example's rotary
+/// drilling's coarse start goes through in 187 steps, and the full beam
+/// then needs 76 instead of 384 from the guess).
+const COARSE_COLD_BUDGET: usize = 100;
 
 /// Axial tolerance of the coarse model's outer iteration, relative to the
 /// string's weight (the full solve's is 10⁻⁸ by default): the example's
@@ -728,7 +735,7 @@ impl StiffStringModel {
     pub fn solve_from(&self, load: &LoadCase, options: &StiffOptions, route: Route, previous: Option<&StiffResult>) -> Result<StiffResult, ModelError> {
         let rotating = load.rpm != 0.0 && route == Route::Direct;
         let climbs = |o: &StiffOptions| rotating && o.wall_climbing != WallClimbing::Nowhere;
-        let (mut messages, mut spent) = match self.solve_started(load, options, route, previous, climbs(options)) {
+        let (mut messages, mut spent) = match self.solve_started(load, options, route, previous, climbs(options), None) {
             Err(ModelError::NotConverged { message, iterations, .. }) if route == Route::Direct => (vec![message], iterations),
             other => return other,
         };
@@ -747,7 +754,7 @@ impl StiffStringModel {
             let attempt = if continued {
                 self.solve_wob_continued(load, &attempt_options, previous)
             } else {
-                self.solve_started(load, &attempt_options, route, previous, climbs(&attempt_options))
+                self.solve_started(load, &attempt_options, route, previous, climbs(&attempt_options), None)
             };
             match attempt {
                 Ok(mut r) => {
@@ -779,7 +786,7 @@ impl StiffStringModel {
             let next = (share + step).min(1.0);
             let partial = LoadCase { wob: load.wob * next, bit_torque: load.bit_torque * next, ..load.clone() };
             steps += 1;
-            match self.solve_started(&partial, options, Route::Direct, reached.as_ref().or(previous), true) {
+            match self.solve_started(&partial, options, Route::Direct, reached.as_ref().or(previous), true, None) {
                 Ok(mut r) if next >= 1.0 => {
                     r.solver.wob_steps = steps;
                     r.solver.lateral_iterations += spent;
@@ -853,7 +860,8 @@ impl StiffStringModel {
     /// [`StiffStringModel::solve_from`]; with `first_failure_ends`, the
     /// first lateral solve that fails ends it (no continuation in the axial
     /// load: the coarse model's attempt, which only saves time when it
-    /// goes through at once).
+    /// goes through at once). `first_lateral`, when given, are the settings
+    /// of the first lateral solve instead of `options.lateral`.
     fn solve_started(
         &self,
         load: &LoadCase,
@@ -861,6 +869,7 @@ impl StiffStringModel {
         route: Route,
         previous: Option<&StiffResult>,
         first_failure_ends: bool,
+        first_lateral: Option<&LateralOptions>,
     ) -> Result<StiffResult, ModelError> {
         load.validate()?;
         // Without a neighbouring solution, the coarse model's (when it
@@ -869,15 +878,16 @@ impl StiffStringModel {
         let (coarse, coarse_failure) = match (previous, &self.coarse, route) {
             (None, Some(coarse), Route::Direct) => {
                 let quick = StiffOptions {
-                    // On bottom, where the coarse attempt mostly fails on
-                    // the compressed BHA (300 wasted steps on the example's
-                    // rotary drilling), it gives up at its first stage that
-                    // does not converge; off bottom a stage that runs out
-                    // is often followed by ones that converge (the rotating
-                    // trips' coarse starts).
+                    // On bottom the coarse attempt's lateral solves after
+                    // the first (warm, under a more compressed tension,
+                    // where they mostly fail on the buckling lateral: 300
+                    // wasted steps on the example's rotary drilling) give up
+                    // at their first stage that does not converge; off
+                    // bottom a stage that runs out is often followed by
+                    // ones that converge (the rotating trips' coarse starts).
                     lateral: LateralOptions {
                         max_iterations: options.lateral.max_iterations.min(COARSE_STAGE_BUDGET),
-                        stages_must_converge: load.wob > 0.0,
+                        stage_shortfall: if load.wob > 0.0 { StageShortfall::GiveUp } else { StageShortfall::Continue },
                         ..options.lateral
                     },
                     // Only a start: its outer iteration need not reach
@@ -886,7 +896,15 @@ impl StiffStringModel {
                     tolerance: options.tolerance.max(COARSE_TOLERANCE),
                     ..*options
                 };
-                match coarse.solve_started(load, &quick, route, None, true) {
+                // On bottom its first lateral solve, from the guess, has a
+                // larger budget and lets its softest stage run out: the
+                // buckled lateral's shape forms there (COARSE_COLD_BUDGET).
+                let cold = LateralOptions {
+                    max_iterations: options.lateral.max_iterations.min(COARSE_COLD_BUDGET),
+                    stage_shortfall: StageShortfall::GiveUpPastTheSoftest,
+                    ..options.lateral
+                };
+                match coarse.solve_started(load, &quick, route, None, true, (load.wob > 0.0).then_some(&cold)) {
                     Ok(r) => (Some(r), None),
                     Err(ModelError::NotConverged { iterations, .. }) => (None, Some(iterations)),
                     Err(_) => (None, None),
@@ -1021,10 +1039,11 @@ impl StiffStringModel {
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
             let problem = self.lateral(load, &tension, options.wall_climbing);
+            let lateral = first_lateral.filter(|_| report.outer_iterations == 1).unwrap_or(&options.lateral);
             let sol = match route {
                 Route::Direct => match start.as_deref() {
-                    Some(rough) if !start_is_near => problem.solve_from_rough(rough, &options.lateral),
-                    near => problem.solve(near, &options.lateral),
+                    Some(rough) if !start_is_near => problem.solve_from_rough(rough, lateral),
+                    near => problem.solve(near, lateral),
                 },
                 Route::TimeIntegration(dynamic) => {
                     let (sol, step) = problem.settle(start.as_deref(), &mass, &dynamic);
