@@ -1220,7 +1220,7 @@ impl StiffStringModel {
     /// has the higher von Mises, each with its own true force.
     fn node_stresses(&self, k: usize, tension: f64, torque: f64, bending_moment: f64) -> (f64, Stresses) {
         let node = &self.nodes[k];
-        let true_force = |s: &Section| tension - std::f64::consts::FRAC_PI_4 * (node.outside_pressure * s.od * s.od - node.inside_pressure * s.id * s.id);
+        let true_force = |s: &Section| s.true_force(tension, node.inside_pressure, node.outside_pressure);
         let at = |s: &Section| {
             let loads = NodeLoads {
                 true_tension: true_force(s),

@@ -106,8 +106,7 @@ impl SoftStringModel<'_> {
                 let section = self.section(e);
                 let (p_in, p_out) = (mesh.fluid.inside_pressure(tvd), mesh.fluid.annulus_pressure(tvd));
                 // True force from the body's own pressure areas at the node.
-                let quarter_pi = std::f64::consts::FRAC_PI_4;
-                let f_true = f - quarter_pi * (p_out * section.od * section.od - p_in * section.id * section.id);
+                let f_true = section.true_force(f, p_in, p_out);
                 let hot = if i == 0 { &self.prep[0].top } else { &self.prep[i - 1].bottom };
                 let clearance = e.buckling_clearance(self.options.clearance);
                 let t = mesh.nodes[end.node].tangent;

@@ -28,6 +28,13 @@ impl Section {
     pub fn area(&self) -> f64 {
         std::f64::consts::PI / 4.0 * (self.od * self.od - self.id * self.id)
     }
+
+    /// True axial force (N) of the section under `effective_tension` (N)
+    /// with `inside_pressure` and `outside_pressure` (Pa) on its own
+    /// pressure areas: T − π/4 (p_o OD² − p_i ID²).
+    pub fn true_force(&self, effective_tension: f64, inside_pressure: f64, outside_pressure: f64) -> f64 {
+        effective_tension - std::f64::consts::FRAC_PI_4 * (outside_pressure * self.od * self.od - inside_pressure * self.id * self.id)
+    }
 }
 
 /// Loads at a node.
