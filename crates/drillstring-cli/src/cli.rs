@@ -575,9 +575,10 @@ pub struct BroomstickArgs {
     /// Worker threads, 1 to 1024 (default: all cores).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024))]
     pub threads: Option<u16>,
-    /// Which model: the soft string (default) or the stiff string (each
-    /// depth's solve started from the last depth's; slow: seconds a solve on
-    /// a long string).
+    /// Which model: the soft string (default) or the stiff string (at each
+    /// depth the first friction pair solved cold, each further pair started
+    /// from the last pair's solution on the same beam; slow: a fraction of
+    /// a second to seconds a solve on a long string).
     #[arg(long, value_enum, default_value_t = BroomstickModel::Soft)]
     pub model: BroomstickModel,
     /// Output options.

@@ -360,8 +360,8 @@ fn a_model_beside_the_soft_string_reports_a_lock_up_as_locked() {
 
 #[test]
 fn stiff_broomstick_follows_the_soft_one() {
-    // `broomstick --model stiff` on the small J-well every 500 m: each depth
-    // warm-started from the last; where the stiff string solved (or locked),
+    // `broomstick --model stiff` on the small J-well every 500 m: each
+    // friction pair warm-started from the last at the same depth; where the stiff string solved (or locked),
     // its hookload is within 3 % of the soft string's (smooth well, pipe in
     // tension or lightly compressed), every other point said to be unsolved.
     let dir = tmp("stiff-broomstick");
