@@ -568,6 +568,39 @@ fn pipe_in_a_vertical_hole_buckles_from_lubinskis_load() {
 }
 
 #[test]
+fn rotating_pipe_buckled_in_a_vertical_hole_has_nothing_to_climb_against() {
+    // Rotating pipe climbs the wall until the friction's tangential push
+    // μ F balances the load across the hole that holds it to one side. A
+    // straight vertical hole has none (no weight across it, no bend): the
+    // helically buckled pipe presses by its own bending, which turns with
+    // the contact, so a climb there has nothing fixed to balance it and no
+    // static balance exists with it. 1,000 m of plain 5-in pipe, vertical
+    // 8.5-in hole, friction 0.25, rotary drilling at 10 × Lubinski's load:
+    // the solve goes through at its first attempt (the climb asked for
+    // everywhere, no fallback: 25 Newton steps and 40 on the coarse beam;
+    // until 2026-12-22 the climb was kept in the vertical hole, that
+    // attempt failed after 1,200 steps and the one with the climb where
+    // unbuckled went through, 1,252 steps in all), the pipe on the wall,
+    // and its answer is the one without the climb to 10⁻⁹ (the same
+    // balance).
+    let l = 1000.0;
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (l, 0.0, 0.0)]));
+    let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT)]).unwrap();
+    let mesh = Mesh::build(&traj, &string, &open_hole(l, 0.25), &Fluid::uniform(1198.0), l, &MeshOptions::default()).unwrap();
+    let (ei, w) = (mesh.elements[0].ei, mesh.elements[0].w_buoyed);
+    let lubinski = 1.94 * (ei * w * w).cbrt();
+    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let load = LoadCase::rotary_drilling(10.0 * lubinski, 2000.0, 100.0, 0.005);
+    let climbing = model.solve(&load, &StiffOptions::default()).unwrap();
+    assert_eq!(climbing.solver.wall_climbing, WallClimbing::Everywhere, "{:?}", climbing.solver);
+    assert!(climbing.nodes.iter().filter(|n| n.in_contact).count() > 50, "the buckled pipe lies on the wall");
+    assert!(climbing.surface_torque > 2000.0 * 1.01, "the wall's friction adds torque: {} N·m", climbing.surface_torque);
+    let plain = model.solve(&load, &StiffOptions { wall_climbing: WallClimbing::Nowhere, ..StiffOptions::default() }).unwrap();
+    assert!(rel(climbing.hookload, plain.hookload) < 1e-9, "hookload {} vs {} N", climbing.hookload, plain.hookload);
+    assert!(rel(climbing.surface_torque, plain.surface_torque) < 1e-9, "torque {} vs {} N·m", climbing.surface_torque, plain.surface_torque);
+}
+
+#[test]
 fn stiff_stresses_come_from_the_beams_own_bending() {
     // Plain 5-in pipe (no tool joints) picked up through a 3°/30 m build
     // (300–900 m, then a 60° tangent to 1,500 m), mud 1,198 kg/m³, friction

@@ -284,7 +284,7 @@ const SEEDED_EULER_SHARE: f64 = 0.7;
 
 /// A node whose load across the hole is below this share of the largest
 /// node's is taken to have none (a vertical hole's round-off) by the guess.
-const UNLOADED_SHARE: f64 = 1e-9;
+pub(super) const UNLOADED_SHARE: f64 = 1e-9;
 
 /// Half-width of the window over which the starting guess takes the
 /// smallest clearance, m (about a joint of pipe).

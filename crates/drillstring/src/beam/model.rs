@@ -7,7 +7,7 @@
 use super::buckled::{self, ShapeSample};
 use super::coupled::{self, AxialBalance};
 use super::dynamic::DynamicOptions;
-use super::lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState, StageShortfall};
+use super::lateral::{LateralElement, LateralOptions, LateralProblem, LateralSolution, NodeState, StageShortfall, UNLOADED_SHARE};
 use crate::component::ComponentKind;
 use crate::error::ModelError;
 use crate::mesh::Mesh;
@@ -585,22 +585,44 @@ impl StiffStringModel {
         self.elements.is_empty()
     }
 
+    /// Per node: the soft string's load across the hole under the node
+    /// tensions `tension` (N), |w⊥ + T κ| over the node's share of its two
+    /// elements, N.
+    fn loads_across_the_hole(&self, tension: &[f64]) -> Vec<f64> {
+        (0..self.nodes.len())
+            .map(|k| {
+                let share = |e: Option<&BeamElement>| {
+                    e.map_or(Vec3::new(0.0, 0.0, 0.0), |e| ((Vec3::DOWN * e.w).reject(self.nodes[k].tangent) + e.curvature * tension[k]) * (0.5 * e.length))
+                };
+                (share(k.checked_sub(1).map(|j| &self.elements[j])) + share(self.elements.get(k))).norm()
+            })
+            .collect()
+    }
+
     /// The lateral problem of `load` under the node tensions `tension`,
-    /// with the rotating pipe's climb up the wall where `climbing` keeps it.
+    /// with the rotating pipe's climb up the wall where `climbing` keeps it
+    /// and the hole gives it something to climb against: a node with no
+    /// load across the hole (a straight vertical hole's: no weight across
+    /// it, no bend) touches the wall only by the pipe's own bending, which
+    /// turns with the contact, so the climb's friction would have nothing
+    /// fixed to balance it (`docs/stiff-string.md`).
     fn lateral(&self, load: &LoadCase, tension: &[f64], climbing: WallClimbing) -> LateralProblem {
         let buckled = self.sinusoidally_buckled(tension);
+        let across = self.loads_across_the_hole(tension);
+        // Loads below a share of an element's weight are round-off.
+        let unloaded = UNLOADED_SHARE * self.elements.iter().fold(0.0f64, |m, e| m.max(e.w.abs() * e.length));
         // Rotating pipe: the rotational friction's share of the sliding velocity.
         let share: Vec<f64> = self
             .nodes
             .iter()
-            .zip(&buckled)
-            .map(|(n, &b)| {
+            .zip(buckled.iter().zip(&across))
+            .map(|(n, (&b, &q))| {
                 let climbs = match climbing {
                     WallClimbing::Everywhere => true,
                     WallClimbing::WhereUnbuckled => !b,
                     WallClimbing::Nowhere => false,
                 };
-                if climbs && n.contact_radius > 0.0 {
+                if climbs && q > unloaded && n.contact_radius > 0.0 {
                     load.friction_split(n.contact_radius).1 / n.contact_radius
                 } else {
                     0.0
@@ -943,14 +965,7 @@ impl StiffStringModel {
         let frictionless = tension.clone();
         let sweeps = if load.wob > 0.0 { 0 } else { SOFT_START_SWEEPS };
         for _ in 0..sweeps {
-            let wall: Vec<f64> = (0..n)
-                .map(|k| {
-                    let share = |e: Option<&BeamElement>| {
-                        e.map_or(Vec3::new(0.0, 0.0, 0.0), |e| ((Vec3::DOWN * e.w).reject(self.nodes[k].tangent) + e.curvature * tension[k]) * (0.5 * e.length))
-                    };
-                    (share(k.checked_sub(1).map(|j| &self.elements[j])) + share(self.elements.get(k))).norm()
-                })
-                .collect();
+            let wall = self.loads_across_the_hole(&tension);
             march(&wall, &mut tension, &mut torque);
         }
         // The coarse solution's tension, where there is one, is nearer.
