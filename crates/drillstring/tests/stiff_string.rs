@@ -526,6 +526,18 @@ fn stiff_solution_reports_where_its_own_shape_is_buckled() {
     assert!(covered >= 0.95 * length(&soft.buckled), "{covered:.0} of {:.0} m", length(&soft.buckled));
 }
 
+/// `l` m of plain 5-in drill pipe in a straight vertical 8.5-in open hole
+/// with friction `mu`, mud 1,198 kg/m³, the bit at the bottom: its stiff
+/// model, its EI (N·m²) and Lubinski's critical load 1.94 (EI w²)^⅓ (N) of
+/// its buoyed weight w.
+fn plain_pipe_in_a_vertical_hole(l: f64, mu: f64) -> (StiffStringModel, f64, f64) {
+    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (l, 0.0, 0.0)]));
+    let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT)]).unwrap();
+    let mesh = Mesh::build(&traj, &string, &open_hole(l, mu), &Fluid::uniform(1198.0), l, &MeshOptions::default()).unwrap();
+    let (ei, w) = (mesh.elements[0].ei, mesh.elements[0].w_buoyed);
+    (StiffStringModel::new(&traj, &mesh).unwrap(), ei, 1.94 * (ei * w * w).cbrt())
+}
+
 #[test]
 fn pipe_in_a_vertical_hole_buckles_from_lubinskis_load() {
     // A straight vertical hole has no load across it: compressed pipe on
@@ -541,13 +553,8 @@ fn pipe_in_a_vertical_hole_buckles_from_lubinskis_load() {
     // (measured 0.990 of it at both), its contact angle, read from north
     // where there is no high side, round every quadrant.
     let l = 1000.0;
-    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (l, 0.0, 0.0)]));
-    let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT)]).unwrap();
-    let mesh = Mesh::build(&traj, &string, &open_hole(l, 0.0), &Fluid::uniform(1198.0), l, &MeshOptions::default()).unwrap();
-    let (ei, w) = (mesh.elements[0].ei, mesh.elements[0].w_buoyed);
+    let (model, ei, lubinski) = plain_pipe_in_a_vertical_hole(l, 0.0);
     let r = (0.2159 - 0.127) / 2.0;
-    let lubinski = 1.94 * (ei * w * w).cbrt();
-    let model = StiffStringModel::new(&traj, &mesh).unwrap();
     let solve = |share: f64| model.solve(&LoadCase::slide_drilling(share * lubinski, 0.0, 0.001), &StiffOptions::default()).unwrap();
     let contacts = |res: &StiffResult| res.nodes.iter().filter(|n| n.in_contact).count();
     assert_eq!(contacts(&solve(0.9)), 0, "below Lubinski's load the pipe keeps to the axis");
@@ -583,13 +590,7 @@ fn rotating_pipe_buckled_in_a_vertical_hole_has_nothing_to_climb_against() {
     // unbuckled went through, 1,252 steps in all), the pipe on the wall,
     // and its answer is the one without the climb to 10⁻⁹ (the same
     // balance).
-    let l = 1000.0;
-    let traj = MinCurve::new(&survey(&[(0.0, 0.0, 0.0), (l, 0.0, 0.0)]));
-    let string = DrillString::new(vec![ComponentSpec::pipe(ComponentKind::DrillPipe, "DP", 0.127, 0.108_61, l, DP_WEIGHT)]).unwrap();
-    let mesh = Mesh::build(&traj, &string, &open_hole(l, 0.25), &Fluid::uniform(1198.0), l, &MeshOptions::default()).unwrap();
-    let (ei, w) = (mesh.elements[0].ei, mesh.elements[0].w_buoyed);
-    let lubinski = 1.94 * (ei * w * w).cbrt();
-    let model = StiffStringModel::new(&traj, &mesh).unwrap();
+    let (model, _, lubinski) = plain_pipe_in_a_vertical_hole(1000.0, 0.25);
     let load = LoadCase::rotary_drilling(10.0 * lubinski, 2000.0, 100.0, 0.005);
     let climbing = model.solve(&load, &StiffOptions::default()).unwrap();
     assert_eq!(climbing.solver.wall_climbing, WallClimbing::Everywhere, "{:?}", climbing.solver);
