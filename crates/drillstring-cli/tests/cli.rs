@@ -297,10 +297,17 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
     let text = String::from_utf8_lossy(&out.stdout);
     let side_by_side = text.split("models side by side:").nth(1).expect("a side-by-side table");
     assert!(side_by_side.lines().any(|l| l.starts_with("rotary_drilling") && l.split_whitespace().count() == 7), "{side_by_side}");
-    let (soft, stiff) = (v["operations"].as_array().unwrap(), v["stiff_operations"].as_array().unwrap());
+    // One `operations` array, every entry tagged with its model: the soft
+    // string's, then the stiff string's, then the spline stiff string's.
+    let of_model = |m: &str| v["operations"].as_array().unwrap().iter().filter(|o| o["model"] == m).cloned().collect::<Vec<_>>();
+    let (soft, stiff) = (of_model("soft"), of_model("stiff"));
+    assert_eq!(v["operations"].as_array().unwrap().len(), 3 * soft.len());
     assert_eq!(soft.len(), stiff.len());
-    for (a, b) in soft.iter().zip(stiff) {
-        assert_eq!(b["model"], "stiff");
+    for op in v["operations"].as_array().unwrap() {
+        assert!(!op["solver"]["converged"].is_null(), "{} ({}): its solver's report", op["name"], op["model"]);
+    }
+    for (a, b) in soft.iter().zip(&stiff) {
+        assert!(b["bit_side_force_n"].as_f64().is_some(), "{}", b["name"]);
         assert_eq!(b["locked"], false);
         assert_eq!(b["solver"]["converged"], true, "{}", b["solver"]);
         let (ha, hb) = (a["hookload_n"].as_f64().unwrap(), b["hookload_n"].as_f64().unwrap());
@@ -331,10 +338,9 @@ fn td_runs_the_stiff_string_beside_the_soft_one() {
             assert!(!node[key].is_null(), "{key}");
         }
     }
-    let spline = v["spline_stiff_operations"].as_array().unwrap();
+    let spline = of_model("spline-stiff");
     assert_eq!(soft.len(), spline.len());
-    for (a, c) in soft.iter().zip(spline) {
-        assert_eq!(c["model"], "spline-stiff");
+    for (a, c) in soft.iter().zip(&spline) {
         assert_eq!(c["locked"], false);
         let (ha, hc) = (a["hookload_n"].as_f64().unwrap(), c["hookload_n"].as_f64().unwrap());
         assert!((ha - hc).abs() < 0.03 * ha, "{}: soft {ha} N, spline stiff {hc} N", a["name"]);
@@ -348,12 +354,12 @@ fn a_model_beside_the_soft_string_reports_a_lock_up_as_locked() {
     // surface to push (−217 kN): locked, with no hookload, as the soft one.
     let dir = tmp("spline-locked");
     let v = json(&run(&["td", "--example", "--model", "spline-stiff", "--json", "--no-plots", "--out", dir.to_str().unwrap()]));
-    let by_kind = |list: &str, kind: &str| v[list].as_array().unwrap().iter().find(|o| o["kind"] == kind).unwrap().clone();
-    let sliding = by_kind("spline_stiff_operations", "slide_drilling");
+    let by_kind = |model: &str, kind: &str| v["operations"].as_array().unwrap().iter().find(|o| o["model"] == model && o["kind"] == kind).unwrap().clone();
+    let sliding = by_kind("spline-stiff", "slide_drilling");
     assert_eq!(sliding["locked"], true, "{sliding}");
     assert!(sliding["hookload_n"].is_null());
     assert_eq!(sliding["solver"]["converged"], false);
-    let pickup = by_kind("spline_stiff_operations", "trip_out");
+    let pickup = by_kind("spline-stiff", "trip_out");
     assert_eq!(pickup["locked"], false);
     assert!(pickup["hookload_n"].as_f64().unwrap() > 0.0);
 }
@@ -1042,7 +1048,9 @@ fn simulate_full_model_settles_to_the_stiff_string() {
     let out = run(&["td", case.to_str().unwrap(), "--model", "stiff", "--json", "--no-plots", "--out", dir.join("td").to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let td: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let stiff = td["stiff_operations"].as_array().unwrap().iter().find(|o| o["kind"] == "rotate_off_bottom").unwrap()["surface_torque_n_m"].as_f64().unwrap();
+    let stiff = td["operations"].as_array().unwrap().iter().find(|o| o["model"] == "stiff" && o["kind"] == "rotate_off_bottom").unwrap()["surface_torque_n_m"]
+        .as_f64()
+        .unwrap();
     let out_dir = dir.join("simulate");
     let sn = ["--sn-m", "5", "--sn-c-mpa", "1e16", "--endurance-mpa", "2"];
     let out = run(&[

@@ -32,6 +32,11 @@ pub fn result_json(case: &Case, r: &SoftStringResult) -> Value {
         "name": r.load.name,
         "model": "soft",
         "valid": r.valid,
+        // The soft string is no iterative solve: a march from the bit (a
+        // fixed-point iteration within an element only where the pipe may be
+        // helically buckled); it has no bending, so no point force at the
+        // bit (its wall contact is per length).
+        "solver": {"method": "axial force and torque marched element by element from the bit", "converged": r.valid},
         "locked": r.lockup.is_some(),
         "kind": r.load.kind.name(),
         "hookload_n": readable.then_some(r.hookload_n),
@@ -168,19 +173,24 @@ struct OperationDoc<'a> {
     profile: Profile<'a>,
 }
 
+/// One entry of `td.json`'s `operations`: the soft string's (its profile
+/// streamed from the results) or a model's beside it (built whole).
+#[derive(Serialize)]
+#[serde(untagged)]
+enum OperationEntry<'a> {
+    Soft(OperationDoc<'a>),
+    Beside(Value),
+}
+
 /// The whole `td.json` document.
 #[derive(Serialize)]
 struct TdDoc<'a> {
     #[serde(flatten)]
     head: Value,
-    /// The soft string's operations.
-    operations: Vec<OperationDoc<'a>>,
-    /// The stiff string's operations (`--model stiff|all`).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    stiff_operations: Vec<Value>,
-    /// The spline stiff string's operations (`--model spline-stiff|all`).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    spline_stiff_operations: Vec<Value>,
+    /// Every model's operations, each with its `model` ("soft", "stiff",
+    /// "spline-stiff"): the soft string's first, in the case's order, then
+    /// the stiff string's, then the spline stiff string's.
+    operations: Vec<OperationEntry<'a>>,
 }
 
 /// JSON of buckled intervals (MDs in m, the mode by name).
@@ -225,9 +235,12 @@ pub fn run(a: &TdArgs) -> Result<()> {
             "buckling_clearance": case.soft.clearance.name(),
             "warnings": case.warnings,
         }),
-        operations: results.iter().map(|r| OperationDoc { summary: result_json(&case, r), profile: Profile { case: &case, nodes: &r.nodes } }).collect(),
-        stiff_operations: case.operations.iter().zip(&stiff_results).map(|(op, r)| super::stiff::operation_json(op, r)).collect(),
-        spline_stiff_operations: case.operations.iter().zip(&spline_results).map(|(op, r)| super::spline_stiff::operation_json(op, r)).collect(),
+        operations: results
+            .iter()
+            .map(|r| OperationEntry::Soft(OperationDoc { summary: result_json(&case, r), profile: Profile { case: &case, nodes: &r.nodes } }))
+            .chain(case.operations.iter().zip(&stiff_results).map(|(op, r)| OperationEntry::Beside(super::stiff::operation_json(op, r))))
+            .chain(case.operations.iter().zip(&spline_results).map(|(op, r)| OperationEntry::Beside(super::spline_stiff::operation_json(op, r))))
+            .collect(),
     };
     out_dir(&a.output.out)?;
     write_streamed(&a.output.out.join("td.json"), |w| serde_json::to_writer(w, &doc).map_err(std::io::Error::other))?;
