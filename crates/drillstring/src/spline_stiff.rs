@@ -53,6 +53,11 @@ pub struct SplineStiffResult {
     pub surface_torque: f64,
     /// Largest change of the axial force in the last local iteration over all nodes, N.
     pub residual: f64,
+    /// Most local iterations any node took.
+    pub iterations: usize,
+    /// Every node's local iteration met its tolerance (10⁻¹² of its
+    /// tension) within its budget.
+    pub converged: bool,
 }
 
 /// Local iterations allowed at a node.
@@ -83,7 +88,7 @@ pub fn solve(traj: &dyn Trajectory, mesh: &Mesh, load: &LoadCase, block_weight: 
     }
     // n⊥ at a midpoint under torque m: −EI (κ² t + t″) + m t × t′.
     let shear = |mid: &Mid, m: f64| mid.t * (-mid.ei * mid.k.dot(mid.k)) - mid.k_prime * mid.ei + mid.t.cross(mid.k) * m;
-    let (mut out, mut residual) = (vec![None; n], 0.0f64);
+    let (mut out, mut residual, mut iterations, mut converged) = (vec![None; n], 0.0f64, 0, true);
     // Internal force and torque below the current cell: at the bit, the WOB
     // along the axis (no shear) and the bit torque.
     let zero = Vec3::new(0.0, 0.0, 0.0);
@@ -110,8 +115,9 @@ pub fn solve(traj: &dyn Trajectory, mesh: &Mesh, load: &LoadCase, block_weight: 
         // The shear above (none at surface: the string leaves along the axis).
         let shear_above = |m: f64| i.checked_sub(1).map_or(zero, |k| shear(&mids[k], m));
         let (mut tension, mut torque, mut wall) = (tension_below + axial_weight, torque_below, zero);
-        let mut change = f64::INFINITY;
-        for _ in 0..NODE_ITERATIONS {
+        let (mut change, mut met) = (f64::INFINITY, false);
+        for iteration in 1..=NODE_ITERATIONS {
+            iterations = iterations.max(iteration);
             let s = shear_above(torque);
             wall = kappa * (-(tension * h_up + tension_below * h_down)) + (s - shear_below).reject(t) - lateral_weight;
             let f = wall.norm();
@@ -120,10 +126,12 @@ pub fn solve(traj: &dyn Trajectory, mesh: &Mesh, load: &LoadCase, block_weight: 
             change = (new_tension - tension).abs();
             tension = new_tension;
             if change <= 1e-12 * tension.abs().max(1.0) {
+                met = true;
                 break;
             }
         }
         residual = residual.max(change);
+        converged &= met;
         // At the node: between the cell's ends (the ends themselves at the string's ends).
         let node_tension = match (i == 0, i + 1 == n) {
             (true, _) => tension,
@@ -152,5 +160,5 @@ pub fn solve(traj: &dyn Trajectory, mesh: &Mesh, load: &LoadCase, block_weight: 
             message: format!("the wall's friction holds the string (the hookload would be {:.1} kN: the surface would have to push)", hookload / 1e3),
         });
     }
-    Ok(SplineStiffResult { hookload, surface_torque: nodes[0].torque, nodes, residual })
+    Ok(SplineStiffResult { hookload, surface_torque: nodes[0].torque, nodes, residual, iterations, converged })
 }

@@ -60,6 +60,8 @@ fn helix_wall_force_is_the_frenet_closed_form() {
     let (wob, torque) = (50e3, 10e3);
     let load = LoadCase::rotary_drilling(wob, torque, 60.0, 0.005);
     let r = spline_stiff::solve(&traj, &mesh, &load, 0.0).unwrap();
+    // Every node's local iteration met its 10⁻¹² tolerance, and said so.
+    assert!(r.converged && r.iterations >= 2 && r.residual <= 1e-12 * wob, "{} iterations, residual {} N", r.iterations, r.residual);
     let (w, ei) = (mesh.elements[0].w_buoyed, mesh.elements[0].ei);
     let (kappa, tau) = (rate * inc.sin(), rate * inc.cos());
     let mut largest = 0.0f64;

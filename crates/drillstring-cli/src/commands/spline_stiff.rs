@@ -23,7 +23,15 @@ pub fn operation_json(load: &LoadCase, r: &Result<SplineStiffResult, ModelError>
             "locked": false,
             "hookload_n": r.hookload,
             "surface_torque_n_m": r.surface_torque,
-            "solver": {"method": "continuous contact marched from the bit, tension, torque and wall force solved together at each node", "residual_n": r.residual, "converged": true},
+            // The bit is the last node: in continuous contact it takes the
+            // lowest half-cell's contact and the bending shear from above.
+            "bit_side_force_n": r.nodes.last().map_or(0.0, |n| n.wall_force.norm()),
+            // The pipe lies on the wall by the model's assumption: nothing
+            // penetrates it.
+            "solver": {
+                "method": "continuous contact marched from the bit, tension, torque and wall force solved together at each node",
+                "iterations": r.iterations, "residual_n": r.residual, "max_penetration_m": 0.0, "converged": r.converged,
+            },
             "profile": r.nodes.iter().map(|n| json!({
                 "md_m": n.md, "wall_force_node_n": n.wall_force.norm(), "effective_tension_n": n.effective_tension,
                 "torque_n_m": n.torque, "bending_moment_n_m": n.bending_moment,
