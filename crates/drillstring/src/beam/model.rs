@@ -1035,9 +1035,17 @@ impl StiffStringModel {
         // full beam's own — which is spared (the example's locked
         // slackoff: a 1,000-step failure) — but the share is not held at
         // ½ after it (a slackoff that then converges keeps Newton's pace).
+        // On bottom the start is the frictionless tension itself, and the
+        // first change of compression is the first Newton step's: for pipe
+        // that does not rotate (whose lateral balance has no friction, so a
+        // failed coarse attempt can only be the compression's) that step
+        // goes half-way in the same way (the example's locked sliding: the
+        // full step's lateral solve failed after 1,015 steps).
         let mut lateral_failed = false;
         let first_change = largest_change(&tension, &base);
-        if coarse_failure.is_some() && load.axial_speed < 0.0 && first_change > 0.0 {
+        let halve_first_change = coarse_failure.is_some() && load.axial_speed < 0.0;
+        let mut halve_first_newton = halve_first_change && first_change == 0.0 && load.rpm == 0.0;
+        if halve_first_change && first_change > 0.0 {
             share = 0.5;
             failed_change = first_change;
             for (t, b) in tension.iter_mut().zip(&base) {
@@ -1134,6 +1142,9 @@ impl StiffStringModel {
                 return Err(locked(target[0] + options.block_weight, report.outer_iterations));
             }
             let change = largest_change(&target, &base);
+            if std::mem::take(&mut halve_first_newton) {
+                failed_change = failed_change.min(change);
+            }
             while share * change >= FAILED_CHANGE_SHARE * failed_change && share > MIN_LOAD_SHARE {
                 share *= 0.5;
             }
