@@ -256,23 +256,40 @@ fn compressed_pipe_buckles_laterally_near_dawson_paslay() {
 #[test]
 fn gauge_stabiliser_and_bit_forces_follow_the_two_span_beam() {
     // 6.5 × 2.8125-in collar in 8.5-in hole at 30°, a gauge stabiliser 3 m
-    // and 9 m above the bit (a node with no clearance), no WOB: bit and
-    // stabiliser side forces within 3 % of the two-span beam.
+    // and 9 m above the bit (a node with no clearance), WOB 0, 75 and
+    // 150 kN held constant along the collar: bit and stabiliser side forces
+    // within 3 % of the two-span beam-column (`common::bha`, derived in
+    // docs/stiff-string.md; measured within 4·10⁻⁵). The WOB moves the
+    // stabiliser's force by −3.7 % (3 m) and −4.8 % (9 m) at 150 kN, so a
+    // closed form without it would fail. The closed form's own checks: at no
+    // WOB it is the plain two-span beam (bit −2.93 kN, stabiliser 9.57 kN at
+    // 3 m), and 10 N of compression moves it by under 10⁻³ of the stabiliser's
+    // force (the sin/cos basis meets the polynomial one).
     let ei = E * inertia(6.5 * INCH, 2.8125 * INCH);
     let q = 1300.0 * 30f64.to_radians().sin();
     let c = (8.5 - 6.5) * INCH / 2.0;
     let (h, n) = (0.05, 1200);
     for a in [3.0f64, 9.0] {
-        let stab = (a / h).round() as usize;
-        let mut clearance = vec![c; n + 1];
-        clearance[stab] = 0.0;
-        let elements = (0..n).map(|_| LateralElement { length: h, ei, tension: 0.0, lateral_weight: [-q, 0.0], curvature: [0.0, 0.0] }).collect();
-        let sol = LateralProblem { elements, clearance, rotation_friction: Vec::new() }.solve(None, &LateralOptions::default());
-        assert!(sol.converged, "stabiliser at {a} m: residual {}", sol.residual);
-        let (bit_ref, stab_ref) = stabilised_collar(ei, q, c, a);
-        let (bit, stab_force) = (sol.end_reactions[0][0], sol.wall_force[stab][0]);
-        assert!((bit - bit_ref).abs() < 0.03 * bit_ref.abs(), "stabiliser at {a} m: bit {bit} N vs {bit_ref} N");
-        assert!((stab_force - stab_ref).abs() < 0.03 * stab_ref.abs(), "stabiliser at {a} m: stabiliser {stab_force} N vs {stab_ref} N");
+        let (bit_plain, stab_plain) = stabilised_collar(ei, q, c, a, 0.0);
+        let (bit_faint, stab_faint) = stabilised_collar(ei, q, c, a, 10.0);
+        eprintln!("closed form at {a} m: P = 0 {bit_plain:.3} / {stab_plain:.3} N, P = 10 N {bit_faint:.3} / {stab_faint:.3} N");
+        assert!((bit_faint - bit_plain).abs() < 1e-3 * stab_plain.abs() && (stab_faint - stab_plain).abs() < 1e-3 * stab_plain.abs());
+        if a == 3.0 {
+            assert!((bit_plain + 2930.0).abs() < 10.0 && (stab_plain - 9570.0).abs() < 10.0, "two-span beam at 3 m: {bit_plain} N, {stab_plain} N");
+        }
+        for p in [0.0, 75e3, 150e3] {
+            let stab = (a / h).round() as usize;
+            let mut clearance = vec![c; n + 1];
+            clearance[stab] = 0.0;
+            let elements = (0..n).map(|_| LateralElement { length: h, ei, tension: -p, lateral_weight: [-q, 0.0], curvature: [0.0, 0.0] }).collect();
+            let sol = LateralProblem { elements, clearance, rotation_friction: Vec::new() }.solve(None, &LateralOptions::default());
+            assert!(sol.converged, "stabiliser at {a} m, WOB {p} N: residual {}", sol.residual);
+            let (bit_ref, stab_ref) = stabilised_collar(ei, q, c, a, p);
+            let (bit, stab_force) = (sol.end_reactions[0][0], sol.wall_force[stab][0]);
+            eprintln!("stabiliser {a} m, WOB {p} N: bit {bit:.1} vs {bit_ref:.1} N, stabiliser {stab_force:.1} vs {stab_ref:.1} N");
+            assert!((bit - bit_ref).abs() < 0.03 * bit_ref.abs(), "stabiliser at {a} m, WOB {p} N: bit {bit} N vs {bit_ref} N");
+            assert!((stab_force - stab_ref).abs() < 0.03 * stab_ref.abs(), "stabiliser at {a} m, WOB {p} N: stabiliser {stab_force} N vs {stab_ref} N");
+        }
     }
 }
 

@@ -365,14 +365,16 @@ fn whole_model_bha_follows_the_beam_closed_forms() {
 #[test]
 fn whole_model_gauge_stabiliser_follows_the_two_span_beam() {
     // The case path again, the same frictionless horizontal hole and
-    // collars, no WOB (so no axial force along the BHA), with a gauge
-    // stabiliser built as a component (1.5 m, the collar's section, 8.5-in
-    // blades) centred 3 m and 9 m above the bit. Its blades pin the collar
-    // at their centre (`StiffStringModel::new`): bit and stabiliser side
-    // forces within 3 % of the two-span beam (`common::bha::stabilised_collar`,
-    // derived in `stiff-string.md`; measured ≤ 3·10⁻⁵ on both forces, both
-    // positions). Blades at zero clearance along their length clamped the
-    // collar instead (±M/0.1 m, 195 kN each way, on the blades' two nodes).
+    // collars (so the compression is the WOB all along the BHA), WOB 0, 75
+    // and 150 kN, with a gauge stabiliser built as a component (1.5 m, the
+    // collar's section, 8.5-in blades) centred 3 m and 9 m above the bit.
+    // Its blades pin the collar at their centre (`StiffStringModel::new`):
+    // bit and stabiliser side forces within 3 % of the two-span
+    // beam-column (`common::bha::stabilised_collar`, derived in
+    // `stiff-string.md`; measured ≤ 3·10⁻⁵ at every WOB). The WOB moves the
+    // stabiliser's force by −2.9 % (3 m) and −2.7 % (9 m) at 150 kN.
+    // Blades at zero clearance along their length clamped the collar
+    // instead (±M/0.1 m, 195 kN each way, on the blades' two nodes).
     let bha = HorizontalBha::new();
     let (l, c) = (bha.l, bha.c);
     let stabiliser = ComponentSpec { blade_od: Some(8.5 * 0.0254), ..bha.collar(ComponentKind::Stabilizer, 1.5) };
@@ -381,22 +383,28 @@ fn whole_model_gauge_stabiliser_follows_the_two_span_beam() {
             bha.mesh(vec![bha.collar(ComponentKind::DrillCollar, a - 0.75), stabiliser.clone(), bha.collar(ComponentKind::DrillCollar, 200.0), bha.pipe()]);
         let (ei, q) = (mesh.elements.last().unwrap().ei, mesh.elements.last().unwrap().w_buoyed);
         let model = StiffStringModel::new(&bha.traj, &mesh).unwrap();
-        let r = model.solve(&LoadCase::rotary_drilling(0.0, 0.0, 60.0, 0.001), &StiffOptions::default()).unwrap();
-        let (bit_ref, stabiliser_ref) = common::bha::stabilised_collar(ei, q, c, a);
-        let centre = r.nodes.iter().min_by(|x, y| (x.md - (l - a)).abs().total_cmp(&(y.md - (l - a)).abs())).unwrap();
-        assert!((centre.md - (l - a)).abs() < 1e-9, "a node at the blades' centre: nearest {} m", centre.md);
-        let blades: f64 = r.nodes.iter().filter(|n| (n.md - (l - a)).abs() <= 0.75).map(|n| n.wall_force).sum();
-        eprintln!(
-            "stabiliser {a} m above the bit: bit {:.1} N vs {bit_ref:.1}, stabiliser {:.1} N (blades {blades:.1}) vs {stabiliser_ref:.1}",
-            r.bit_side_force, centre.wall_force
-        );
-        assert!(rel(r.bit_side_force, bit_ref.abs()) < 0.03, "stabiliser at {a} m: bit {} N vs {bit_ref} N", r.bit_side_force);
-        assert!(rel(centre.wall_force, stabiliser_ref.abs()) < 0.03, "stabiliser at {a} m: stabiliser {} N vs {stabiliser_ref} N", centre.wall_force);
-        assert!(
-            rel(blades, centre.wall_force) < 1e-6,
-            "the blades touch at their centre only: {blades} N over the blades, {} N at the centre",
-            centre.wall_force
-        );
+        for wob in [0.0, 75e3, 150e3] {
+            let r = model.solve(&LoadCase::rotary_drilling(wob, 0.0, 60.0, 0.001), &StiffOptions::default()).unwrap();
+            let (bit_ref, stabiliser_ref) = common::bha::stabilised_collar(ei, q, c, a, wob);
+            let centre = r.nodes.iter().min_by(|x, y| (x.md - (l - a)).abs().total_cmp(&(y.md - (l - a)).abs())).unwrap();
+            assert!((centre.md - (l - a)).abs() < 1e-9, "a node at the blades' centre: nearest {} m", centre.md);
+            let blades: f64 = r.nodes.iter().filter(|n| (n.md - (l - a)).abs() <= 0.75).map(|n| n.wall_force).sum();
+            eprintln!(
+                "stabiliser {a} m above the bit, WOB {wob} N: bit {:.1} N vs {bit_ref:.1}, stabiliser {:.1} N (blades {blades:.1}) vs {stabiliser_ref:.1}",
+                r.bit_side_force, centre.wall_force
+            );
+            assert!(rel(r.bit_side_force, bit_ref.abs()) < 0.03, "stabiliser at {a} m, WOB {wob} N: bit {} N vs {bit_ref} N", r.bit_side_force);
+            assert!(
+                rel(centre.wall_force, stabiliser_ref.abs()) < 0.03,
+                "stabiliser at {a} m, WOB {wob} N: stabiliser {} N vs {stabiliser_ref} N",
+                centre.wall_force
+            );
+            assert!(
+                rel(blades, centre.wall_force) < 1e-6,
+                "the blades touch at their centre only: {blades} N over the blades, {} N at the centre",
+                centre.wall_force
+            );
+        }
     }
 }
 
