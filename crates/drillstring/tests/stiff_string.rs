@@ -657,3 +657,43 @@ fn stiff_stresses_come_from_the_beams_own_bending() {
     }
     assert!(checked > 150, "{checked} nodes checked");
 }
+
+#[test]
+fn per_joint_wall_force_converges_with_the_mesh_on_the_extended_reach_example() {
+    // The mesh check on the case it is about: the embedded example's
+    // tortuous well and string (`common::er`), bit at 22,840 ft, pick-up
+    // and rotating off bottom: each tool joint's wall force (its end nodes)
+    // between a 1 m and a 0.5 m mesh, for the joints carrying more than 5 %
+    // of the largest.
+    let (_, string, hole, fluid) = er::er_well();
+    let traj = er::er_example_well();
+    let bit = 22_840.0 * 0.3048;
+    for load in [LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(100.0)] {
+        let per_joint = |step: f64| -> Vec<(f64, f64)> {
+            let mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions { step, ..MeshOptions::default() }).unwrap();
+            let r = StiffStringModel::new(&traj, &mesh).unwrap().solve(&load, &StiffOptions::default()).unwrap();
+            assert!(r.solver.converged);
+            let connections: Vec<(f64, f64)> = mesh
+                .elements
+                .windows(2)
+                .zip(&mesh.nodes[1..])
+                .filter(|(p, _)| p[0].component == p[1].component && p[0].joint != p[1].joint)
+                .filter_map(|(p, n)| mesh.components[p[0].component].spec.tool_joint.map(|tj| (n.md, tj.length / 2.0 + 0.01)))
+                .collect();
+            connections.iter().map(|&(c, half)| (c, r.nodes.iter().filter(|n| (n.md - c).abs() <= half).map(|n| n.wall_force).sum())).collect()
+        };
+        let (coarse, fine) = (per_joint(1.0), per_joint(0.5));
+        assert_eq!(coarse.len(), fine.len());
+        let largest = coarse.iter().map(|j| j.1).fold(0.0, f64::max);
+        let (mut compared, mut worst) = (0, 0.0f64);
+        for (a, b) in coarse.iter().zip(&fine) {
+            assert!((a.0 - b.0).abs() < 1e-6);
+            if a.1 > 0.05 * largest {
+                worst = worst.max((a.1 - b.1).abs() / a.1);
+                compared += 1;
+            }
+        }
+        eprintln!("{}: {compared} joints compared, largest change {worst:.2e}", load.name);
+        assert!(worst < 0.02, "{}: a joint's wall force changes by {worst:.3} between 1 m and 0.5 m", load.name);
+    }
+}
