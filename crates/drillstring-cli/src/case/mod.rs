@@ -156,4 +156,37 @@ mod tests {
             }
         }
     }
+
+    proptest! {
+        // Each case that builds is a few stiff solves of a 2,000 m string;
+        // about three in ten cases build (the others fail with a message).
+        #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+        /// The same mutations through the stiff string: each operation
+        /// solves with finite answers, or reports a lock-up, a solve that
+        /// did not converge or an invalid input — no panic.
+        #[test]
+        fn mutated_values_run_the_stiff_models_without_panic(pick in 0usize..200, value in prop::sample::select(vec![
+            "0", "-1", "1e-9", "1e9", "1e300", "-1e300", "3", "0.001", "100000", "7e3", "12.5",
+        ])) {
+            use drillstring::prelude::*;
+            use drillstring::beam::{StiffOptions, StiffStringModel};
+            let small = include_str!("../../tests/data/small.toml");
+            let quoted: Vec<(usize, usize)> = small.match_indices('"').map(|(i, _)| i).collect::<Vec<_>>().chunks(2).filter(|c| c.len() == 2).map(|c| (c[0] + 1, c[1])).collect();
+            let (a, b) = quoted[pick % quoted.len()];
+            let inner = &small[a..b];
+            let unit = inner.trim_start_matches(|c: char| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e'));
+            let text = format!("{}{value}{unit}{}", &small[..a], &small[b..]);
+            let Ok(case) = parse_text(&text) else { return Ok(()) };
+            let Ok(mesh) = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh) else { return Ok(()) };
+            let Ok(model) = StiffStringModel::new(case.trajectory.as_dyn(), &mesh) else { return Ok(()) };
+            for op in &case.operations {
+                match model.solve(op, &StiffOptions { block_weight: case.soft.block_weight, ..StiffOptions::default() }) {
+                    Ok(r) => prop_assert!(r.hookload.is_finite() && r.surface_torque.is_finite() && r.solver.converged, "{}: {text}", op.name),
+                    Err(ModelError::Locked { .. } | ModelError::NotConverged { .. } | ModelError::Invalid { .. } | ModelError::NotPositive { .. }) => {}
+                    Err(e) => prop_assert!(false, "{}: {e}", op.name),
+                }
+            }
+        }
+    }
 }
