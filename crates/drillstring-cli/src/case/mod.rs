@@ -65,6 +65,25 @@ mod tests {
         build::build(file, "fuzz.toml", &|_| Err("no files".into()))
     }
 
+    /// Extreme values a mutated number may take.
+    const EXTREMES: [&str; 11] = ["0", "-1", "1e-9", "1e9", "1e300", "-1e300", "3", "0.001", "100000", "7e3", "12.5"];
+
+    /// The small test case with the number of its `pick`-th quoted value
+    /// replaced by `value` (the unit kept): its text, the case and its mesh,
+    /// when both build.
+    fn mutated_small_case(pick: usize, value: &str) -> Option<(String, Case, drillstring::prelude::Mesh)> {
+        let small = include_str!("../../tests/data/small.toml");
+        let quoted: Vec<(usize, usize)> =
+            small.match_indices('"').map(|(i, _)| i).collect::<Vec<_>>().chunks(2).filter(|c| c.len() == 2).map(|c| (c[0] + 1, c[1])).collect();
+        let (a, b) = quoted[pick % quoted.len()];
+        let inner = &small[a..b];
+        let unit = inner.trim_start_matches(|c: char| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e'));
+        let text = format!("{}{value}{unit}{}", &small[..a], &small[b..]);
+        let case = parse_text(&text).ok()?;
+        let mesh = drillstring::prelude::Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh).ok()?;
+        Some((text, case, mesh))
+    }
+
     #[test]
     fn example_is_valid() {
         let case = load(Source::Example).unwrap();
@@ -118,18 +137,9 @@ mod tests {
         /// extreme one builds and solves every operation, or fails with a
         /// message; a solved run reports finite hookloads or a lock-up.
         #[test]
-        fn mutated_values_run_the_models_without_panic(pick in 0usize..200, value in prop::sample::select(vec![
-            "0", "-1", "1e-9", "1e9", "1e300", "-1e300", "3", "0.001", "100000", "7e3", "12.5",
-        ])) {
+        fn mutated_values_run_the_models_without_panic(pick in 0usize..200, value in prop::sample::select(EXTREMES.to_vec())) {
             use drillstring::prelude::*;
-            let small = include_str!("../../tests/data/small.toml");
-            let quoted: Vec<(usize, usize)> = small.match_indices('"').map(|(i, _)| i).collect::<Vec<_>>().chunks(2).filter(|c| c.len() == 2).map(|c| (c[0] + 1, c[1])).collect();
-            let (a, b) = quoted[pick % quoted.len()];
-            let inner = &small[a..b];
-            let unit = inner.trim_start_matches(|c: char| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e'));
-            let text = format!("{}{value}{unit}{}", &small[..a], &small[b..]);
-            let Ok(case) = parse_text(&text) else { return Ok(()) };
-            let Ok(mesh) = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh) else { return Ok(()) };
+            let Some((text, case, mesh)) = mutated_small_case(pick, value) else { return Ok(()) };
             let Ok(model) = SoftStringModel::new(&mesh, &case.soft) else { return Ok(()) };
             for op in &case.operations {
                 if let Ok(r) = model.solve(op) {
@@ -166,19 +176,10 @@ mod tests {
         /// solves with finite answers, or reports a lock-up, a solve that
         /// did not converge or an invalid input — no panic.
         #[test]
-        fn mutated_values_run_the_stiff_models_without_panic(pick in 0usize..200, value in prop::sample::select(vec![
-            "0", "-1", "1e-9", "1e9", "1e300", "-1e300", "3", "0.001", "100000", "7e3", "12.5",
-        ])) {
+        fn mutated_values_run_the_stiff_models_without_panic(pick in 0usize..200, value in prop::sample::select(EXTREMES.to_vec())) {
             use drillstring::prelude::*;
             use drillstring::beam::{StiffOptions, StiffStringModel};
-            let small = include_str!("../../tests/data/small.toml");
-            let quoted: Vec<(usize, usize)> = small.match_indices('"').map(|(i, _)| i).collect::<Vec<_>>().chunks(2).filter(|c| c.len() == 2).map(|c| (c[0] + 1, c[1])).collect();
-            let (a, b) = quoted[pick % quoted.len()];
-            let inner = &small[a..b];
-            let unit = inner.trim_start_matches(|c: char| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e'));
-            let text = format!("{}{value}{unit}{}", &small[..a], &small[b..]);
-            let Ok(case) = parse_text(&text) else { return Ok(()) };
-            let Ok(mesh) = Mesh::build(case.trajectory.as_dyn(), &case.string, &case.hole, &case.fluid, case.bit_depth, &case.mesh) else { return Ok(()) };
+            let Some((text, case, mesh)) = mutated_small_case(pick, value) else { return Ok(()) };
             let Ok(model) = StiffStringModel::new(case.trajectory.as_dyn(), &mesh) else { return Ok(()) };
             for op in &case.operations {
                 match model.solve(op, &StiffOptions { block_weight: case.soft.block_weight, ..StiffOptions::default() }) {
