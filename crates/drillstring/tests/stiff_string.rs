@@ -5,7 +5,8 @@ mod common;
 use common::*;
 use drillstring::beam::{DynamicOptions, LateralOptions, Route, StiffOptions, StiffResult, StiffStringModel, WallClimbing};
 use drillstring::prelude::*;
-use drillstring::soft_string::{BuckledInterval, BucklingState};
+use drillstring::schedule::{self, Schedule};
+use drillstring::soft_string::{BuckledInterval, BucklingState, FrictionOverride};
 use wellpath::MinCurve;
 
 /// Checks the limp-pipe limit on `traj`: hookload within 1 % of the soft
@@ -34,7 +35,9 @@ fn check_limp_limit_for(traj: &dyn wellpath::Trajectory, l: f64, label: &str, lo
         assert!(rel(r.hookload, soft.hookload_n) < 0.01, "{label} {}: stiff {} vs soft {}", load.name, r.hookload, soft.hookload_n);
         if soft.surface_torque_n_m > 1.0 {
             let climbing = soft.surface_torque_n_m / (1.0f64 + 0.25 * 0.25).sqrt();
-            assert_eq!(r.solver.wall_climbing, WallClimbing::Everywhere);
+            // Off bottom nothing is buckled: the climb asked for (the
+            // default's, where unbuckled) is the climb everywhere, no fallback.
+            assert_eq!(r.solver.wall_climbing, options.wall_climbing);
             assert!(rel(r.surface_torque, climbing) < 0.01, "{label} {}: torque {} vs {climbing}", load.name, r.surface_torque);
             // Without the climb the normal force is the whole lateral load:
             // the soft string's torque.
@@ -428,7 +431,10 @@ fn buckled_rotating_pipe_without_a_static_climb_is_solved_without_it() {
     let mesh = Mesh::build(&traj, &string, &open_hole(1000.0, 0.25), &Fluid::uniform(1198.0), 1000.0, &MeshOptions::default()).unwrap();
     let model = StiffStringModel::new(&traj, &mesh).unwrap();
     let load = LoadCase::rotary_drilling(150e3, 3e3, 120.0, 0.005);
-    let r = model.solve(&load, &StiffOptions::default()).unwrap();
+    // Asked for the climb everywhere (the default asks for it where
+    // unbuckled at once), the solve falls back.
+    let everywhere = StiffOptions { wall_climbing: WallClimbing::Everywhere, ..StiffOptions::default() };
+    let r = model.solve(&load, &everywhere).unwrap();
     assert!(r.solver.converged && r.solver.wall_climbing != WallClimbing::Everywhere, "{:?}", r.solver);
     let asked = model.solve(&load, &StiffOptions { wall_climbing: r.solver.wall_climbing, ..StiffOptions::default() }).unwrap();
     assert!(rel(r.hookload, asked.hookload) < 1e-9, "{} vs {}", r.hookload, asked.hookload);
@@ -600,7 +606,8 @@ fn rotating_pipe_buckled_in_a_vertical_hole_has_nothing_to_climb_against() {
     // balance).
     let (model, _, lubinski) = plain_pipe_in_a_vertical_hole(1000.0, 0.25);
     let load = LoadCase::rotary_drilling(10.0 * lubinski, 2000.0, 100.0, 0.005);
-    let climbing = model.solve(&load, &StiffOptions::default()).unwrap();
+    let everywhere = StiffOptions { wall_climbing: WallClimbing::Everywhere, ..StiffOptions::default() };
+    let climbing = model.solve(&load, &everywhere).unwrap();
     assert_eq!(climbing.solver.wall_climbing, WallClimbing::Everywhere, "{:?}", climbing.solver);
     assert!(climbing.nodes.iter().filter(|n| n.in_contact).count() > 50, "the buckled pipe lies on the wall");
     assert!(climbing.surface_torque > 2000.0 * 1.01, "the wall's friction adds torque: {} N·m", climbing.surface_torque);
@@ -696,4 +703,41 @@ fn per_joint_wall_force_converges_with_the_mesh_on_the_extended_reach_example() 
         eprintln!("{}: {compared} joints compared, largest change {worst:.2e}", load.name);
         assert!(worst < 0.02, "{}: a joint's wall force changes by {worst:.3} between 1 m and 0.5 m", load.name);
     }
+}
+
+#[test]
+fn rotary_drilling_torque_is_smooth_in_bit_depth_on_the_extended_reach_example() {
+    // The embedded example's tortuous well and string (`common::er`), rotary
+    // drilling at 50 klbf and 120 rpm, the bit every 100 ft from 14,500 to
+    // 15,000 ft (the lateral's pipe above the BHA buckled), run as its
+    // broomstick runs it: friction 0.25/0.30 (cased/open), then 0.30/0.35
+    // started from it. Buckled pipe's climb up the wall has no static
+    // balance; while the default asked for the climb everywhere, whether a
+    // point kept it (its solve converged from the warm start) or fell back
+    // to the climb where unbuckled was the solver's luck, and the torque
+    // at 0.30/0.35 zig-zagged by 4–6 % from one depth to the next (here
+    // 35.72, 37.94, 38.16, 38.35, 36.57, 38.94 kN·m: second differences up
+    // to 5.3 %). The default now leaves the climb out of buckled pipe at
+    // once: no fallback, and the torque grows smoothly with depth (37.67,
+    // 37.97, 38.16, 38.35, 38.65, 38.94 kN·m). Tolerance: each second
+    // difference within 0.5 % of the torque (measured at most 3.2 ‰).
+    let (_, string, hole, fluid) = er::er_well();
+    let traj = er::er_example_well();
+    let load = LoadCase::rotary_drilling(50.0 * 4448.22, 5000.0 * 1.355_82, 120.0, 60.0 * 0.3048 / 3600.0);
+    let sched = Schedule {
+        bit_depths: (0..6).map(|i| (14_500.0 + 100.0 * i as f64) * 0.3048).collect(),
+        friction: vec![FrictionOverride { cased: 0.25, open: 0.30 }, FrictionOverride { cased: 0.30, open: 0.35 }],
+        operations: vec![load],
+    };
+    let result = schedule::run_stiff(&traj, &string, &hole, &fluid, &MeshOptions::default(), 0.0, &sched, &|| {}).unwrap();
+    assert!(result.failures.is_empty(), "{:?}", result.failures);
+    let torques: Vec<f64> = result.points.iter().filter(|p| p.friction == 1).map(|p| p.summary.surface_torque).collect();
+    assert_eq!(torques.len(), 6);
+    eprintln!("surface torque at 0.30/0.35, kN·m: {:?}", torques.iter().map(|t| t / 1e3).collect::<Vec<_>>());
+    for w in torques.windows(3) {
+        let second = (w[2] - 2.0 * w[1] + w[0]).abs() / w[1];
+        assert!(second < 0.005, "torque {w:?} N·m: second difference {second:.4}");
+    }
+    assert!(torques.windows(2).all(|w| w[1] > w[0]), "the torque grows with the bit's depth: {torques:?}");
+    assert!(result.reduced_climb.is_empty(), "{:?}", result.reduced_climb);
 }

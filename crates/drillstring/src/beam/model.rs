@@ -110,7 +110,11 @@ pub struct StiffOptions {
     /// Travelling-block weight added to the hookload, N.
     pub block_weight: f64,
     /// Where the rotating pipe's tangential wall friction, which makes it
-    /// climb the wall, is in the lateral balance (default everywhere).
+    /// climb the wall, is in the lateral balance (default where the pipe is
+    /// not buckled: buckled pipe's climb has no static balance, and keeping
+    /// it where a solve happens to converge made the answer depend on the
+    /// solver's path — `docs/stiff-string.md`, "Where the climb has no
+    /// static balance").
     pub wall_climbing: WallClimbing,
     /// How the direct route moves the tension between outer iterations
     /// (default Newton).
@@ -164,7 +168,7 @@ impl Default for StiffOptions {
             tolerance: 1e-8,
             max_iterations: 100,
             block_weight: 0.0,
-            wall_climbing: WallClimbing::Everywhere,
+            wall_climbing: WallClimbing::WhereUnbuckled,
             tension_update: TensionUpdate::Newton,
         }
     }
@@ -745,8 +749,9 @@ impl StiffStringModel {
     /// held ends on the axis.
     ///
     /// A direct solve that does not converge is tried again: for rotating
-    /// pipe, with the climb up the wall kept only where the pipe is not
-    /// buckled, then without it (buckled pipe presses on the wall with its
+    /// pipe asked to climb everywhere, with the climb up the wall kept only
+    /// where the pipe is not buckled (the default asks for that at once),
+    /// then without it (buckled pipe presses on the wall with its
     /// own bending, which turns with it: the tangential friction of that
     /// push has nothing fixed to balance it — the pipe would whirl — and a
     /// static balance with it need not exist); on bottom, if that fails
