@@ -79,10 +79,13 @@ const COARSE_STAGE_BUDGET: usize = 60;
 
 /// Newton iterations a stage of the coarse model's first lateral solve on
 /// bottom may take, its softest stage allowed to run out (from the guess,
-/// where a compressed lateral's buckled shape forms: the example's rotary
-/// drilling's coarse start goes through in 187 steps, and the full beam
-/// then needs 76 instead of 384 from the guess).
-const COARSE_COLD_BUDGET: usize = 100;
+/// where a compressed lateral's buckled shape forms). The example's rotary
+/// drilling, with the climb where unbuckled: its coarse start goes through
+/// in 238 steps, the stage after the softest taking over 100, and the full
+/// beam then needs 113 steps; with 100 a stage the coarse start failed and
+/// the full beam took 377 from the guess (0.65 s against 1.2 s). Its
+/// broomstick every 3,000 ft is as fast either way.
+const COARSE_COLD_BUDGET: usize = 150;
 
 /// Axial tolerance of the coarse model's outer iteration, relative to the
 /// string's weight (the full solve's is 10⁻⁸ by default): the example's
@@ -159,6 +162,17 @@ impl WallClimbing {
             WallClimbing::Nowhere => "nowhere",
         }
     }
+}
+
+/// How [`StiffStringModel::solve_from`] makes one of its attempts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Attempt {
+    /// From the coarse beam, not from the neighbouring solution.
+    Cold,
+    /// From the neighbouring solution, if any.
+    Started,
+    /// By continuation in the weight on bit.
+    WobContinued,
 }
 
 impl Default for StiffOptions {
@@ -749,7 +763,8 @@ impl StiffStringModel {
     /// held ends on the axis.
     ///
     /// A direct solve that does not converge is tried again: for rotating
-    /// pipe asked to climb everywhere, with the climb up the wall kept only
+    /// pipe started from `previous`, first cold (from the coarse beam) with
+    /// the same climb; for rotating pipe asked to climb everywhere, with the climb up the wall kept only
     /// where the pipe is not buckled (the default asks for that at once),
     /// then without it (buckled pipe presses on the wall with its
     /// own bending, which turns with it: the tangential friction of that
@@ -766,22 +781,30 @@ impl StiffStringModel {
             Err(ModelError::NotConverged { message, iterations, .. }) if route == Route::Direct => (vec![message], iterations),
             other => return other,
         };
-        let mut attempts: Vec<(StiffOptions, bool)> = Vec::new();
+        let mut attempts: Vec<(StiffOptions, Attempt)> = Vec::new();
+        // A warm start that fails with the climb is tried again cold, with
+        // the same climb, before less of it: which start a solve fails from
+        // is the solver's path, and each fallback to less climb raises the
+        // torque by up to the climb's √(1 + μ²) — a point of a schedule
+        // that fell back stood a few per cent off its neighbours.
+        if previous.is_some() && climbs(options) {
+            attempts.push((*options, Attempt::Cold));
+        }
         if rotating && options.wall_climbing == WallClimbing::Everywhere {
-            attempts.push((StiffOptions { wall_climbing: WallClimbing::WhereUnbuckled, ..*options }, false));
+            attempts.push((StiffOptions { wall_climbing: WallClimbing::WhereUnbuckled, ..*options }, Attempt::Started));
         }
         let plain = StiffOptions { wall_climbing: if rotating { WallClimbing::Nowhere } else { options.wall_climbing }, ..*options };
         if plain != *options {
-            attempts.push((plain, false));
+            attempts.push((plain, Attempt::Started));
         }
         if load.wob > 0.0 {
-            attempts.push((plain, true));
+            attempts.push((plain, Attempt::WobContinued));
         }
-        for (attempt_options, continued) in attempts {
-            let attempt = if continued {
-                self.solve_wob_continued(load, &attempt_options, previous)
-            } else {
-                self.solve_started(load, &attempt_options, route, previous, climbs(&attempt_options), None)
+        for (attempt_options, kind) in attempts {
+            let attempt = match kind {
+                Attempt::Cold => self.solve_started(load, &attempt_options, route, None, true, None),
+                Attempt::Started => self.solve_started(load, &attempt_options, route, previous, climbs(&attempt_options), None),
+                Attempt::WobContinued => self.solve_wob_continued(load, &attempt_options, previous),
             };
             match attempt {
                 Ok(mut r) => {
