@@ -265,6 +265,16 @@ const RESIDUAL_GROWTH: f64 = 4.0;
 /// on 10 points instead of 18.
 const NONMONOTONE_WINDOW: usize = 5;
 
+/// Relative difference within which a merit (the squared residual) met
+/// again among the last NONMONOTONE_WINDOW is taken for a cycle of the
+/// non-monotone iterates. On the example's broomstick, rotating off bottom
+/// at 14,400 ft with friction 0.20/0.25, the iterates cycled with period
+/// three between residuals of 10³ and 10⁵ N (a tool joint's nodes stepping
+/// on and off the wall) until the stage ran out, from any start, and the
+/// solve fell back to no climb (+3 % torque); with the cycle broken it
+/// converges with the climb in 38 steps.
+const CYCLE_MATCH: f64 = 1e-4;
+
 /// Halvings of a step before the pseudo-time step is cut instead.
 const LINE_SEARCH_HALVINGS: usize = 8;
 
@@ -722,8 +732,28 @@ impl LateralProblem {
             res = norm_inf(&r);
             let stage_start = iterations;
             recent_merits.clear();
+            // Rotating pipe: the non-monotone test, until the iterates cycle.
+            let mut monotone = false;
+            let mut best_merit = f64::INFINITY;
             while res > stage_tol && iterations - stage_start < max_iterations && dt > PSEUDO_TIME_FLOOR {
                 iterations += 1;
+                // The non-monotone test lets a step raise the residual, and
+                // with the friction's unsymmetric tangent the iterates can
+                // then cycle: where no compressed run could buckle, a merit
+                // met again within the window (no new low since) is a
+                // cycle, and the stage keeps to the monotone test until it
+                // reaches a new low. Compressed pipe's solves pass through
+                // such near-repeats on their way (the plan's 222 kN rotary
+                // drilling no longer converged with the rule there).
+                if !conservative && stable_column {
+                    let m_now = merit(&r);
+                    if m_now < best_merit {
+                        best_merit = m_now;
+                        monotone = false;
+                    } else if recent_merits.iter().rev().skip(1).take(NONMONOTONE_WINDOW).any(|&m| (m - m_now).abs() <= CYCLE_MATCH * m_now) {
+                        monotone = true;
+                    }
+                }
                 let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
                 let pseudo_inertia = (dt < PSEUDO_TIME_NEWTON).then(|| (inertia.as_slice(), 1.0 / dt));
                 let tangents = self.wall_tangents(&stage_wall, x);
@@ -769,7 +799,7 @@ impl LateralProblem {
                 // Lampariello & Lucidi 1986), so that a step may pass
                 // through a rise of the residual that the friction's
                 // unsymmetric tangent leads into.
-                let m_ref = if conservative { m0 } else { recent_merits.iter().rev().take(NONMONOTONE_WINDOW).fold(m0, |a, &b| a.max(b)) };
+                let m_ref = if conservative || monotone { m0 } else { recent_merits.iter().rev().take(NONMONOTONE_WINDOW).fold(m0, |a, &b| a.max(b)) };
                 let kdx = stiffness_times_step(k, &r, &dx, &tangents, pseudo_inertia, held);
                 let mut step = 1.0;
                 let mut accepted = None;
