@@ -1187,3 +1187,45 @@ fn sweep_with_the_full_model_maps_what_the_reduced_model_maps() {
         assert!(p["class"] == "safe" && q["class"] == "safe", "{p} vs {q}");
     }
 }
+
+#[test]
+fn stiff_broomstick_keeps_the_climb_of_rotating_pipe_off_bottom() {
+    // The example (`examples/er-well.toml`), rotating off bottom at 120 rpm
+    // with the bit at 14,400 ft (and at TD), its five friction pairs each
+    // started from the last. Nothing is buckled off bottom, so every pair
+    // has the climb's balance; but at 0.20/0.25 and 0.25/0.30 the lateral
+    // solve's non-monotone iterates cycled (period three, two tool-joint
+    // nodes stepping on and off the wall) until its stages ran out, from
+    // the neighbour's state and cold alike, and those points fell back to
+    // no climb at all, 3–4 % above the pairs beside them (2026-12-23). With
+    // the cycle broken (`beam::lateral`, CYCLE_MATCH) no point falls back,
+    // and the torque rises evenly with the friction: each step between
+    // pairs within 20 % of their mean (measured 8.91, 11.88, 14.77, 17.56,
+    // 20.24 kN·m: at most 5.4 %; with the fallbacks up to 32 %).
+    let dir = tmp("stiff-broomstick-climb");
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/er-well.toml");
+    let text = std::fs::read_to_string(example)
+        .unwrap()
+        .replace("depth_step = \"100 ft\"", "depth_step = \"14400 ft\"")
+        .replace("operations = [\"Pickup\", \"Slackoff\", \"Rotating off bottom\", \"Rotary drilling\"]", "operations = [\"Rotating off bottom\"]");
+    assert!(text.contains("14400 ft") && text.contains("operations = [\"Rotating off bottom\"]"));
+    let case = dir.join("er-well.toml");
+    std::fs::write(&case, text).unwrap();
+    let out = run(&["broomstick", case.to_str().unwrap(), "--model", "stiff", "--json", "--no-plots", "--out", dir.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    let v = json(&out);
+    assert!(!stderr.contains("solved with it"), "a point fell back: {stderr}");
+    let torques: Vec<f64> = v["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| (p["bit_depth_m"].as_f64().unwrap() - 14_400.0 * 0.3048).abs() < 0.01)
+        .map(|p| p["surface_torque_n_m"].as_f64().unwrap())
+        .collect();
+    assert_eq!(torques.len(), 5, "{v}");
+    let steps: Vec<f64> = torques.windows(2).map(|w| w[1] - w[0]).collect();
+    let mean = steps.iter().sum::<f64>() / steps.len() as f64;
+    for s in &steps {
+        assert!((s - mean).abs() < 0.2 * mean, "torques {torques:?} N·m: a step of {s:.0} N·m against the mean {mean:.0}");
+    }
+}
