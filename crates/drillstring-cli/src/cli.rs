@@ -575,10 +575,11 @@ pub struct BroomstickArgs {
     /// Worker threads, 1 to 1024 (default: all cores).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024))]
     pub threads: Option<u16>,
-    /// Which model: the soft string (default) or the stiff string (at each
-    /// depth the first friction pair solved cold, each further pair started
-    /// from the last pair's solution on the same beam; slow: a fraction of
-    /// a second to seconds a solve on a long string).
+    /// Which model: the soft string (default) or the stiff string (each
+    /// depth's first friction pair started from the last depth's solution,
+    /// in runs of eight depths whose first is solved cold; each further
+    /// pair started from the last pair's solution on the same beam; slow:
+    /// a fraction of a second to seconds a solve on a long string).
     #[arg(long, value_enum, default_value_t = BroomstickModel::Soft)]
     pub model: BroomstickModel,
     /// Output options.

@@ -112,15 +112,23 @@ pub struct StiffSchedule {
 /// A stiff-string point found locked.
 const LOCKED: Summary = Summary { top_tension: f64::NAN, hookload: f64::NAN, surface_torque: f64::NAN, wob: 0.0, locked: true };
 
+/// Bit depths in one run of a stiff schedule's depth chain: each run is a
+/// task of its own (the runs go in parallel), and within it each depth's
+/// first friction pair starts from the last depth's solution.
+pub const STIFF_DEPTH_CHAIN: usize = 8;
+
 /// Runs every operation at every depth for every friction pair on the stiff
 /// string (direct route), `block_weight` N added to hookloads. Each
-/// (operation, depth) pair is one task, run in parallel: the first friction
-/// pair is solved cold (from the coarse beam), each further pair started
-/// from the last one's solution on the same beam (same hole, same string:
-/// only the friction differs, so the contacts barely move). Moving down
-/// (trip in, reaming, drilling), a pair with no lower factors than one
-/// found locked at the same depth is locked without a solve (the drag
-/// grows with the friction). `progress` is called once per finished point.
+/// operation over a run of [`STIFF_DEPTH_CHAIN`] consecutive depths is one
+/// task, run in parallel: at the run's first depth the first friction pair
+/// is solved cold (from the coarse beam); at each further depth it starts
+/// from the last depth's first pair's solution (a rough start: another
+/// beam, interpolated along the hole); each further pair starts from the
+/// last pair's solution on the same beam (same hole, same string: only the
+/// friction differs, so the contacts barely move). Moving down (trip in,
+/// reaming, drilling), a pair with no lower factors than one found locked
+/// at the same depth is locked without a solve (the drag grows with the
+/// friction). `progress` is called once per finished point.
 #[allow(clippy::too_many_arguments)]
 pub fn run_stiff(
     traj: &dyn Trajectory,
@@ -137,69 +145,86 @@ pub fn run_stiff(
         op.validate()?;
     }
     let frictions: Vec<Option<FrictionOverride>> = if schedule.friction.is_empty() { vec![None] } else { schedule.friction.iter().map(|f| Some(*f)).collect() };
-    let tasks: Vec<(usize, f64)> = schedule.bit_depths.iter().flat_map(|&d| (0..schedule.operations.len()).map(move |o| (o, d))).collect();
+    let tasks: Vec<(usize, &[f64])> =
+        schedule.bit_depths.chunks(STIFF_DEPTH_CHAIN).flat_map(|run| (0..schedule.operations.len()).map(move |o| (o, run))).collect();
     let options = StiffOptions { block_weight, ..StiffOptions::default() };
-    let task = |&(o, d): &(usize, f64)| -> Result<StiffSchedule, ModelError> {
-        let load = &schedule.operations[o];
-        let mut out = StiffSchedule::default();
-        let mut previous: Option<(StiffResult, Option<FrictionOverride>)> = None;
-        let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
-        // Moving down, the drag grows with the friction: a string locked
-        // under one pair is locked under every pair with no lower factor.
-        let mut locked_at: Option<FrictionOverride> = None;
-        for (f, friction) in frictions.iter().enumerate() {
-            if let (Some(lock), Some(fr)) = (locked_at, friction) {
-                if load.axial_speed < 0.0 && fr.cased >= lock.cased && fr.open >= lock.open {
+    // One depth of one operation, every friction pair; returns the first
+    // pair's solution (or the start it was given, when it has none).
+    let depth_points =
+        |d: f64, o: usize, load: &LoadCase, last_depth: Option<StiffResult>, out: &mut StiffSchedule| -> Result<Option<StiffResult>, ModelError> {
+            let mut first_pair = None;
+            let mut previous: Option<(StiffResult, Option<FrictionOverride>)> = None;
+            let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
+            // Moving down, the drag grows with the friction: a string locked
+            // under one pair is locked under every pair with no lower factor.
+            let mut locked_at: Option<FrictionOverride> = None;
+            for (f, friction) in frictions.iter().enumerate() {
+                if let (Some(lock), Some(fr)) = (locked_at, friction) {
+                    if load.axial_speed < 0.0 && fr.cased >= lock.cased && fr.open >= lock.open {
+                        out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary: LOCKED });
+                        progress();
+                        continue;
+                    }
+                }
+                if let Some(fr) = friction {
+                    for e in &mut mesh.elements {
+                        let m = if e.cased { fr.cased } else { fr.open };
+                        (e.mu_axial, e.mu_rotational) = (m, m);
+                    }
+                }
+                let model = StiffStringModel::new(traj, &mesh)?;
+                // A converged pair with no higher factors may prove this one
+                // locked at once (`StiffStringModel::locked_beyond`).
+                let raised = |p: &Option<FrictionOverride>| matches!((p, friction), (Some(p), Some(fr)) if fr.cased >= p.cased && fr.open >= p.open);
+                if previous.as_ref().is_some_and(|(p, pf)| raised(pf) && model.locked_beyond(load, &options, p).is_some()) {
+                    locked_at = *friction;
                     out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary: LOCKED });
                     progress();
                     continue;
                 }
-            }
-            if let Some(fr) = friction {
-                for e in &mut mesh.elements {
-                    let m = if e.cased { fr.cased } else { fr.open };
-                    (e.mu_axial, e.mu_rotational) = (m, m);
-                }
-            }
-            let model = StiffStringModel::new(traj, &mesh)?;
-            // A converged pair with no higher factors may prove this one
-            // locked at once (`StiffStringModel::locked_beyond`).
-            let raised = |p: &Option<FrictionOverride>| matches!((p, friction), (Some(p), Some(fr)) if fr.cased >= p.cased && fr.open >= p.open);
-            if previous.as_ref().is_some_and(|(p, pf)| raised(pf) && model.locked_beyond(load, &options, p).is_some()) {
-                locked_at = *friction;
-                out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary: LOCKED });
-                progress();
-                continue;
-            }
-            let summary = match model.solve_from(load, &options, Route::Direct, previous.as_ref().map(|(p, _)| p)) {
-                Ok(r) => {
-                    if r.solver.wall_climbing != options.wall_climbing {
-                        out.reduced_climb.push((d, f, o, r.solver.wall_climbing));
+                let start = previous.as_ref().map(|(p, _)| p).or(if f == 0 { last_depth.as_ref() } else { None });
+                let summary = match model.solve_from(load, &options, Route::Direct, start) {
+                    Ok(r) => {
+                        if f == 0 {
+                            first_pair = Some(r.clone());
+                        }
+                        if r.solver.wall_climbing != options.wall_climbing {
+                            out.reduced_climb.push((d, f, o, r.solver.wall_climbing));
+                        }
+                        let s = Summary {
+                            top_tension: r.hookload - block_weight,
+                            hookload: r.hookload,
+                            surface_torque: r.surface_torque,
+                            wob: load.wob,
+                            locked: false,
+                        };
+                        previous = Some((r, *friction));
+                        Some(s)
                     }
-                    let s = Summary {
-                        top_tension: r.hookload - block_weight,
-                        hookload: r.hookload,
-                        surface_torque: r.surface_torque,
-                        wob: load.wob,
-                        locked: false,
-                    };
-                    previous = Some((r, *friction));
-                    Some(s)
+                    Err(ModelError::Locked { .. }) => {
+                        locked_at = *friction;
+                        Some(LOCKED)
+                    }
+                    Err(ModelError::NotConverged { message, .. }) => {
+                        out.failures.push((d, f, o, message));
+                        None
+                    }
+                    Err(e) => return Err(e),
+                };
+                if let Some(summary) = summary {
+                    out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary });
                 }
-                Err(ModelError::Locked { .. }) => {
-                    locked_at = *friction;
-                    Some(LOCKED)
-                }
-                Err(ModelError::NotConverged { message, .. }) => {
-                    out.failures.push((d, f, o, message));
-                    None
-                }
-                Err(e) => return Err(e),
-            };
-            if let Some(summary) = summary {
-                out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary });
+                progress();
             }
-            progress();
+            Ok(first_pair.or(last_depth))
+        };
+    let task = |&(o, run): &(usize, &[f64])| -> Result<StiffSchedule, ModelError> {
+        let load = &schedule.operations[o];
+        let mut out = StiffSchedule::default();
+        // The last depth's first friction pair's solution, where it had one.
+        let mut last_depth: Option<StiffResult> = None;
+        for &d in run {
+            last_depth = depth_points(d, o, load, last_depth.take(), &mut out)?;
         }
         Ok(out)
     };

@@ -711,7 +711,8 @@ fn rotary_drilling_torque_is_smooth_in_bit_depth_on_the_extended_reach_example()
     // drilling at 50 klbf and 120 rpm, the bit every 100 ft from 14,500 to
     // 15,000 ft (the lateral's pipe above the BHA buckled), run as its
     // broomstick runs it: friction 0.25/0.30 (cased/open), then 0.30/0.35
-    // started from it. Buckled pipe's climb up the wall has no static
+    // started from it, each depth's first pair started from the last
+    // depth's (one depth chain, `schedule::STIFF_DEPTH_CHAIN`). Buckled pipe's climb up the wall has no static
     // balance; while the default asked for the climb everywhere, whether a
     // point kept it (its solve converged from the warm start) or fell back
     // to the climb where unbuckled was the solver's luck, and the torque
@@ -721,9 +722,11 @@ fn rotary_drilling_torque_is_smooth_in_bit_depth_on_the_extended_reach_example()
     // once, and a warm start that fails with the climb is tried again cold
     // before less climb (the first point here had fallen back to no climb
     // at all, 38.17 kN·m): no fallback, and the torque follows the depth
-    // (37.59, 37.83, 38.16, 38.33, 38.66, 38.94 kN·m). Tolerance: each
-    // second difference within 1 % of the torque (measured at most
-    // 0.43 %); and no point falls back from the default's climb.
+    // (37.59, 37.83, 38.16, 38.33, 38.66, 38.94 kN·m with each depth's
+    // first pair cold; 37.59, 37.94, 38.24, 38.46, 38.69, 38.91 chained).
+    // Tolerance: each second difference within 1 % of the torque
+    // (measured at most 0.19 %, 0.43 % with the first pairs cold); and no
+    // point falls back from the default's climb.
     let (_, string, hole, fluid) = er::er_well();
     let traj = er::er_example_well();
     let load = LoadCase::rotary_drilling(50.0 * 4448.22, 5000.0 * 1.355_82, 120.0, 60.0 * 0.3048 / 3600.0);
