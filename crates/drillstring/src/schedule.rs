@@ -125,7 +125,11 @@ pub const STIFF_DEPTH_CHAIN: usize = 8;
 /// from the last depth's first pair's solution (a rough start: another
 /// beam, interpolated along the hole); each further pair starts from the
 /// last pair's solution on the same beam (same hole, same string: only the
-/// friction differs, so the contacts barely move). Moving down (trip in,
+/// friction differs, so the contacts barely move); a rotating solve that
+/// falls back from it to less of the climb up the wall is tried again from
+/// the same pair's solution at the last depth, and keeps the climb if that
+/// one does (buckled pipe's balances with the climb are reached from some
+/// starts and missed from others). Moving down (trip in,
 /// reaming, drilling), a pair with no lower factors than one found locked
 /// at the same depth is locked without a solve (the drag grows with the
 /// friction). `progress` is called once per finished point.
@@ -148,83 +152,94 @@ pub fn run_stiff(
     let tasks: Vec<(usize, &[f64])> =
         schedule.bit_depths.chunks(STIFF_DEPTH_CHAIN).flat_map(|run| (0..schedule.operations.len()).map(move |o| (o, run))).collect();
     let options = StiffOptions { block_weight, ..StiffOptions::default() };
-    // One depth of one operation, every friction pair; returns the first
-    // pair's solution (or the start it was given, when it has none).
-    let depth_points =
-        |d: f64, o: usize, load: &LoadCase, last_depth: Option<StiffResult>, out: &mut StiffSchedule| -> Result<Option<StiffResult>, ModelError> {
-            let mut first_pair = None;
-            let mut previous: Option<(StiffResult, Option<FrictionOverride>)> = None;
-            let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
-            // Moving down, the drag grows with the friction: a string locked
-            // under one pair is locked under every pair with no lower factor.
-            let mut locked_at: Option<FrictionOverride> = None;
-            for (f, friction) in frictions.iter().enumerate() {
-                if let (Some(lock), Some(fr)) = (locked_at, friction) {
-                    if load.axial_speed < 0.0 && fr.cased >= lock.cased && fr.open >= lock.open {
-                        out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary: LOCKED });
-                        progress();
-                        continue;
-                    }
-                }
-                if let Some(fr) = friction {
-                    for e in &mut mesh.elements {
-                        let m = if e.cased { fr.cased } else { fr.open };
-                        (e.mu_axial, e.mu_rotational) = (m, m);
-                    }
-                }
-                let model = StiffStringModel::new(traj, &mesh)?;
-                // A converged pair with no higher factors may prove this one
-                // locked at once (`StiffStringModel::locked_beyond`).
-                let raised = |p: &Option<FrictionOverride>| matches!((p, friction), (Some(p), Some(fr)) if fr.cased >= p.cased && fr.open >= p.open);
-                if previous.as_ref().is_some_and(|(p, pf)| raised(pf) && model.locked_beyond(load, &options, p).is_some()) {
-                    locked_at = *friction;
+    // One depth of one operation, every friction pair; `last_depth` holds
+    // each pair's latest solution at the depths before (updated here).
+    let depth_points = |d: f64, o: usize, load: &LoadCase, last_depth: &mut [Option<StiffResult>], out: &mut StiffSchedule| -> Result<(), ModelError> {
+        let mut previous: Option<(StiffResult, Option<FrictionOverride>)> = None;
+        let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
+        // Moving down, the drag grows with the friction: a string locked
+        // under one pair is locked under every pair with no lower factor.
+        let mut locked_at: Option<FrictionOverride> = None;
+        for (f, friction) in frictions.iter().enumerate() {
+            if let (Some(lock), Some(fr)) = (locked_at, friction) {
+                if load.axial_speed < 0.0 && fr.cased >= lock.cased && fr.open >= lock.open {
                     out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary: LOCKED });
                     progress();
                     continue;
                 }
-                let start = previous.as_ref().map(|(p, _)| p).or(if f == 0 { last_depth.as_ref() } else { None });
-                let summary = match model.solve_from(load, &options, Route::Direct, start) {
-                    Ok(r) => {
-                        if f == 0 {
-                            first_pair = Some(r.clone());
-                        }
-                        if r.solver.wall_climbing != options.wall_climbing {
-                            out.reduced_climb.push((d, f, o, r.solver.wall_climbing));
-                        }
-                        let s = Summary {
-                            top_tension: r.hookload - block_weight,
-                            hookload: r.hookload,
-                            surface_torque: r.surface_torque,
-                            wob: load.wob,
-                            locked: false,
-                        };
-                        previous = Some((r, *friction));
-                        Some(s)
-                    }
-                    Err(ModelError::Locked { .. }) => {
-                        locked_at = *friction;
-                        Some(LOCKED)
-                    }
-                    Err(ModelError::NotConverged { message, .. }) => {
-                        out.failures.push((d, f, o, message));
-                        None
-                    }
-                    Err(e) => return Err(e),
-                };
-                if let Some(summary) = summary {
-                    out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary });
-                }
-                progress();
             }
-            Ok(first_pair.or(last_depth))
-        };
+            if let Some(fr) = friction {
+                for e in &mut mesh.elements {
+                    let m = if e.cased { fr.cased } else { fr.open };
+                    (e.mu_axial, e.mu_rotational) = (m, m);
+                }
+            }
+            let model = StiffStringModel::new(traj, &mesh)?;
+            // A converged pair with no higher factors may prove this one
+            // locked at once (`StiffStringModel::locked_beyond`).
+            let raised = |p: &Option<FrictionOverride>| matches!((p, friction), (Some(p), Some(fr)) if fr.cased >= p.cased && fr.open >= p.open);
+            if previous.as_ref().is_some_and(|(p, pf)| raised(pf) && model.locked_beyond(load, &options, p).is_some()) {
+                locked_at = *friction;
+                out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary: LOCKED });
+                progress();
+                continue;
+            }
+            let from_last_depth = previous.is_none();
+            let start = previous.as_ref().map(|(p, _)| p).or(if from_last_depth { last_depth[f].as_ref() } else { None });
+            let mut result = model.solve_from(load, &options, Route::Direct, start);
+            // Rotating pipe that fell back to less of the climb from the
+            // last pair's solution: the same pair's at the last depth is
+            // another start (the climb of buckled pipe has balances that
+            // one start reaches and another misses).
+            if let (Ok(r), Some(other), false) = (&result, last_depth[f].as_ref(), from_last_depth) {
+                if r.solver.wall_climbing != options.wall_climbing {
+                    if let Ok(again) = model.solve_from(load, &options, Route::Direct, Some(other)) {
+                        if again.solver.wall_climbing == options.wall_climbing {
+                            result = Ok(again);
+                        }
+                    }
+                }
+            }
+            let summary = match result {
+                Ok(r) => {
+                    last_depth[f] = Some(r.clone());
+                    if r.solver.wall_climbing != options.wall_climbing {
+                        out.reduced_climb.push((d, f, o, r.solver.wall_climbing));
+                    }
+                    let s = Summary {
+                        top_tension: r.hookload - block_weight,
+                        hookload: r.hookload,
+                        surface_torque: r.surface_torque,
+                        wob: load.wob,
+                        locked: false,
+                    };
+                    previous = Some((r, *friction));
+                    Some(s)
+                }
+                Err(ModelError::Locked { .. }) => {
+                    locked_at = *friction;
+                    Some(LOCKED)
+                }
+                Err(ModelError::NotConverged { message, .. }) => {
+                    out.failures.push((d, f, o, message));
+                    None
+                }
+                Err(e) => return Err(e),
+            };
+            if let Some(summary) = summary {
+                out.points.push(SchedulePoint { bit_depth: d, friction: f, operation: o, summary });
+            }
+            progress();
+        }
+        Ok(())
+    };
     let task = |&(o, run): &(usize, &[f64])| -> Result<StiffSchedule, ModelError> {
         let load = &schedule.operations[o];
         let mut out = StiffSchedule::default();
-        // The last depth's first friction pair's solution, where it had one.
-        let mut last_depth: Option<StiffResult> = None;
+        // Each friction pair's solution at the last depth where it had one.
+        let mut last_depth: Vec<Option<StiffResult>> = vec![None; frictions.len()];
         for &d in run {
-            last_depth = depth_points(d, o, load, last_depth.take(), &mut out)?;
+            depth_points(d, o, load, &mut last_depth, &mut out)?;
         }
         Ok(out)
     };
