@@ -184,8 +184,10 @@ pub fn run_stiff(
                 progress();
                 continue;
             }
+            // From the last pair at this depth; for the first pair (or after
+            // a pair that did not converge), from this pair at the last depth.
             let from_last_depth = previous.is_none();
-            let start = previous.as_ref().map(|(p, _)| p).or(if from_last_depth { last_depth[f].as_ref() } else { None });
+            let start = previous.as_ref().map(|(p, _)| p).or(last_depth[f].as_ref());
             let mut result = model.solve_from(load, &options, Route::Direct, start);
             // Rotating pipe that fell back to less of the climb from the
             // last pair's solution: the same pair's at the last depth is
