@@ -129,7 +129,8 @@ pub const STIFF_DEPTH_CHAIN: usize = 8;
 /// falls back from it to less of the climb up the wall is tried again from
 /// the same pair's solution at the last depth, and keeps the climb if that
 /// one does (buckled pipe's balances with the climb are reached from some
-/// starts and missed from others). Moving down (trip in,
+/// starts and missed from others); a started solve that does not converge
+/// is tried once more cold. Moving down (trip in,
 /// reaming, drilling), a pair with no lower factors than one found locked
 /// at the same depth is locked without a solve (the drag grows with the
 /// friction). `progress` is called once per finished point.
@@ -201,6 +202,14 @@ pub fn run_stiff(
                         }
                     }
                 }
+            }
+            // A started solve that does not converge is tried once more
+            // cold, from the coarse beam: near lock-up which start a solve
+            // converges from is the solver's path (the example's slackoff at
+            // 6,065.5 m, μ 0.20/0.25: 30 outer iterations from its neighbour
+            // without converging, 37 from the coarse beam to 20.5 kN).
+            if matches!(result, Err(ModelError::NotConverged { .. })) && start.is_some() {
+                result = model.solve_from(load, &options, Route::Direct, None);
             }
             let summary = match result {
                 Ok(r) => {
