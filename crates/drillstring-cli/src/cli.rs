@@ -578,8 +578,9 @@ pub struct BroomstickArgs {
     /// Which model: the soft string (default) or the stiff string (each
     /// depth's first friction pair started from the last depth's solution,
     /// in runs of eight depths whose first is solved cold; each further
-    /// pair started from the last pair's solution on the same beam; slow:
-    /// a fraction of a second to seconds a solve on a long string).
+    /// pair started from the last pair's solution on the same beam; a solve
+    /// that does not converge from its start tried again cold; slow: a
+    /// fraction of a second to seconds a solve on a long string).
     #[arg(long, value_enum, default_value_t = BroomstickModel::Soft)]
     pub model: BroomstickModel,
     /// Output options.
