@@ -7,7 +7,7 @@
 #![allow(missing_docs)] // criterion_group! generates undocumented functions.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use drillstring::beam::banded::Banded;
+use drillstring::beam::banded::{Banded, BandedCholesky};
 use drillstring::beam::{DynamicOptions, Route, StiffOptions, StiffStringModel};
 use drillstring::prelude::*;
 use wellpath::units::FT;
@@ -27,6 +27,18 @@ fn beam_like(n: usize) -> Banded<5, 5> {
         }
     }
     a
+}
+
+/// (A + Aᵀ)/2 of a banded matrix.
+fn symmetrised(a: &Banded<5, 5>) -> Banded<5, 5> {
+    let n = a.n();
+    let mut s = Banded::<5, 5>::zeros(n);
+    for i in 0..n {
+        for j in i.saturating_sub(5)..=(i + 5).min(n - 1) {
+            s.add(i, j, 0.5 * (a.get(i, j) + a.get(j, i)));
+        }
+    }
+    s
 }
 
 fn benches(c: &mut Criterion) {
@@ -53,6 +65,22 @@ fn benches(c: &mut Criterion) {
             let mut x = b.clone();
             let lu = storage.take().unwrap().factor_columns_solving(|c, column| column.copy_from_slice(a.column(c)), &mut x).unwrap();
             storage = Some(lu.into_storage());
+            x
+        })
+    });
+    // Pipe that does not rotate (a symmetric tangent): Cholesky of the
+    // same matrix symmetrised, as the lateral solve factorises it.
+    let symmetric = symmetrised(&a);
+    let mut cholesky = BandedCholesky::<5>::zeros(n);
+    g.bench_function("cholesky_columns_solving_46000_half_bandwidth_5", |bench| {
+        bench.iter(|| {
+            let mut x = b.clone();
+            let lower_of = |c: usize, lower: &mut [f64]| {
+                for (i, v) in lower.iter_mut().enumerate() {
+                    *v = if c + i < n { symmetric.column(c)[10 + i] } else { 0.0 };
+                }
+            };
+            assert!(cholesky.factor_columns_solving(lower_of, &mut x));
             x
         })
     });

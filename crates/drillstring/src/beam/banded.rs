@@ -314,6 +314,104 @@ impl<const KL: usize, const KU: usize> BandedLu<KL, KU> {
     }
 }
 
+/// The factors L D Lᵀ (L unit lower triangular, D diagonal and positive:
+/// Cholesky's without its square roots) of a symmetric positive definite
+/// banded matrix with `KL` sub-diagonals: only the lower band is kept,
+/// `KL + 1` entries a column against the `2 KL + KU + 1` of the LU's
+/// storage, and no pivots — about half the work and a third of the memory
+/// traffic of [`Banded::factor_columns_solving`] (the factorisations are
+/// bound by memory).
+#[derive(Debug, Clone)]
+pub struct BandedCholesky<const KL: usize> {
+    n: usize,
+    /// Column-major: L(i, j) at `j * (KL + 1) + (i − j)` below the
+    /// diagonal, 1 / D(j) in its place; rows past n zero.
+    data: Vec<f64>,
+}
+
+impl<const KL: usize> BandedCholesky<KL> {
+    /// Entries a column.
+    const LD: usize = KL + 1;
+
+    /// Storage for an n × n factor.
+    pub fn zeros(n: usize) -> Self {
+        BandedCholesky { n, data: vec![0.0; Self::LD * n] }
+    }
+
+    /// Factorises, into this storage, the symmetric matrix A whose column
+    /// c `fill(c, lower)` writes from its diagonal down (`KL + 1` entries,
+    /// row c + i at `lower[i]`, zero past n), and solves A x = b in place,
+    /// the forward half done as each column is factorised. False, with `b`
+    /// and the storage left partly worked, when a pivot is not positive (A
+    /// is not positive definite, or singular to working precision, as a
+    /// pivot under 10⁻¹⁴ of the largest before it is taken): the caller
+    /// falls back to LU.
+    pub fn factor_columns_solving(&mut self, mut fill: impl FnMut(usize, &mut [f64]), b: &mut [f64]) -> bool {
+        let (n, ld) = (self.n, Self::LD);
+        let mut scale = f64::MIN_POSITIVE;
+        // Columns are read in as the update window reaches them.
+        let mut filled = 0;
+        for j in 0..n {
+            while filled < n && filled <= j + KL {
+                fill(filled, &mut self.data[filled * ld..(filled + 1) * ld]);
+                filled += 1;
+            }
+            let (left, right) = self.data.split_at_mut((j + 1) * ld);
+            let col = &mut left[j * ld..];
+            let pivot = col[0];
+            // (NaN refused as well.)
+            if pivot.is_nan() || pivot <= 1e-14 * scale {
+                return false;
+            }
+            scale = scale.max(pivot);
+            let inverse = 1.0 / pivot;
+            // A = L D Lᵀ: column j's entries below the diagonal u, its
+            // multipliers u / d; the diagonal's place keeps 1 / d.
+            col[0] = inverse;
+            let mut u = [0.0; KL];
+            let mut l = [0.0; KL];
+            for ((ui, li), v) in u.iter_mut().zip(&mut l).zip(&mut col[1..]) {
+                *ui = *v;
+                *li = *v * inverse;
+                *v = *li;
+            }
+            let bj = b[j];
+            let rows = (n - 1 - j).min(KL);
+            subtract_scaled::<KL>(&mut b[j + 1..j + 1 + rows], &l[..rows], bj);
+            b[j] = bj * inverse;
+            // The trailing block's lower triangle: column j + 1 + k, rows
+            // j + 1 + k … j + KL, at offsets 0 … KL − 1 − k of its storage
+            // (rows past n are zero, so the interior's lengths serve).
+            if rows == KL {
+                let window = &mut right[..KL * ld];
+                for k in 0..KL {
+                    let uk = u[k];
+                    for i in k..KL {
+                        window[k * ld + i - k] -= l[i] * uk;
+                    }
+                }
+            } else {
+                for (k, c) in right.chunks_exact_mut(ld).take(rows).enumerate() {
+                    let uk = u[k];
+                    for (a, li) in c[..KL - k].iter_mut().zip(&l[k..]) {
+                        *a -= li * uk;
+                    }
+                }
+            }
+        }
+        // Lᵀ x = D⁻¹ y (already scaled), by columns of Lᵀ (rows of L: each
+        // x_j, once known, taken from the KL unknowns above it), so that
+        // each unknown waits on one product, not on a sum of KL.
+        for j in (1..n).rev() {
+            let xj = b[j];
+            for i in 1..=KL.min(j) {
+                b[j - i] -= self.data[(j - i) * ld + i] * xj;
+            }
+        }
+        true
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -395,6 +493,46 @@ mod tests {
         assert!(direct.pivots.iter().enumerate().any(|(j, p)| j != *p), "the case should exchange rows");
         assert_eq!(from_columns.pivots, direct.pivots);
         assert_eq!(from_columns.a.data, direct.a.data);
+    }
+
+    #[test]
+    fn cholesky_solves_a_positive_definite_system_and_refuses_an_indefinite_one() {
+        // A symmetric, diagonally dominant (so positive definite) banded
+        // matrix: x → A x → Cholesky solve → x, against the LU's x. Then
+        // one diagonal made negative: refused.
+        let n = 200;
+        let lower_of = |a: &Banded<5, 5>, c: usize, lower: &mut [f64]| {
+            for (i, v) in lower.iter_mut().enumerate() {
+                *v = a.get(c + i, c);
+            }
+        };
+        let mut a = Banded::<5, 5>::zeros(n);
+        let mut seed = 3u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for i in 0..n {
+            for j in i + 1..=(i + 5).min(n - 1) {
+                let v = rnd();
+                a.add(i, j, v);
+                a.add(j, i, v);
+            }
+            a.add(i, i, 6.0 + rnd());
+        }
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos()).collect();
+        let mut b = a.mul(&x);
+        let mut by_lu = b.clone();
+        let mut chol = BandedCholesky::<5>::zeros(n);
+        assert!(chol.factor_columns_solving(|c, lower| lower_of(&a, c, lower), &mut b));
+        a.clone().factor().expect("non-singular").solve(&mut by_lu);
+        let err = x.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+        let apart = by_lu.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+        assert!(err < 1e-12 && apart < 1e-12, "max error {err}, {apart} from LU");
+        let d = a.get(100, 100);
+        a.add(100, 100, -2.0 * d);
+        let mut b = a.mul(&x);
+        assert!(!chol.factor_columns_solving(|c, lower| lower_of(&a, c, lower), &mut b));
     }
 
     #[test]

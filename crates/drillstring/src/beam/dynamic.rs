@@ -6,7 +6,7 @@
 //! within each step, mass-proportional damping. The reference the direct
 //! Newton route is checked against (`docs/stiff-string.md`).
 
-use super::lateral::{solve_newton_system, Factors, LateralOptions, LateralProblem, LateralSolution, LateralSystem, Matrix, NodeState, NodeTangent, Wall, DOF};
+use super::lateral::{Factors, LateralOptions, LateralProblem, LateralSolution, LateralSystem, Matrix, NewtonMatrix, NodeState, NodeTangent, Wall, DOF};
 
 /// Settings of the time integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -304,7 +304,8 @@ impl LateralStepper {
             }
             let inertia = (1.0 - am) / (beta * dt * dt) + damping * (1.0 - af) * gamma / (beta * dt);
             let storage = self.factored.take().map_or_else(|| Matrix::zeros(n), Factors::into_storage);
-            let Some(lu) = solve_newton_system(&k, 1.0 - af, &tangents, Some((&self.mass, inertia)), &held, storage, &mut r) else { break };
+            let newton = NewtonMatrix { k: &k, k_scale: 1.0 - af, tangents: &tangents, diagonal: Some((&self.mass, inertia)), held: &held };
+            let Some(lu) = newton.solve(storage, &mut r) else { break };
             if self.backtracking {
                 backtrack = Some((x1.clone(), r.clone(), merit, 1.0));
             }

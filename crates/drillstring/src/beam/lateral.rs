@@ -21,7 +21,7 @@
 //! largest penetration and whether it converged. Derivation:
 //! `docs/stiff-string.md`.
 
-use super::banded::{Banded, BandedLu};
+use super::banded::{Banded, BandedCholesky, BandedLu};
 
 /// One element between nodes i and i + 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -223,6 +223,9 @@ pub(super) type Matrix = Banded<HALF_BANDWIDTH, HALF_BANDWIDTH>;
 
 /// The LU factors of a [`Matrix`].
 pub(super) type Factors = BandedLu<HALF_BANDWIDTH, HALF_BANDWIDTH>;
+
+/// The L D Lᵀ factors of a symmetric positive definite [`Matrix`].
+pub(super) type SymmetricFactors = BandedCholesky<HALF_BANDWIDTH>;
 
 /// Steps by which the wall is stiffened to its final penalty (×10 each).
 const STIFFENING_STAGES: usize = 4;
@@ -720,8 +723,10 @@ impl LateralProblem {
         let conservative = self.rotation_friction.iter().all(|&m| m == 0.0);
         // Merits of the stage's accepted steps, for the non-monotone test.
         let mut recent_merits: Vec<f64> = Vec::new();
-        // The last factors' storage, filled again at the next step.
+        // The last factors' storage (LU's, L D Lᵀ's), filled again at the
+        // next step.
         let mut spare: Option<Matrix> = None;
+        let mut symmetric_spare: Option<SymmetricFactors> = None;
         for stage in (0..=stages).rev() {
             let soft = 10f64.powi(-(stage as i32));
             let stage_penalty: Vec<f64> = wall.penalty.iter().map(|p| p * soft).collect();
@@ -735,6 +740,7 @@ impl LateralProblem {
             // Rotating pipe: the non-monotone test, until the iterates cycle.
             let mut monotone = false;
             let mut best_merit = f64::INFINITY;
+            let mut symmetric = conservative;
             while res > stage_tol && iterations - stage_start < max_iterations && dt > PSEUDO_TIME_FLOOR {
                 iterations += 1;
                 // The non-monotone test lets a step raise the residual, and
@@ -754,15 +760,27 @@ impl LateralProblem {
                         monotone = true;
                     }
                 }
-                let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
                 let pseudo_inertia = (dt < PSEUDO_TIME_NEWTON).then(|| (inertia.as_slice(), 1.0 / dt));
                 let tangents = self.wall_tangents(&stage_wall, x);
+                let newton = NewtonMatrix { k, k_scale: 1.0, tangents: &tangents, diagonal: pseudo_inertia, held };
                 let mut dx = r.clone();
-                let Some(lu) = solve_newton_system(k, 1.0, &tangents, pseudo_inertia, held, storage, &mut dx) else {
-                    dt *= 0.1;
-                    continue;
-                };
-                spare = Some(lu.into_storage());
+                // Pipe that does not rotate has a symmetric tangent: L D Lᵀ
+                // while it stays positive definite (once it is not,
+                // compression has made it indefinite: LU for the rest of
+                // the stage).
+                let by_ldlt = symmetric && newton.solve_symmetric(symmetric_spare.get_or_insert_with(|| SymmetricFactors::zeros(n)), &mut dx);
+                if !by_ldlt {
+                    if symmetric {
+                        symmetric = false;
+                        dx.clone_from(&r);
+                    }
+                    let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
+                    let Some(lu) = newton.solve(storage, &mut dx) else {
+                        dt *= 0.1;
+                        continue;
+                    };
+                    spare = Some(lu.into_storage());
+                }
                 // The step must descend the energy (r = −∇Π): a tangent
                 // made indefinite by compression is regularised further.
                 // The curvature judged is the conservative part's,
@@ -849,63 +867,96 @@ pub(super) struct Wall<'a> {
 /// (u₁u₁, u₁u₂, u₂u₁, u₂u₂), N/m; None where there is none.
 pub(super) type NodeTangent = Option<[f64; 4]>;
 
-/// Factorises, into `storage`, the Newton matrix s_K K plus the 2×2
-/// `tangents` on each node's offsets plus s·m on the diagonal when
-/// `diagonal` gives (m, s), the `held` unknowns fixed (row and column
-/// cleared, the diagonal kept at its magnitude, at least 1), and solves it
-/// for `rhs` in place: the matrix that those steps on a copy of K would
-/// give, built column by column as the elimination reaches it, the solve's
-/// forward half done in the same pass (`Banded::factor_columns_solving`:
-/// the matrix is read once, not copied and then read). The factors are
-/// returned for further solves.
-pub(super) fn solve_newton_system(
-    k: &Matrix,
-    k_scale: f64,
-    tangents: &[NodeTangent],
-    diagonal: Option<(&[f64], f64)>,
-    held: &[usize],
-    storage: Matrix,
-    rhs: &mut [f64],
-) -> Option<Factors> {
-    let at = |i: usize, c: usize| Matrix::row_in_column(i, c).expect("a node's two offsets lie inside the band");
-    storage.factor_columns_solving(
-        |c, column| {
-            column.copy_from_slice(k.column(c));
-            if k_scale != 1.0 {
-                column.iter_mut().for_each(|v| *v *= k_scale);
+/// The Newton matrix s_K K plus the 2×2 `tangents` on each node's offsets
+/// plus s·m on the diagonal when `diagonal` gives (m, s), the `held`
+/// unknowns fixed (row and column cleared, the diagonal kept at its
+/// magnitude, at least 1): what those steps on a copy of K would give, one
+/// column at a time (column `c` into `column`, laid out as
+/// [`Banded::column`]), for a factorisation to read as it reaches it.
+pub(super) struct NewtonMatrix<'a> {
+    pub(super) k: &'a Matrix,
+    pub(super) k_scale: f64,
+    pub(super) tangents: &'a [NodeTangent],
+    pub(super) diagonal: Option<(&'a [f64], f64)>,
+    pub(super) held: &'a [usize],
+}
+
+impl NewtonMatrix<'_> {
+    /// Writes column `c`: all of its band, laid out as [`Banded::column`].
+    fn column(&self, c: usize, column: &mut [f64]) {
+        column.copy_from_slice(self.k.column(c));
+        self.complete(c, column, |i| Matrix::row_in_column(i, c));
+    }
+
+    /// Writes the diagonal and the entries below it of column `c`, row
+    /// c + i at `column[i]` (zero past the matrix): all that a symmetric
+    /// factorisation reads.
+    fn lower_column(&self, c: usize, column: &mut [f64]) {
+        let diagonal = Matrix::row_in_column(c, c).expect("the diagonal is in the band");
+        let rows = column.len().min(self.k.n() - c);
+        column[..rows].copy_from_slice(&self.k.column(c)[diagonal..diagonal + rows]);
+        column[rows..].fill(0.0);
+        self.complete(c, column, |i| (i >= c && i - c < rows).then(|| i - c));
+    }
+
+    /// Adds the tangents and the diagonal to column `c` of K, already in
+    /// `column` (row i at `at(i)`, None outside it), and holds the `held`
+    /// unknowns.
+    fn complete(&self, c: usize, column: &mut [f64], at: impl Fn(usize) -> Option<usize>) {
+        if self.k_scale != 1.0 {
+            column.iter_mut().for_each(|v| *v *= self.k_scale);
+        }
+        let mut add = |i: usize, v: f64| {
+            if let Some(r) = at(i) {
+                column[r] += v;
             }
-            if let Some(t) = tangents[c / DOF] {
-                match c % DOF {
-                    0 => {
-                        column[at(c, c)] += t[0];
-                        column[at(c + 2, c)] += t[2];
-                    }
-                    2 => {
-                        column[at(c - 2, c)] += t[1];
-                        column[at(c, c)] += t[3];
-                    }
-                    _ => {}
+        };
+        if let Some(t) = self.tangents[c / DOF] {
+            match c % DOF {
+                0 => {
+                    add(c, t[0]);
+                    add(c + 2, t[2]);
                 }
-            }
-            if let Some((m, s)) = diagonal {
-                column[at(c, c)] += m[c] * s;
-            }
-            for &d in held {
-                if d == c {
-                    let kept = column[at(c, c)].abs().max(1.0);
-                    column.fill(0.0);
-                    column[at(c, c)] = kept;
-                } else if let Some(r) = Matrix::row_in_column(d, c) {
-                    column[r] = 0.0;
+                2 => {
+                    add(c - 2, t[1]);
+                    add(c, t[3]);
                 }
+                _ => {}
             }
-        },
-        rhs,
-    )
+        }
+        if let Some((m, s)) = self.diagonal {
+            add(c, m[c] * s);
+        }
+        let diagonal = at(c).expect("the diagonal is in the column");
+        for &d in self.held {
+            if d == c {
+                let kept = column[diagonal].abs().max(1.0);
+                column.fill(0.0);
+                column[diagonal] = kept;
+            } else if let Some(r) = at(d) {
+                column[r] = 0.0;
+            }
+        }
+    }
+
+    /// Factorises the matrix into `storage` by LU and solves it for `rhs`
+    /// in place, the forward half done in the same pass
+    /// (`Banded::factor_columns_solving`: the matrix is read once, not
+    /// copied and then read). The factors are returned for further solves.
+    pub(super) fn solve(&self, storage: Matrix, rhs: &mut [f64]) -> Option<Factors> {
+        storage.factor_columns_solving(|c, column| self.column(c, column), rhs)
+    }
+
+    /// Solves it for `rhs` in place by L D Lᵀ into `storage`, when the
+    /// matrix is symmetric (no rotating pipe's friction in the tangents):
+    /// false when it is not positive definite (`rhs` is then spoilt).
+    pub(super) fn solve_symmetric(&self, storage: &mut SymmetricFactors, rhs: &mut [f64]) -> bool {
+        storage.factor_columns_solving(|c, column| self.lower_column(c, column), rhs)
+    }
 }
 
 /// K Δx for the Newton step Δx just solved from (K + T + s m) Δx = r (the
-/// matrix of [`solve_newton_system`] at k_scale 1): on the free unknowns
+/// matrix of [`NewtonMatrix`] at k_scale 1): on the free unknowns
 /// r − T Δx − s m Δx, the banded product's work saved; on the held ones
 /// (their rows replaced in the Newton matrix) K's row times Δx.
 fn stiffness_times_step(k: &Matrix, r: &[f64], dx: &[f64], tangents: &[NodeTangent], diagonal: Option<(&[f64], f64)>, held: &[usize]) -> Vec<f64> {
