@@ -69,12 +69,13 @@ pub fn run(a: &BroomstickArgs) -> Result<()> {
         pb.finish_and_clear();
     }
     let mut warnings = case.warnings.clone();
-    for (depth, _, o, message) in &failures {
-        warnings.push(format!("stiff string at bit depth {depth:.1} m, {}: not solved ({message}); point left out", ops[*o].name));
+    let pair = |fi: usize| sched.friction.get(fi).map_or(String::new(), |p| format!(", friction {:.2}/{:.2}", p.cased, p.open));
+    for (depth, fi, o, message) in &failures {
+        warnings.push(format!("stiff string at bit depth {depth:.1} m, {}{}: not solved ({message}); point left out", ops[*o].name, pair(*fi)));
     }
     let asked = drillstring::beam::StiffOptions::default().wall_climbing.name();
     for (depth, fi, o, climb) in &reduced_climb {
-        let pair = &sched.friction.get(*fi).map_or(String::new(), |p| format!(", friction {:.2}/{:.2}", p.cased, p.open));
+        let pair = pair(*fi);
         warnings.push(format!(
             "stiff string at bit depth {depth:.1} m, {}{pair}: no static balance with the climb up the wall {asked}; solved with it {}",
             ops[*o].name,

@@ -396,7 +396,13 @@ impl StiffStringModel {
                 (if c - beam_mds[k - 1] < beam_mds[k] - c { k - 1 } else { k }, blade)
             })
             .collect();
-        let in_tool_joint = |md: f64| connections.iter().any(|&(c, half)| (md - c).abs() < half);
+        // The connections run down the string in order: the two about `md`
+        // are the only ones whose tool joint can hold it.
+        debug_assert!(connections.windows(2).all(|w| w[0].0 <= w[1].0), "connections in MD order");
+        let in_tool_joint = |md: f64| {
+            let k = connections.partition_point(|&(c, _)| c < md);
+            [k.checked_sub(1), Some(k)].into_iter().flatten().filter_map(|j| connections.get(j)).any(|&(c, half)| (md - c).abs() < half)
+        };
         let mesh_element = |md: f64| mds.partition_point(|&m| m <= md).saturating_sub(1).min(mesh.elements.len() - 1);
         let mut elements = Vec::with_capacity(beam_mds.len() - 1);
         for w in beam_mds.windows(2) {
