@@ -416,17 +416,22 @@ impl<const KL: usize> BandedCholesky<KL> {
 mod tests {
     use super::*;
 
+    /// Reproducible numbers in [−½, ½) from `seed` (a linear congruential
+    /// generator: the tests' matrices are the same at every run).
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
+
     #[test]
     fn solves_a_banded_system_that_needs_pivoting() {
         // A random banded matrix with a zero diagonal entry (pivoting needed)
         // against its own product: x → A x → solve → x.
         let (n, kl, ku) = (40, 3, 2);
         let mut a = Banded::<3, 2>::zeros(n);
-        let mut seed = 7u64;
-        let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rnd = uniform(7);
         for i in 0..n {
             for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
                 a.add(i, j, rnd());
@@ -448,11 +453,7 @@ mod tests {
         for diagonal in [0.01, 10.0] {
             let (n, kl, ku) = (300, 5, 4);
             let mut a = Banded::<5, 4>::zeros(n);
-            let mut seed = 11u64;
-            let mut rnd = || {
-                seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-            };
+            let mut rnd = uniform(11);
             for i in 0..n {
                 for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
                     let v = rnd();
@@ -507,11 +508,7 @@ mod tests {
             }
         };
         let mut a = Banded::<5, 5>::zeros(n);
-        let mut seed = 3u64;
-        let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rnd = uniform(3);
         for i in 0..n {
             for j in i + 1..=(i + 5).min(n - 1) {
                 let v = rnd();
