@@ -613,8 +613,9 @@ impl LateralProblem {
             })
             .collect();
         for i in 0..self.nodes() {
-            energy += wall_energy((x[i * DOF] * x[i * DOF] + x[i * DOF + 2] * x[i * DOF + 2]).sqrt() - self.clearance[i], wall.penalty[i], wall.width[i]);
+            // A node off the wall stores nothing in it.
             if let Some(c) = self.contact(wall, x, i) {
+                energy += wall_energy(c.offset - self.clearance[i], wall.penalty[i], wall.width[i]);
                 // Friction of rotating pipe: μ F along −(t × n) = (n₂, −n₁).
                 let ([n1, n2], mu, push) = (c.normal, c.friction, c.push);
                 r[i * DOF] += -push * n1 + mu * push * n2;
@@ -792,8 +793,8 @@ impl LateralProblem {
                 // whole rᵀΔx is kept (that was found the better guide
                 // where compression and friction mix, on bottom).
 
-                let descent: f64 =
-                    r.iter().zip(&dx).map(|(a, b)| a * b).sum::<f64>() - if stable_column { self.friction_form(&stage_wall, x, &dx) } else { 0.0 };
+                let descent: f64 = r.iter().zip(&dx).map(|(a, b)| a * b).sum::<f64>()
+                    - if stable_column && !conservative { self.friction_form(&stage_wall, x, &dx) } else { 0.0 };
                 if descent.is_nan() {
                     dt *= 0.1;
                     continue;
