@@ -581,9 +581,16 @@ impl LateralProblem {
     pub(super) fn contact(&self, wall: &Wall, x: &[f64], i: usize) -> Option<Contact> {
         let (u1, u2) = (x[i * DOF], x[i * DOF + 2]);
         // Offsets are millimetres to metres: no overflow to guard against.
-        let norm = (u1 * u1 + u2 * u2).sqrt();
-        let (push, stiffness) = wall_law(norm - self.clearance[i], wall.penalty[i], wall.width[i]);
-        let centring = wall.width[i] == 0.0 && self.clearance[i] <= 0.0;
+        let norm_squared = u1 * u1 + u2 * u2;
+        let clearance = self.clearance[i];
+        // Within the clearance the wall is not reached, and no root need be
+        // taken: |u|² ≤ c² (rounded) gives √ ≤ c, as √(c²) rounds to c.
+        if clearance > 0.0 && norm_squared <= clearance * clearance {
+            return None;
+        }
+        let norm = norm_squared.sqrt();
+        let (push, stiffness) = wall_law(norm - clearance, wall.penalty[i], wall.width[i]);
+        let centring = wall.width[i] == 0.0 && clearance <= 0.0;
         (centring || (push > 0.0 && norm > 0.0)).then(|| Contact {
             push,
             stiffness: if centring { wall.penalty[i] } else { stiffness },
@@ -929,7 +936,8 @@ impl NewtonMatrix<'_> {
             add(c, m[c] * s);
         }
         let diagonal = at(c).expect("the diagonal is in the column");
-        for &d in self.held {
+        // A held unknown (the ends') reaches only the columns of its band.
+        for &d in self.held.iter().filter(|&&d| d.abs_diff(c) <= HALF_BANDWIDTH) {
             if d == c {
                 let kept = column[diagonal].abs().max(1.0);
                 column.fill(0.0);

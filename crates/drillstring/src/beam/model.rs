@@ -64,6 +64,21 @@ struct BeamElement {
 /// when the lateral solve fails under it.
 const MIN_LOAD_SHARE: f64 = 1.0 / 64.0;
 
+/// Share of an outer iteration's change of the tension at or below which
+/// a lateral solve that fails from its near start is tried once more from
+/// it, with [`LONGER_STAGE_FACTOR`] times the iterations a stage — once a
+/// solve. Near a lock-up the buckled string's softest stage can need more
+/// than its budget to settle, and the halvings of the change that follow
+/// only repeat that: the example's slackoff at 16,900 ft, μ 0.25/0.30, ran
+/// out of halvings at 26 kN and was left out of the broomstick; with this
+/// solve (542 steps, 472 of them in the softest stage) it converges, to
+/// 5.6 kN, in 39 outer iterations.
+const LONGER_SOLVE_SHARE: f64 = 0.125;
+
+/// Multiple of a stage's iterations allowed to the longer lateral solve of
+/// [`LONGER_SOLVE_SHARE`]; a stage past the softest that runs out ends it.
+const LONGER_STAGE_FACTOR: usize = 5;
+
 /// Reach either side of a node over which its buckling onset is the
 /// smallest, m (half a joint: the pipe body's, at a tool joint).
 const BODY_REACH: f64 = 5.0;
@@ -1076,6 +1091,8 @@ impl StiffStringModel {
         // goes half-way in the same way (the example's locked sliding: the
         // full step's lateral solve failed after 1,015 steps).
         let mut lateral_failed = false;
+        // Whether the longer lateral solve (LONGER_SOLVE_SHARE) was tried.
+        let mut longer_tried = false;
         let first_change = largest_change(&tension, &base);
         let halve_first_change = coarse_failure.is_some() && load.axial_speed < 0.0;
         let mut halve_first_newton = halve_first_change && first_change == 0.0 && load.rpm == 0.0;
@@ -1107,6 +1124,20 @@ impl StiffStringModel {
                     report.time_steps += step.steps;
                     sol
                 }
+            };
+            let longer_due = !sol.converged && share <= LONGER_SOLVE_SHARE && start_is_near && !first_failure_ends && !longer_tried;
+            let sol = match (route, start.as_deref()) {
+                (Route::Direct, Some(near)) if longer_due => {
+                    longer_tried = true;
+                    report.lateral_iterations += sol.iterations;
+                    let longer = LateralOptions {
+                        max_iterations: lateral.max_iterations.saturating_mul(LONGER_STAGE_FACTOR),
+                        stage_shortfall: StageShortfall::GiveUpPastTheSoftest,
+                        ..*lateral
+                    };
+                    problem.solve(Some(near), &longer)
+                }
+                _ => sol,
             };
             report.lateral_iterations += sol.iterations;
             report.residual = sol.residual;
