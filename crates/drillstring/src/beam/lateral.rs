@@ -230,6 +230,17 @@ pub(super) type SymmetricFactors = BandedCholesky<HALF_BANDWIDTH>;
 /// Steps by which the wall is stiffened to its final penalty (×10 each).
 const STIFFENING_STAGES: usize = 4;
 
+/// Multiple of a stage's iterations that the softest stage of a staged
+/// solve of pipe that does not rotate may take. Buckled slackoff's softest
+/// stage often needs 300–450 steps to settle; cut off at 200, the stiffer
+/// stages ran out after it as well (the example's locked sliding: 200,
+/// 200, 200, 62 and 6 steps; with 600 allowed, 434, 27, 11, 6, 6). The
+/// example's slackoff chart every 1,000 ft: 40.1–42.9 → 28.9–31.0 s of CPU,
+/// 10 of 115 points on other buckled balances near lock-up (≤ 0.56 %);
+/// twice the budget gave 35.5 s, five times 30.0 s. Rotating pipe keeps
+/// the budget: its rotary-drilling chart every 3,000 ft took 7–16 % longer.
+const SOFTEST_STAGE_FACTOR: usize = 3;
+
 /// First pseudo-time step (dimensionless: the pseudo-inertia is the
 /// stiffness diagonal, so Δt = 1 doubles the diagonal).
 const PSEUDO_TIME_START: f64 = 1.0;
@@ -749,7 +760,10 @@ impl LateralProblem {
             let mut monotone = false;
             let mut best_merit = f64::INFINITY;
             let mut symmetric = conservative;
-            while res > stage_tol && iterations - stage_start < max_iterations && dt > PSEUDO_TIME_FLOOR {
+            // Pipe that does not rotate: the softest stage of a staged solve
+            // may take longer (SOFTEST_STAGE_FACTOR).
+            let stage_budget = if conservative && stage == stages && stages > 0 { max_iterations.saturating_mul(SOFTEST_STAGE_FACTOR) } else { max_iterations };
+            while res > stage_tol && iterations - stage_start < stage_budget && dt > PSEUDO_TIME_FLOOR {
                 iterations += 1;
                 // The non-monotone test lets a step raise the residual, and
                 // with the friction's unsymmetric tangent the iterates can
