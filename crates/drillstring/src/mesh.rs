@@ -102,6 +102,9 @@ pub struct Mesh {
     pub string_above_surface: f64,
     /// The string's components (elements refer to them by index).
     pub components: Vec<crate::component::Component>,
+    /// The element length it was built with (`MeshOptions::step`), m: the
+    /// longest element of the stiff string's beam too.
+    pub step: f64,
 }
 
 fn sorted_unique(mut v: Vec<f64>, tol: f64) -> Vec<f64> {
@@ -245,7 +248,8 @@ impl Mesh {
     /// Lays `string` from the bit at `bit_depth` m up to the top of the
     /// trajectory (string above it is cut off and reported).
     pub fn build(traj: &dyn Trajectory, string: &DrillString, hole: &Hole, fluid: &Fluid, bit_depth: f64, options: &MeshOptions) -> Result<Mesh, ModelError> {
-        let mut mesh = Mesh { nodes: Vec::new(), elements: Vec::new(), bit_depth, fluid: *fluid, string_above_surface: 0.0, components: Vec::new() };
+        let mut mesh =
+            Mesh { nodes: Vec::new(), elements: Vec::new(), bit_depth, fluid: *fluid, string_above_surface: 0.0, components: Vec::new(), step: options.step };
         mesh.rebuild(traj, string, hole, fluid, bit_depth, options, None)?;
         Ok(mesh)
     }
@@ -406,6 +410,7 @@ impl Mesh {
             });
         }
         self.bit_depth = bit_depth;
+        self.step = options.step;
         self.fluid = *fluid;
         self.string_above_surface = (start - top_of_string).max(0.0);
         if self.components.as_slice() != string.components() {

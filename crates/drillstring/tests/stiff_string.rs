@@ -122,7 +122,8 @@ fn the_beam_turns_with_a_tortuous_hole() {
     // azimuth 0° each perturbed by up to ±0.4° at every station, seeded)
     // and jointed pipe (tool joints 0.5 m long every 9.4 m). The beam keeps
     // every survey station as a node but those within 5 cm of a tool
-    // joint's end (a closer mesh node gives way to the station), and its
+    // joint's end (a closer node of the even division or a joint's centre
+    // gives way to the station), and its
     // elements turn with the hole: Σ |κ_e| L_e is the survey's total
     // dogleg within 5·10⁻⁴. An element over a dropped station takes the arc
     // joining its end tangents (∫ κ ds = t₂ − t₁: the element's whole
@@ -162,7 +163,10 @@ fn the_beam_turns_with_a_tortuous_hole() {
     assert!(dropped.len() >= 3, "{} stations without a node: the test needs some", dropped.len());
     let connections: Vec<f64> = mesh.elements.windows(2).zip(&mesh.nodes[1..]).filter(|(p, _)| p[0].joint != p[1].joint).map(|(_, n)| n.md).collect();
     for s in &dropped {
-        assert!(connections.iter().any(|c| ((s - c).abs() - 0.25).abs() < 0.05), "station at {s} m dropped away from any tool joint's end");
+        assert!(
+            connections.iter().any(|c| ((s - c).abs() - 0.25).abs() < 0.05 || (s - c).abs() < 0.05),
+            "station at {s} m dropped away from any tool joint's ends and centre"
+        );
     }
     let dropped = dropped.len();
     let beam_turn: f64 = problem.elements.iter().map(|e| e.curvature[0].hypot(e.curvature[1]) * e.length).sum();
@@ -261,14 +265,25 @@ fn time_integration_and_direct_newton_agree_on_the_tortuous_example() {
 }
 
 /// Both routes on `mesh` for each of `loads`: hookload and torque within
-/// 0.1 %, per-joint wall force (the sum over the nodes within 0.26 m of a
-/// connection) within 1 % on every joint carrying more than 1 % of the
-/// largest, at least `joints` such joints.
+/// 0.1 %, per-joint wall force (the sum over the tool joint's nodes: those
+/// within its half-length and 1 cm of its connection) within 1 % on every
+/// joint carrying more than 1 % of the largest, at least `joints` such
+/// joints. (Until 2026-12-24 the window was 0.26 m, the test well's tool
+/// joints' half-length: on the Table 1 string's 0.53 m joints it held only
+/// the joint's centre node.)
 fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize) {
     let model = StiffStringModel::new(traj, mesh).unwrap();
-    let connections: Vec<f64> = mesh.elements.windows(2).zip(&mesh.nodes[1..]).filter(|(p, _)| p[0].joint != p[1].joint).map(|(_, n)| n.md).collect();
+    // Connections: where the joint number changes inside a component with
+    // tool joints; each joint's nodes within its half-length (and 1 cm).
+    let connections: Vec<(f64, f64)> = mesh
+        .elements
+        .windows(2)
+        .zip(&mesh.nodes[1..])
+        .filter(|(p, _)| p[0].component == p[1].component && p[0].joint != p[1].joint)
+        .filter_map(|(p, n)| mesh.components[p[0].component].spec.tool_joint.map(|tj| (n.md, tj.length / 2.0 + 0.01)))
+        .collect();
     let per_joint = |r: &StiffResult| -> Vec<f64> {
-        connections.iter().map(|&c| r.nodes.iter().filter(|n| (n.md - c).abs() <= 0.26).map(|n| n.wall_force).sum()).collect()
+        connections.iter().map(|&(c, half)| r.nodes.iter().filter(|n| (n.md - c).abs() <= half).map(|n| n.wall_force).sum()).collect()
     };
     for load in loads {
         let direct = model.solve(load, &StiffOptions::default()).unwrap();
@@ -289,7 +304,7 @@ fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize)
         let largest = a.iter().copied().fold(0.0, f64::max);
         let mut compared = 0;
         let mut worst = 0.0f64;
-        for ((c, fa), fb) in connections.iter().zip(&a).zip(&b) {
+        for (((c, _), fa), fb) in connections.iter().zip(&a).zip(&b) {
             if *fa > 0.01 * largest {
                 assert!((fa - fb).abs() < 0.01 * fa, "{}: joint at {c:.1} m: {fa} N (Newton) vs {fb} N (time)", load.name);
                 worst = worst.max((fa - fb).abs() / fa);

@@ -16,8 +16,8 @@ use crate::soft_string::{BuckledInterval, LoadCase};
 use wellpath::trajectory::Side;
 use wellpath::{Trajectory, Vec3};
 
-/// Shortest beam element, m: mesh nodes closer than this to a tool joint's
-/// end are dropped.
+/// Shortest beam element, m: a survey station or a section's boundary
+/// closer than this to a tool joint's end gives its node up.
 const MIN_ELEMENT: f64 = 0.05;
 
 /// One node of the beam.
@@ -342,11 +342,32 @@ fn blade_centres(mesh: &Mesh) -> Vec<(f64, f64)> {
     centres
 }
 
+/// `fixed` (m, ascending) with each gap between two of them divided evenly
+/// into the fewest elements no longer than `step` (m).
+fn even_nodes(fixed: &[f64], step: f64) -> Vec<f64> {
+    let mut out = Vec::with_capacity(fixed.len() * 2);
+    for w in fixed.windows(2) {
+        let gap = w[1] - w[0];
+        // (The tolerance keeps a gap of exactly `step` one element.)
+        let parts = (gap / step * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        out.extend((0..parts).map(|j| w[0] + gap * j as f64 / parts as f64));
+    }
+    out.extend(fixed.last());
+    out
+}
+
 impl StiffStringModel {
-    /// Builds the beam of `mesh` (laid on `traj`): every mesh node, plus the
-    /// two ends of every tool joint (centred on the joint's connection,
-    /// with the tool joint's OD, bore and stiffness), plus the centre of
-    /// every stabiliser's blades, the one node with the blades' clearance.
+    /// Builds the beam of `mesh` (laid on `traj`): nodes at the two ends and
+    /// the centre of every tool joint (centred on the joint's connection,
+    /// its two elements with the tool joint's OD, bore and stiffness), at the centre
+    /// of every stabiliser's blades (the one node with the blades'
+    /// clearance) and at the mesh's nodes where the component or the hole
+    /// section changes; each gap between those divided evenly into
+    /// elements no longer than the mesh's step; and the mesh's survey
+    /// stations. The mesh's grid marks, fixed in the hole, are not used:
+    /// beside a tool joint they left elements of 5 cm to a few decimetres,
+    /// whose bending stiffness 12 EI/L³ (10³–10⁴ times a metre element's)
+    /// slowed every solve (`docs/stiff-string.md`).
     pub fn new(traj: &dyn Trajectory, mesh: &Mesh) -> Result<Self, ModelError> {
         if mesh.elements.is_empty() {
             return Err(ModelError::Invalid { item: "mesh".into(), message: "has no elements".into() });
@@ -360,47 +381,59 @@ impl StiffStringModel {
                 connections.push((md, tj.length / 2.0));
             }
         }
-        // Nodes: the tool joints' ends and the string's ends first, then the
-        // mesh's nodes where they are at least MIN_ELEMENT from those (a
-        // centimetre-long element next to a tool joint would make the
-        // system badly conditioned for nothing).
+        // Nodes. Fixed: the string's ends, both ends and the centre of every
+        // tool joint, every stabiliser's blade centre, and the mesh's nodes where the
+        // component or the hole section changes. Each gap between those is
+        // divided evenly into elements no longer than the mesh's step
+        // (`even_nodes`), and the survey stations are added. Of two nodes
+        // closer than MIN_ELEMENT a tool joint's end (or the string's, or a
+        // blade centre) stays, else the station (an element over a station
+        // mixes two arcs' curvatures, below), else the fixed node.
         let (top, bottom) = (mds[0], mds[mds.len() - 1]);
         let blade_centres = blade_centres(mesh);
-        let mut firm: Vec<f64> = connections
+        let mut firm_ends: Vec<f64> = connections
             .iter()
             .flat_map(|&(c, half)| [c - half, c + half])
             .chain(blade_centres.iter().map(|&(c, _)| c))
             .filter(|&m| m > top && m < bottom)
             .collect();
-        firm.extend([top, bottom]);
+        firm_ends.extend([top, bottom]);
+        firm_ends.sort_by(f64::total_cmp);
+        let mut firm: Vec<f64> = firm_ends.iter().copied().chain(connections.iter().map(|&(c, _)| c).filter(|&m| m > top && m < bottom)).collect();
         firm.sort_by(f64::total_cmp);
-        let mut beam_mds = firm.clone();
-        for &m in &mds {
-            let k = firm.partition_point(|&f| f < m);
-            let near = |j: usize| firm.get(j).is_some_and(|&f| (f - m).abs() < MIN_ELEMENT);
-            if !(near(k) || (k > 0 && near(k - 1))) {
-                beam_mds.push(m);
-            }
-        }
-        beam_mds.sort_by(f64::total_cmp);
-        // Of two nodes closer than MIN_ELEMENT the firm one stays, else the
-        // trajectory's breakpoint (an element over a survey station mixes
-        // two arcs' curvatures, below), else the first.
         let breakpoints = traj.breakpoints();
         let found = |list: &[f64], m: f64| list.binary_search_by(|b| b.total_cmp(&m)).is_ok();
-        let rank = |m: f64| if found(&firm, m) { 2 } else { u8::from(found(&breakpoints, m)) };
-        let mut deduplicated: Vec<f64> = Vec::with_capacity(beam_mds.len());
-        for m in beam_mds {
-            match deduplicated.last_mut() {
-                Some(last) if m - *last < MIN_ELEMENT => {
-                    if rank(m) > rank(*last) {
-                        *last = m;
+        // Sorted `mds` with each run closer than MIN_ELEMENT merged into its
+        // node of highest `rank` (the first of equals).
+        let merged = |mut mds: Vec<f64>, rank: &dyn Fn(f64) -> u8| {
+            mds.sort_by(f64::total_cmp);
+            let mut out: Vec<f64> = Vec::with_capacity(mds.len());
+            for m in mds {
+                match out.last_mut() {
+                    Some(last) if m - *last < MIN_ELEMENT => {
+                        if rank(m) > rank(*last) {
+                            *last = m;
+                        }
                     }
+                    _ => out.push(m),
                 }
-                _ => deduplicated.push(m),
             }
-        }
-        let beam_mds = deduplicated;
+            out
+        };
+        let interior = || mds.iter().enumerate().take(mds.len() - 1).skip(1);
+        let boundaries = interior()
+            .filter(|&(k, _)| mesh.elements[k - 1].component != mesh.elements[k].component || mesh.elements[k - 1].section != mesh.elements[k].section);
+        let fixed = merged(firm.iter().copied().chain(boundaries.map(|(_, &m)| m)).collect(), &|m| u8::from(found(&firm, m)));
+        let stations = interior().map(|(_, &m)| m).filter(|&m| found(&breakpoints, m));
+        let beam_mds = merged(even_nodes(&fixed, mesh.step).into_iter().chain(stations).collect(), &|m| {
+            if found(&firm_ends, m) {
+                3
+            } else if found(&breakpoints, m) {
+                2
+            } else {
+                u8::from(found(&fixed, m))
+            }
+        });
         // Each stabiliser touches at the node nearest its blades' centre
         // (the centre itself, unless a tool joint's end is that close).
         let blade_nodes: Vec<(usize, f64)> = blade_centres
