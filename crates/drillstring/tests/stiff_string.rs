@@ -197,15 +197,17 @@ fn per_joint_wall_force_converges_with_the_mesh() {
     let (coarse, fine) = (per_joint(1.0), per_joint(0.5));
     assert_eq!(coarse.len(), fine.len());
     let largest = coarse.iter().map(|j| j.1).fold(0.0, f64::max);
-    let mut compared = 0;
+    let (mut compared, mut worst) = (0, 0.0f64);
     for (a, b) in coarse.iter().zip(&fine) {
         assert!((a.0 - b.0).abs() < 1e-6);
         // Joints carrying a real load (the vertical part carries next to none).
         if a.1 > 0.05 * largest {
             assert!((a.1 - b.1).abs() < 0.02 * a.1, "joint at {:.1} m: {} N (1 m) vs {} N (0.5 m)", a.0, a.1, b.1);
+            worst = worst.max((a.1 - b.1).abs() / a.1);
             compared += 1;
         }
     }
+    eprintln!("{compared} joints compared, largest change {worst:.2e}");
     assert!(compared > 100, "{compared} joints compared");
 }
 
