@@ -248,7 +248,8 @@ impl FullRun {
 pub struct FullModel {
     /// The chains (elements of at least the given length).
     pub chains: StringChains,
-    /// The beam (the mesh's nodes and the tool joints' ends).
+    /// The beam ([`StiffStringModel::new`]'s nodes: the tool joints', the
+    /// sections' boundaries, the stations and the even division between).
     pub beam: StiffStringModel,
     /// Axial and rotational friction factors at each chain node.
     pub mu: Vec<(f64, f64)>,
