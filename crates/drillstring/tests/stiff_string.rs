@@ -683,6 +683,51 @@ fn stiff_stresses_come_from_the_beams_own_bending() {
 }
 
 #[test]
+fn the_beams_nodes_keep_the_tool_joints_and_stations_and_divide_the_rest_evenly() {
+    // The embedded example's beam at 22,840 ft on meshes of 1 m and 0.3 m:
+    // each tool joint's ends and centre are nodes, so are the survey
+    // stations the mesh keeps (but those within 5 cm of a tool joint's
+    // end), and no element is shorter than 5 cm or longer than the step
+    // by more than 5 cm (where a station took a division node's place).
+    let (_, string, hole, fluid) = er::er_well();
+    let traj = er::er_example_well();
+    for step in [1.0, 0.3] {
+        let mesh = Mesh::build(&traj, &string, &hole, &fluid, 22_840.0 * 0.3048, &MeshOptions { step, ..MeshOptions::default() }).unwrap();
+        let mds = StiffStringModel::new(&traj, &mesh).unwrap().node_md();
+        let is_node = |m: f64| mds.iter().any(|&x| (x - m).abs() < 1e-9);
+        let longest = mds.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+        let shortest = mds.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+        assert!(shortest >= 0.05 - 1e-9 && longest <= step + 0.05 + 1e-9, "step {step}: elements {shortest}–{longest} m");
+        let joints: Vec<(f64, f64)> = mesh
+            .elements
+            .windows(2)
+            .zip(&mesh.nodes[1..])
+            .filter(|(p, _)| p[0].component == p[1].component && p[0].joint != p[1].joint)
+            .filter_map(|(p, n)| mesh.components[p[0].component].spec.tool_joint.map(|tj| (n.md, tj.length / 2.0)))
+            .collect();
+        assert!(joints.len() > 700, "{} tool joints", joints.len());
+        for &(c, half) in &joints {
+            assert!(is_node(c - half) && is_node(c + half), "step {step}: the tool joint at {c} m lacks an end node");
+        }
+        let centres = joints.iter().filter(|&&(c, _)| is_node(c)).count();
+        let stations: Vec<f64> = wellpath::Trajectory::breakpoints(&traj).into_iter().filter(|&b| mesh.nodes.iter().any(|n| n.md == b)).collect();
+        let near_a_joint_end = |b: f64| joints.iter().any(|&(c, half)| ((b - c).abs() - half).abs() < 0.05);
+        let lost: Vec<f64> = stations.iter().copied().filter(|&b| !is_node(b) && !near_a_joint_end(b)).collect();
+        assert!(lost.is_empty(), "step {step}: stations without a node: {lost:?}");
+        // A station within 5 cm of a tool joint's centre takes its place.
+        let taken = joints.iter().filter(|&&(c, _)| !is_node(c) && stations.iter().any(|&b| (b - c).abs() < 0.05)).count();
+        assert_eq!(centres + taken, joints.len(), "step {step}: {centres} of {} tool joints' centres are nodes", joints.len());
+        eprintln!(
+            "step {step}: {} elements, {shortest:.3}–{longest:.3} m; {} stations, {} of {} joint centres",
+            mds.len() - 1,
+            stations.len(),
+            centres,
+            joints.len()
+        );
+    }
+}
+
+#[test]
 fn per_joint_wall_force_converges_with_the_mesh_on_the_extended_reach_example() {
     // The mesh check on the case it is about: the embedded example's
     // tortuous well and string (`common::er`), bit at 22,840 ft, pick-up
