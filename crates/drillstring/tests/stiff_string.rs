@@ -266,6 +266,18 @@ fn time_integration_and_direct_newton_agree_on_the_tortuous_example() {
     routes_agree(&traj, &mesh, &loads, 100);
 }
 
+/// The tool joints of `mesh`: each connection's MD (where the joint number
+/// changes inside a component with tool joints) and the joint's
+/// half-length, m.
+fn tool_joints(mesh: &Mesh) -> Vec<(f64, f64)> {
+    mesh.elements
+        .windows(2)
+        .zip(&mesh.nodes[1..])
+        .filter(|(p, _)| p[0].component == p[1].component && p[0].joint != p[1].joint)
+        .filter_map(|(p, n)| mesh.components[p[0].component].spec.tool_joint.map(|tj| (n.md, tj.length / 2.0)))
+        .collect()
+}
+
 /// Both routes on `mesh` for each of `loads`: hookload and torque within
 /// 0.1 %, per-joint wall force (the sum over the tool joint's nodes: those
 /// within its half-length and 1 cm of its connection) within 1 % on every
@@ -275,15 +287,8 @@ fn time_integration_and_direct_newton_agree_on_the_tortuous_example() {
 /// the joint's centre node.)
 fn routes_agree(traj: &MinCurve, mesh: &Mesh, loads: &[LoadCase], joints: usize) {
     let model = StiffStringModel::new(traj, mesh).unwrap();
-    // Connections: where the joint number changes inside a component with
-    // tool joints; each joint's nodes within its half-length (and 1 cm).
-    let connections: Vec<(f64, f64)> = mesh
-        .elements
-        .windows(2)
-        .zip(&mesh.nodes[1..])
-        .filter(|(p, _)| p[0].component == p[1].component && p[0].joint != p[1].joint)
-        .filter_map(|(p, n)| mesh.components[p[0].component].spec.tool_joint.map(|tj| (n.md, tj.length / 2.0 + 0.01)))
-        .collect();
+    // Each joint's nodes: within its half-length (and 1 cm).
+    let connections: Vec<(f64, f64)> = tool_joints(mesh).into_iter().map(|(c, half)| (c, half + 0.01)).collect();
     let per_joint = |r: &StiffResult| -> Vec<f64> {
         connections.iter().map(|&(c, half)| r.nodes.iter().filter(|n| (n.md - c).abs() <= half).map(|n| n.wall_force).sum()).collect()
     };
@@ -698,13 +703,7 @@ fn the_beams_nodes_keep_the_tool_joints_and_stations_and_divide_the_rest_evenly(
         let longest = mds.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
         let shortest = mds.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
         assert!(shortest >= 0.05 - 1e-9 && longest <= step + 0.05 + 1e-9, "step {step}: elements {shortest}–{longest} m");
-        let joints: Vec<(f64, f64)> = mesh
-            .elements
-            .windows(2)
-            .zip(&mesh.nodes[1..])
-            .filter(|(p, _)| p[0].component == p[1].component && p[0].joint != p[1].joint)
-            .filter_map(|(p, n)| mesh.components[p[0].component].spec.tool_joint.map(|tj| (n.md, tj.length / 2.0)))
-            .collect();
+        let joints = tool_joints(&mesh);
         assert!(joints.len() > 700, "{} tool joints", joints.len());
         for &(c, half) in &joints {
             assert!(is_node(c - half) && is_node(c + half), "step {step}: the tool joint at {c} m lacks an end node");
@@ -742,13 +741,7 @@ fn per_joint_wall_force_converges_with_the_mesh_on_the_extended_reach_example() 
             let mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions { step, ..MeshOptions::default() }).unwrap();
             let r = StiffStringModel::new(&traj, &mesh).unwrap().solve(&load, &StiffOptions::default()).unwrap();
             assert!(r.solver.converged);
-            let connections: Vec<(f64, f64)> = mesh
-                .elements
-                .windows(2)
-                .zip(&mesh.nodes[1..])
-                .filter(|(p, _)| p[0].component == p[1].component && p[0].joint != p[1].joint)
-                .filter_map(|(p, n)| mesh.components[p[0].component].spec.tool_joint.map(|tj| (n.md, tj.length / 2.0 + 0.01)))
-                .collect();
+            let connections: Vec<(f64, f64)> = tool_joints(&mesh).into_iter().map(|(c, half)| (c, half + 0.01)).collect();
             connections.iter().map(|&(c, half)| (c, r.nodes.iter().filter(|n| (n.md - c).abs() <= half).map(|n| n.wall_force).sum())).collect()
         };
         let (coarse, fine) = (per_joint(1.0), per_joint(0.5));
