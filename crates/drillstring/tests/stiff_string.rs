@@ -691,8 +691,8 @@ fn stiff_stresses_come_from_the_beams_own_bending() {
 fn the_beams_nodes_keep_the_tool_joints_and_stations_and_divide_the_rest_evenly() {
     // The embedded example's beam at 22,840 ft on meshes of 1 m and 0.3 m:
     // each tool joint's ends and centre are nodes, so are the survey
-    // stations the mesh keeps (but those within 5 cm of a tool joint's
-    // end), and no element is shorter than 5 cm or longer than the step
+    // stations the mesh keeps where the hole's curvature changes (but those
+    // within 5 cm of a tool joint's end), and no element is shorter than 5 cm or longer than the step
     // by more than 5 cm (where a station took a division node's place).
     let (_, string, hole, fluid) = er::er_well();
     let traj = er::er_example_well();
@@ -709,7 +709,15 @@ fn the_beams_nodes_keep_the_tool_joints_and_stations_and_divide_the_rest_evenly(
             assert!(is_node(c - half) && is_node(c + half), "step {step}: the tool joint at {c} m lacks an end node");
         }
         let centres = joints.iter().filter(|&&(c, _)| is_node(c)).count();
-        let stations: Vec<f64> = wellpath::Trajectory::breakpoints(&traj).into_iter().filter(|&b| mesh.nodes.iter().any(|n| n.md == b)).collect();
+        // Stations where the hole's curvature changes (those inside one arc
+        // of the plan need no node).
+        let bends = |b: f64| {
+            let side = |s| wellpath::Trajectory::point_at(&traj, b, s).unwrap().curvature;
+            (side(wellpath::trajectory::Side::Above) - side(wellpath::trajectory::Side::Below)).norm() > 1e-9
+        };
+        let all: Vec<f64> = wellpath::Trajectory::breakpoints(&traj).into_iter().filter(|&b| mesh.nodes.iter().any(|n| n.md == b)).collect();
+        let stations: Vec<f64> = all.iter().copied().filter(|&b| bends(b)).collect();
+        assert!(stations.len() > 400 && all.len() > 2000, "{} of {} stations bend the hole", stations.len(), all.len());
         let near_a_joint_end = |b: f64| joints.iter().any(|&(c, half)| ((b - c).abs() - half).abs() < 0.05);
         let lost: Vec<f64> = stations.iter().copied().filter(|&b| !is_node(b) && !near_a_joint_end(b)).collect();
         assert!(lost.is_empty(), "step {step}: stations without a node: {lost:?}");
@@ -717,9 +725,10 @@ fn the_beams_nodes_keep_the_tool_joints_and_stations_and_divide_the_rest_evenly(
         let taken = joints.iter().filter(|&&(c, _)| !is_node(c) && stations.iter().any(|&b| (b - c).abs() < 0.05)).count();
         assert_eq!(centres + taken, joints.len(), "step {step}: {centres} of {} tool joints' centres are nodes", joints.len());
         eprintln!(
-            "step {step}: {} elements, {shortest:.3}–{longest:.3} m; {} stations, {} of {} joint centres",
+            "step {step}: {} elements, {shortest:.3}–{longest:.3} m; {} of {} stations bend the hole; {} of {} joint centres",
             mds.len() - 1,
             stations.len(),
+            all.len(),
             centres,
             joints.len()
         );

@@ -20,6 +20,12 @@ use wellpath::{Trajectory, Vec3};
 /// closer than this to a tool joint's end gives its node up.
 const MIN_ELEMENT: f64 = 0.05;
 
+/// Change of the hole's curvature vector across a survey station, 1/m,
+/// below which the station is inside one arc and gets no node of its own
+/// (rounding leaves about 10⁻¹⁸; the example's tortuous stations change it
+/// by 10⁻⁴–10⁻³).
+const SMOOTH_STATION: f64 = 1e-9;
+
 /// One node of the beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct BeamNode {
@@ -364,7 +370,7 @@ impl StiffStringModel {
     /// clearance) and at the mesh's nodes where the component or the hole
     /// section changes; each gap between those divided evenly into
     /// elements no longer than the mesh's step; and the mesh's survey
-    /// stations. The mesh's grid marks, fixed in the hole, are not used:
+    /// stations where the hole's curvature changes. The mesh's grid marks, fixed in the hole, are not used:
     /// beside a tool joint they left elements of 5 cm to a few decimetres,
     /// whose bending stiffness 12 EI/L³ (10³–10⁴ times a metre element's)
     /// slowed every solve (`docs/stiff-string.md`).
@@ -385,7 +391,8 @@ impl StiffStringModel {
         // tool joint, every stabiliser's blade centre, and the mesh's nodes where the
         // component or the hole section changes. Each gap between those is
         // divided evenly into elements no longer than the mesh's step
-        // (`even_nodes`), and the survey stations are added. Of two nodes
+        // (`even_nodes`), and the survey stations where the hole's
+        // curvature changes are added. Of two nodes
         // closer than MIN_ELEMENT a tool joint's end (or the string's, or a
         // blade centre) stays, else the station (an element over a station
         // mixes two arcs' curvatures, below), else the fixed node.
@@ -424,7 +431,15 @@ impl StiffStringModel {
         let boundaries = interior()
             .filter(|&(k, _)| mesh.elements[k - 1].component != mesh.elements[k].component || mesh.elements[k - 1].section != mesh.elements[k].section);
         let fixed = merged(firm.iter().copied().chain(boundaries.map(|(_, &m)| m)).collect(), &|m| u8::from(found(&firm, m)));
-        let stations = interior().map(|(_, &m)| m).filter(|&m| found(&breakpoints, m));
+        // A station inside one arc of the plan (the curvature the same on
+        // both sides, as at the example's 10-ft stations outside its
+        // tortuous zones) is no break of the beam's load: the element over
+        // it takes that arc whole, and its node would only add an element.
+        let curvature_changes = |m: f64| match (traj.point_at(m, Side::Above), traj.point_at(m, Side::Below)) {
+            (Ok(a), Ok(b)) => (a.curvature - b.curvature).norm() > SMOOTH_STATION,
+            _ => true,
+        };
+        let stations = interior().map(|(_, &m)| m).filter(|&m| found(&breakpoints, m) && curvature_changes(m));
         let beam_mds = merged(even_nodes(&fixed, mesh.step).into_iter().chain(stations).collect(), &|m| {
             if found(&firm_ends, m) {
                 3
