@@ -88,7 +88,7 @@ fn limp_pipe_follows_the_soft_string_on_the_extended_reach_wells() {
     // 18 % below the soft string, which follows the centreline); the limit
     // needs the clearance, and the wall's penetration, far below that
     // sagitta: 1 µm and a penalty 10⁶ times the default (penetration
-    // 3·10⁻⁸ m) — measured 0.72 % on pick-up (docs/stiff-string.md).
+    // 3·10⁻⁸ m) — measured 0.78 % on pick-up (docs/stiff-string.md).
     // Slackoff is not this limit here: sliding down a 4,300 m lateral
     // compresses the pipe up to about μ w L ≈ 250 kN, and a buckled limp
     // pipe presses with r F²/(4 EI) (Chen–Cheatham), about 10³ times its
