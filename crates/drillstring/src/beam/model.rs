@@ -365,15 +365,16 @@ fn even_nodes(fixed: &[f64], step: f64) -> Vec<f64> {
 impl StiffStringModel {
     /// Builds the beam of `mesh` (laid on `traj`): nodes at the two ends and
     /// the centre of every tool joint (centred on the joint's connection,
-    /// its two elements with the tool joint's OD, bore and stiffness), at the centre
-    /// of every stabiliser's blades (the one node with the blades'
-    /// clearance) and at the mesh's nodes where the component or the hole
-    /// section changes; each gap between those divided evenly into
-    /// elements no longer than the mesh's step; and the mesh's survey
-    /// stations where the hole's curvature changes. The mesh's grid marks, fixed in the hole, are not used:
-    /// beside a tool joint they left elements of 5 cm to a few decimetres,
-    /// whose bending stiffness 12 EI/L³ (10³–10⁴ times a metre element's)
-    /// slowed every solve (`docs/stiff-string.md`).
+    /// its two elements with the tool joint's OD, bore and stiffness), at
+    /// the centre of every stabiliser's blades (the one node with the
+    /// blades' clearance) and at the mesh's nodes where the component or
+    /// the hole section changes; each gap between those divided evenly
+    /// into elements no longer than the mesh's step; and the mesh's survey
+    /// stations where the hole's curvature changes. The mesh's grid marks,
+    /// fixed in the hole, are not used: beside a tool joint they left
+    /// elements of 5 cm to a few decimetres, whose bending stiffness
+    /// 12 EI/L³ (10³–10⁴ times a metre element's) slowed every solve
+    /// (`docs/stiff-string.md`).
     pub fn new(traj: &dyn Trajectory, mesh: &Mesh) -> Result<Self, ModelError> {
         if mesh.elements.is_empty() {
             return Err(ModelError::Invalid { item: "mesh".into(), message: "has no elements".into() });
@@ -388,14 +389,14 @@ impl StiffStringModel {
             }
         }
         // Nodes. Fixed: the string's ends, both ends and the centre of every
-        // tool joint, every stabiliser's blade centre, and the mesh's nodes where the
-        // component or the hole section changes. Each gap between those is
-        // divided evenly into elements no longer than the mesh's step
-        // (`even_nodes`), and the survey stations where the hole's
-        // curvature changes are added. Of two nodes
-        // closer than MIN_ELEMENT a tool joint's end (or the string's, or a
-        // blade centre) stays, else the station (an element over a station
-        // mixes two arcs' curvatures, below), else the fixed node.
+        // tool joint, every stabiliser's blade centre, and the mesh's nodes
+        // where the component or the hole section changes. Each gap between
+        // those is divided evenly into elements no longer than the mesh's
+        // step (`even_nodes`), and the survey stations where the hole's
+        // curvature changes are added. Of two nodes closer than MIN_ELEMENT
+        // a tool joint's end (or the string's, or a blade centre) stays,
+        // else the station (an element over a station mixes two arcs'
+        // curvatures, below), else the fixed node.
         let (top, bottom) = (mds[0], mds[mds.len() - 1]);
         let blade_centres = blade_centres(mesh);
         let mut firm_ends: Vec<f64> = connections
