@@ -185,10 +185,15 @@ pub fn run_stiff(
                 progress();
                 continue;
             }
-            // From the last pair at this depth; for the first pair (or after
-            // a pair that did not converge), from this pair at the last depth.
-            let from_last_depth = previous.is_none();
-            let start = previous.as_ref().map(|(p, _)| p).or(last_depth[f].as_ref());
+            // Pipe that does not rotate: from this pair at the last depth,
+            // whose friction, and so compression, is this one's (the
+            // example's slackoff chart every 100 ft: 159,620 → 110,814
+            // full-beam steps, with the tension below). Rotating pipe, and
+            // a pair without one: from the last pair at this depth (rotary
+            // drilling took 38 % more steps from the last depth).
+            let own_last = last_depth[f].as_ref().filter(|_| load.rpm == 0.0);
+            let from_last_depth = previous.is_none() || own_last.is_some();
+            let start = own_last.or(previous.as_ref().map(|(p, _)| p)).or(last_depth[f].as_ref());
             let mut result = model.solve_from(load, &options, Route::Direct, start);
             // Rotating pipe that fell back to less of the climb from the
             // last pair's solution: the same pair's at the last depth is

@@ -118,10 +118,13 @@ fn stiff_schedule_chained_depth_to_depth_gives_the_cold_solves_answers() {
     // Plain 5-in pipe, kicked off at 500 m with a 5°/30 m build to
     // horizontal, then the lateral; picked up and rotated off bottom at four bit depths 30 m
     // apart, one chain (each depth's solve started from the last depth's
-    // solution, `schedule::STIFF_DEPTH_CHAIN`). Pipe in tension has one
-    // balance, so every chained point must be the cold solve at its depth
-    // (each from the coarse beam, no neighbour) to the outer iteration's
-    // tolerance: 10⁻⁶ relative on hookload and torque.
+    // solution, `schedule::STIFF_DEPTH_CHAIN`), under two friction pairs:
+    // the second pair's pick-up starts from its own solution at the last
+    // depth (its wall forces carried along the string to start the
+    // tension), its rotation from the first pair's at the same depth. Pipe
+    // in tension has one balance, so every chained point must be the cold
+    // solve at its depth (each from the coarse beam, no neighbour) to the
+    // outer iteration's tolerance: 10⁻⁶ relative on hookload and torque.
     use drillstring::beam::{Route, StiffOptions, StiffStringModel};
     let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 1700.0, 30.0).unwrap();
     let traj = MinCurve::new(&survey);
@@ -129,18 +132,31 @@ fn stiff_schedule_chained_depth_to_depth_gives_the_cold_solves_answers() {
     let depths = vec![1540.0, 1570.0, 1600.0, 1630.0];
     assert!(depths.len() <= schedule::STIFF_DEPTH_CHAIN, "the depths make one chain");
     let operations = vec![LoadCase::trip_out(0.3), LoadCase::rotate_off_bottom(120.0)];
-    let sched = Schedule { bit_depths: depths.clone(), friction: vec![], operations: operations.clone() };
+    let friction = vec![FrictionOverride { cased: 0.2, open: 0.2 }, FrictionOverride { cased: 0.35, open: 0.35 }];
+    let sched = Schedule { bit_depths: depths.clone(), friction: friction.clone(), operations: operations.clone() };
     let mo = MeshOptions::default();
     let chained = schedule::run_stiff(&traj, &string, &hole, &fluid, &mo, 0.0, &sched, &|| {}).unwrap();
     assert!(chained.failures.is_empty() && chained.reduced_climb.is_empty(), "{:?} {:?}", chained.failures, chained.reduced_climb);
-    assert_eq!(chained.points.len(), depths.len() * operations.len());
+    assert_eq!(chained.points.len(), depths.len() * operations.len() * friction.len());
     let mut largest = 0.0f64;
     for p in &chained.points {
-        let mesh = Mesh::build(&traj, &string, &hole, &fluid, p.bit_depth, &mo).unwrap();
+        let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, p.bit_depth, &mo).unwrap();
+        for e in &mut mesh.elements {
+            let mu = if e.cased { friction[p.friction].cased } else { friction[p.friction].open };
+            (e.mu_axial, e.mu_rotational) = (mu, mu);
+        }
         let model = StiffStringModel::new(&traj, &mesh).unwrap();
         let cold = model.solve_from(&operations[p.operation], &StiffOptions::default(), Route::Direct, None).unwrap();
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1.0);
-        assert!(rel(p.summary.hookload, cold.hookload) < 1e-6, "{} m op {}: {} vs cold {}", p.bit_depth, p.operation, p.summary.hookload, cold.hookload);
+        assert!(
+            rel(p.summary.hookload, cold.hookload) < 1e-6,
+            "{} m op {} pair {}: {} vs cold {}",
+            p.bit_depth,
+            p.operation,
+            p.friction,
+            p.summary.hookload,
+            cold.hookload
+        );
         assert!(
             rel(p.summary.surface_torque, cold.surface_torque) < 1e-6,
             "{} m op {}: {} vs cold {}",

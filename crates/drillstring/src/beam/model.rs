@@ -1082,6 +1082,12 @@ impl StiffStringModel {
         if let Some(p) = same_beam {
             let wall: Vec<f64> = p.nodes.iter().map(|q| q.wall_force).collect();
             march(&wall, &mut tension, &mut torque);
+        } else if let Some(p) = previous.filter(|_| coarse.is_none()) {
+            // Another bit depth's solution: its wall forces along the
+            // string, marched with this case's friction (the soft string's
+            // tension leaves out what the beam's contacts add, buckled
+            // pipe's above all).
+            march(&self.wall_forces_along_the_string(p), &mut tension, &mut torque);
         }
         // A start interpolated from another beam (the coarse one's, or
         // another bit depth's) is rough: its contacts are not this beam's.
@@ -1343,6 +1349,34 @@ impl StiffStringModel {
             buckled,
             solver: report,
         })
+    }
+
+    /// `other`'s wall force at each of this beam's nodes, N: its force per
+    /// length at the same distance from the bit (between its nodes, linear
+    /// in MD) over the node's share of length. Another bit depth's string is
+    /// this one moved along the hole, so its tool joints, which carry most
+    /// of the contact, fall on this beam's; taken at the same MD they would
+    /// fall on pipe bodies (the example's slackoff over eight depths from
+    /// 17,700 ft, each pair started from its own last depth: 197 full-beam
+    /// steps a solve by the distance from the bit, 484 at the same MD, 243
+    /// from the soft string's tension; its pick-up chart every 100 ft,
+    /// each pair from the last: 41,148 steps against 46,641).
+    fn wall_forces_along_the_string(&self, other: &StiffResult) -> Vec<f64> {
+        let q = &other.nodes;
+        let (Some(bit), Some(other_bit)) = (self.nodes.last(), q.last()) else { return vec![0.0; self.nodes.len()] };
+        let shift = bit.md - other_bit.md;
+        (0..self.nodes.len())
+            .map(|k| {
+                let md = self.nodes[k].md - shift;
+                let j = q.partition_point(|a| a.md <= md);
+                if j == 0 || j >= q.len() {
+                    return if j == q.len() && (md - other_bit.md).abs() < 1e-9 { other_bit.wall_force } else { 0.0 };
+                }
+                let (a, b) = (&q[j - 1], &q[j]);
+                let s = if b.md > a.md { (md - a.md) / (b.md - a.md) } else { 0.0 };
+                (a.wall_force_per_length + s * (b.wall_force_per_length - a.wall_force_per_length)) * self.tributary_length(k)
+            })
+            .collect()
     }
 
     /// Half the length of the elements next to node `k`, m: the share of
