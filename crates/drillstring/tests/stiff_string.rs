@@ -810,3 +810,43 @@ fn rotary_drilling_torque_is_smooth_in_bit_depth_on_the_extended_reach_example()
     }
     assert!(result.reduced_climb.is_empty(), "{:?}", result.reduced_climb);
 }
+
+#[test]
+fn another_depths_wall_forces_carried_along_the_string_land_on_its_tool_joints() {
+    // The two-route test well's jointed pipe picked up at 1,800 m, its wall
+    // forces carried to the beam with the bit 7.3 m deeper (not a whole
+    // joint: along the hole the tool joints move by 7.3 m, along the
+    // string not at all). Each tool joint of the deeper beam that the
+    // shallower string also had at its distance from the bit must carry
+    // that joint's force, summed over its nodes: within 1 % on at least
+    // 95 % of the joints carrying more than 1 % of the largest (of 148,
+    // two are off: those beside the survey stations at 400 and 1,600 m,
+    // where the two beams' elements differ, so the force per length is
+    // spread over other shares of length). Taken at the same MD instead,
+    // the forces would land on pipe bodies.
+    let (traj, string, hole, fluid) = jointed_test_well();
+    let mo = MeshOptions::default();
+    let (shallow, deep) = (1800.0, 1807.3);
+    let shallow_mesh = Mesh::build(&traj, &string, &hole, &fluid, shallow, &mo).unwrap();
+    let deep_mesh = Mesh::build(&traj, &string, &hole, &fluid, deep, &mo).unwrap();
+    let first = StiffStringModel::new(&traj, &shallow_mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
+    let model = StiffStringModel::new(&traj, &deep_mesh).unwrap();
+    let carried = model.wall_forces_along_the_string(&first);
+    let mds = model.node_md();
+    assert_eq!(carried.len(), mds.len());
+    let largest = first.joints.iter().map(|j| j.1).fold(0.0, f64::max);
+    let shift = deep - shallow;
+    let (mut compared, mut within) = (0, 0);
+    for &(c, half) in &tool_joints(&deep_mesh) {
+        let Some(&(_, before)) = first.joints.iter().find(|j| (j.0 - (c - shift)).abs() < 1e-6) else { continue };
+        if before < 0.01 * largest {
+            continue;
+        }
+        let now: f64 = mds.iter().zip(&carried).filter(|(m, _)| (**m - c).abs() <= half + 0.01).map(|(_, f)| f).sum();
+        within += usize::from(rel(now, before) < 0.01);
+        compared += 1;
+    }
+    assert!(compared >= 120, "{compared} joints compared");
+    assert!(within as f64 >= 0.95 * compared as f64, "{within} of {compared} joints within 1 %");
+    eprintln!("{within} of {compared} joints carry their force at the shallower depth within 1 %");
+}

@@ -1361,7 +1361,7 @@ impl StiffStringModel {
     /// steps a solve by the distance from the bit, 484 at the same MD, 243
     /// from the soft string's tension; its pick-up chart every 100 ft,
     /// each pair from the last: 41,148 steps against 46,641).
-    fn wall_forces_along_the_string(&self, other: &StiffResult) -> Vec<f64> {
+    pub fn wall_forces_along_the_string(&self, other: &StiffResult) -> Vec<f64> {
         let q = &other.nodes;
         let (Some(bit), Some(other_bit)) = (self.nodes.last(), q.last()) else { return vec![0.0; self.nodes.len()] };
         let shift = bit.md - other_bit.md;
