@@ -1096,11 +1096,19 @@ impl StiffStringModel {
         // the staged solve from it at once than by Newton with the final
         // wall first (the example's broomstick every 3,000 ft: pick-up
         // 4.2 → 2.6 s, rotating off bottom 4.3 → 2.2 s, the same answers
-        // to 10⁻⁶). Compressed pipe keeps the near start: its balances are
-        // several, and the staged solve from it moved 26 of 151 points to
-        // others (up to 7 %) for 7 % less time.
+        // to 10⁻⁶). Compressed pipe that does not rotate keeps the near
+        // start: its balances are several, and the staged solve from it
+        // moved 26 of 151 points to others (up to 7 %) for 7 % less time.
+        // Rotating pipe does not: from another friction pair's balance,
+        // whose climb is another, Newton with the final wall had its first
+        // steps refused down to a pseudo-time of 10³ and failed in its 15
+        // steps where the staged solve from the same start went through in
+        // 40 full steps (the example's rotary-drilling chart every 100 ft:
+        // 110,540 → 95,944 full-beam steps, 146.6 → 115.7 s of CPU, every
+        // torque within 0.33 %, the median 10⁻¹³; reaming every 500 ft
+        // 11,727 → 8,511 steps, the same answers to 10⁻⁸).
         let compressing = load.wob > 0.0 || load.axial_speed < 0.0;
-        let mut start_is_near = same_beam.is_some() && compressing;
+        let mut start_is_near = same_beam.is_some() && compressing && load.rpm == 0.0;
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
         let mut start: Option<Vec<NodeState>> = previous.map(|p| self.interpolated_states(p));
         let mut report = SolverReport {
