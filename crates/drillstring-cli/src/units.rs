@@ -149,7 +149,7 @@ pub fn parse(text: &str, q: Quantity) -> Result<f64, String> {
         .ok_or_else(|| format!("'{t}': unknown unit '{}' for {q}; expected one of: {}", unit.trim(), accepted()))?;
     let si = value * factor;
     if si.abs() > limit(q) {
-        return Err(format!("'{t}' is beyond any {q} a case can hold (at most {:e} in SI units)", limit(q)));
+        return Err(format!("'{t}' is larger than a case can hold for {q} (its magnitude at most {:e} in SI units)", limit(q)));
     }
     Ok(si)
 }
@@ -177,6 +177,6 @@ mod tests {
         assert!(parse("8.5 furlong", Quantity::Length).unwrap_err().contains("unknown unit"));
         assert!(parse("ppg", Quantity::Density).unwrap_err().contains("number"));
         assert!(parse("NaN m", Quantity::Length).is_err());
-        assert!(parse("1e300 lb/ft", Quantity::LinearWeight).unwrap_err().contains("beyond"));
+        assert!(parse("1e300 lb/ft", Quantity::LinearWeight).unwrap_err().contains("larger than a case can hold for a weight per length"));
     }
 }
