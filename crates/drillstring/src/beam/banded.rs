@@ -24,6 +24,15 @@ impl<const KL: usize, const KU: usize> Banded<KL, KU> {
         Banded { n, data: vec![0.0; Self::LD * n] }
     }
 
+    /// This storage as an n × n matrix, its allocation kept: the entries
+    /// are left as they were (zero where it grows), for a factorisation
+    /// whose `fill` writes every column whole.
+    pub fn resized(mut self, n: usize) -> Self {
+        self.data.resize(Self::LD * n, 0.0);
+        self.n = n;
+        self
+    }
+
     /// Size.
     pub fn n(&self) -> usize {
         self.n
@@ -336,6 +345,13 @@ impl<const KL: usize> BandedCholesky<KL> {
     /// Storage for an n × n factor.
     pub fn zeros(n: usize) -> Self {
         BandedCholesky { n, data: vec![0.0; Self::LD * n] }
+    }
+
+    /// Makes this storage an n × n factor's, its allocation kept (every
+    /// column is written whole by the next factorisation's `fill`).
+    pub fn resize(&mut self, n: usize) {
+        self.data.resize(Self::LD * n, 0.0);
+        self.n = n;
     }
 
     /// Factorises, into this storage, the symmetric matrix A whose column

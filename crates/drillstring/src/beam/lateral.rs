@@ -22,6 +22,7 @@
 //! `docs/stiff-string.md`.
 
 use super::banded::{Banded, BandedCholesky, BandedLu};
+use std::ops::Range;
 
 /// One element between nodes i and i + 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -313,6 +314,26 @@ pub(super) const UNLOADED_SHARE: f64 = 1e-9;
 /// Half-width of the window over which the starting guess takes the
 /// smallest clearance, m (about a joint of pipe).
 const GUESS_SPAN: f64 = 6.0;
+
+/// Share of a stage's tolerance above which a node's residual takes part
+/// in a Newton step ([`active_windows`]).
+const ACTIVE_SHARE: f64 = 0.1;
+
+/// Nodes on either side of a node with a residual that move with it in a
+/// Newton step ([`active_windows`]).
+const ACTIVE_MARGIN: usize = 50;
+
+/// Share of the string above which a Newton step is taken on the whole of
+/// it ([`active_windows`]).
+const ACTIVE_COVER: f64 = 0.7;
+
+/// Nodes between two windows below which they are one ([`active_windows`]):
+/// a short held run between two moving ones pins the beam there.
+const ACTIVE_GAP: usize = 2 * ACTIVE_MARGIN;
+
+/// The share of the residual a step on windows must leave for the next
+/// to be taken on windows again; above it the next is on the whole string.
+const ACTIVE_PROGRESS: f64 = 0.5;
 
 impl LateralProblem {
     pub(super) fn nodes(&self) -> usize {
@@ -760,6 +781,10 @@ impl LateralProblem {
             let mut monotone = false;
             let mut best_merit = f64::INFINITY;
             let mut symmetric = conservative;
+            // A step on windows that did not halve the residual: the next
+            // is taken on the whole string (the correction it leaves is
+            // the long one the windows cut through).
+            let mut whole_next = false;
             // Pipe that does not rotate: the softest stage of a staged solve
             // may take longer (SOFTEST_STAGE_FACTOR).
             let stage_budget = if conservative && stage == stages && stages > 0 { max_iterations.saturating_mul(SOFTEST_STAGE_FACTOR) } else { max_iterations };
@@ -785,23 +810,37 @@ impl LateralProblem {
                 let pseudo_inertia = (dt < PSEUDO_TIME_NEWTON).then(|| (inertia.as_slice(), 1.0 / dt));
                 let tangents = self.wall_tangents(&stage_wall, x);
                 let newton = NewtonMatrix { k, k_scale: 1.0, tangents: &tangents, diagonal: pseudo_inertia, held };
-                let mut dx = r.clone();
-                // Pipe that does not rotate has a symmetric tangent: L D Lᵀ
-                // while it stays positive definite (once it is not,
-                // compression has made it indefinite: LU for the rest of
-                // the stage).
-                let by_ldlt = symmetric && newton.solve_symmetric(symmetric_spare.get_or_insert_with(|| SymmetricFactors::zeros(n)), &mut dx);
-                if !by_ldlt {
-                    if symmetric {
-                        symmetric = false;
-                        dx.clone_from(&r);
+                // The step is taken where the residual is (ACTIVE_SHARE),
+                // the rest of the string held.
+                let windows = if whole_next { std::iter::once(0..n).collect() } else { active_windows(&r, ACTIVE_SHARE * stage_tol) };
+                let windowed = windows.len() != 1 || windows[0] != (0..n);
+                whole_next = windowed;
+                let mut dx = if windowed { vec![0.0; n] } else { r.clone() };
+                let mut singular = false;
+                for w in &windows {
+                    dx[w.clone()].copy_from_slice(&r[w.clone()]);
+                    // Pipe that does not rotate has a symmetric tangent:
+                    // L D Lᵀ while it stays positive definite (once it is
+                    // not, compression has made it indefinite: LU for the
+                    // rest of the stage).
+                    let by_ldlt = symmetric
+                        && newton.solve_symmetric_within(w.clone(), symmetric_spare.get_or_insert_with(|| SymmetricFactors::zeros(n)), &mut dx[w.clone()]);
+                    if !by_ldlt {
+                        if symmetric {
+                            symmetric = false;
+                            dx[w.clone()].copy_from_slice(&r[w.clone()]);
+                        }
+                        let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
+                        let Some(lu) = newton.solve_within(w.clone(), storage, &mut dx[w.clone()]) else {
+                            singular = true;
+                            break;
+                        };
+                        spare = Some(lu.into_storage());
                     }
-                    let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
-                    let Some(lu) = newton.solve(storage, &mut dx) else {
-                        dt *= 0.1;
-                        continue;
-                    };
-                    spare = Some(lu.into_storage());
+                }
+                if singular {
+                    dt *= 0.1;
+                    continue;
                 }
                 // The step must descend the energy (r = −∇Π): a tangent
                 // made indefinite by compression is regularised further.
@@ -840,7 +879,7 @@ impl LateralProblem {
                 // through a rise of the residual that the friction's
                 // unsymmetric tangent leads into.
                 let m_ref = if conservative || monotone { m0 } else { recent_merits.iter().rev().take(NONMONOTONE_WINDOW).fold(m0, |a, &b| a.max(b)) };
-                let kdx = stiffness_times_step(k, &r, &dx, &tangents, pseudo_inertia, held);
+                let kdx = stiffness_times_step(k, &r, &dx, &tangents, pseudo_inertia, held, &windows);
                 let mut step = 1.0;
                 let mut accepted = None;
                 for _ in 0..if descends { LINE_SEARCH_HALVINGS } else { 1 } {
@@ -862,7 +901,9 @@ impl LateralProblem {
                 *x = trial;
                 kx = kx_trial;
                 recent_merits.push(m0);
+                let res_before = res;
                 res = norm_inf(&r_trial);
+                whole_next = windowed && res > ACTIVE_PROGRESS * res_before;
                 r = r_trial;
                 e0 = e1;
             }
@@ -877,6 +918,34 @@ impl LateralProblem {
         }
         (iterations, res)
     }
+}
+
+/// The runs of nodes where a Newton step is taken: each node with a
+/// residual above `threshold` (N or N·m) and [`ACTIVE_MARGIN`] nodes on
+/// either side, as ranges of unknowns; the whole string when they cover
+/// more than [`ACTIVE_COVER`] of it (or nothing passes), where the one
+/// factorisation costs less than the bookkeeping saves. The beam's
+/// influence falls off within a few spans of pipe on either side of a
+/// load (over a few metres between contacts; at most a joint or two in
+/// free buckled runs), so that the string beyond the margin, where the
+/// balance already holds, barely moves with the step.
+fn active_windows(r: &[f64], threshold: f64) -> Vec<Range<usize>> {
+    let nodes = r.len() / DOF;
+    let mut runs: Vec<Range<usize>> = Vec::new();
+    for (i, node) in r.chunks_exact(DOF).enumerate() {
+        if node.iter().any(|v| v.abs() > threshold) {
+            let (from, to) = (i.saturating_sub(ACTIVE_MARGIN), (i + ACTIVE_MARGIN + 1).min(nodes));
+            match runs.last_mut() {
+                Some(last) if from <= last.end + ACTIVE_GAP => last.end = to,
+                _ => runs.push(from..to),
+            }
+        }
+    }
+    let covered: usize = runs.iter().map(|w| w.len()).sum();
+    if runs.is_empty() || covered as f64 > ACTIVE_COVER * nodes as f64 {
+        return std::iter::once(0..r.len()).collect();
+    }
+    runs.into_iter().map(|w| w.start * DOF..w.end * DOF).collect()
 }
 
 /// The wall's penalty stiffness (N/m) and smoothing width (m) per node.
@@ -967,23 +1036,68 @@ impl NewtonMatrix<'_> {
     /// (`Banded::factor_columns_solving`: the matrix is read once, not
     /// copied and then read). The factors are returned for further solves.
     pub(super) fn solve(&self, storage: Matrix, rhs: &mut [f64]) -> Option<Factors> {
-        storage.factor_columns_solving(|c, column| self.column(c, column), rhs)
+        self.solve_within(0..self.k.n(), storage, rhs)
+    }
+
+    /// [`NewtonMatrix::solve`] on the unknowns `range` alone, the others'
+    /// step held at zero: the block of the matrix on `range` into
+    /// `storage` (resized to it), `rhs` that block's right-hand side.
+    pub(super) fn solve_within(&self, range: Range<usize>, storage: Matrix, rhs: &mut [f64]) -> Option<Factors> {
+        let (start, end) = (range.start, range.end);
+        storage.resized(end - start).factor_columns_solving(
+            |c, column| {
+                let c = c + start;
+                self.column(c, column);
+                // Rows outside the range: only near its ends.
+                for (i, v) in column.iter_mut().enumerate() {
+                    let row = (c + i).checked_sub(2 * HALF_BANDWIDTH);
+                    if row.is_none_or(|row| row < start || row >= end) {
+                        *v = 0.0;
+                    }
+                }
+            },
+            rhs,
+        )
     }
 
     /// Solves it for `rhs` in place by L D Lᵀ into `storage`, when the
     /// matrix is symmetric (no rotating pipe's friction in the tangents):
     /// false when it is not positive definite (`rhs` is then spoilt).
-    pub(super) fn solve_symmetric(&self, storage: &mut SymmetricFactors, rhs: &mut [f64]) -> bool {
-        storage.factor_columns_solving(|c, column| self.lower_column(c, column), rhs)
+    /// On the unknowns `range` alone, as [`NewtonMatrix::solve_within`].
+    pub(super) fn solve_symmetric_within(&self, range: Range<usize>, storage: &mut SymmetricFactors, rhs: &mut [f64]) -> bool {
+        let (start, end) = (range.start, range.end);
+        storage.resize(end - start);
+        storage.factor_columns_solving(
+            |c, column| {
+                self.lower_column(c + start, column);
+                let inside = (end - start - c).min(column.len());
+                column[inside..].fill(0.0);
+            },
+            rhs,
+        )
     }
 }
 
-/// K Δx for the Newton step Δx just solved from (K + T + s m) Δx = r (the
-/// matrix of [`NewtonMatrix`] at k_scale 1): on the free unknowns
-/// r − T Δx − s m Δx, the banded product's work saved; on the held ones
-/// (their rows replaced in the Newton matrix) K's row times Δx.
-fn stiffness_times_step(k: &Matrix, r: &[f64], dx: &[f64], tangents: &[NodeTangent], diagonal: Option<(&[f64], f64)>, held: &[usize]) -> Vec<f64> {
-    let mut kdx = r.to_vec();
+/// K Δx for the Newton step Δx just solved from (K + T + s m) Δx = r on
+/// the unknowns `windows` (the matrix of [`NewtonMatrix`] at k_scale 1;
+/// Δx zero elsewhere): inside them r − T Δx − s m Δx, the banded product's
+/// work saved; on the held unknowns (their rows replaced in the Newton
+/// matrix) and on the rows next to a window K's row times Δx; zero further
+/// out.
+fn stiffness_times_step(
+    k: &Matrix,
+    r: &[f64],
+    dx: &[f64],
+    tangents: &[NodeTangent],
+    diagonal: Option<(&[f64], f64)>,
+    held: &[usize],
+    windows: &[Range<usize>],
+) -> Vec<f64> {
+    let n = dx.len();
+    let mut kdx = vec![0.0; n];
+    for w in windows {
+        kdx[w.clone()].copy_from_slice(&r[w.clone()]);
+    }
     for (i, t) in tangents.iter().enumerate() {
         if let Some(t) = t {
             let (a, b) = (i * DOF, i * DOF + 2);
@@ -996,9 +1110,20 @@ fn stiffness_times_step(k: &Matrix, r: &[f64], dx: &[f64], tangents: &[NodeTange
             *v -= m * s * d;
         }
     }
-    let n = dx.len();
+    let row_times_step = |d: usize| -> f64 { (d.saturating_sub(HALF_BANDWIDTH)..(d + HALF_BANDWIDTH + 1).min(n)).map(|j| k.get(d, j) * dx[j]).sum() };
     for &d in held {
-        kdx[d] = (d.saturating_sub(HALF_BANDWIDTH)..(d + HALF_BANDWIDTH + 1).min(n)).map(|j| k.get(d, j) * dx[j]).sum();
+        kdx[d] = row_times_step(d);
+    }
+    // The rows beside a window: outside it (Δx zero there, so that only
+    // its own Δx reaches them), or inside the next one (which solved its
+    // rows without this window's Δx).
+    for w in windows {
+        for d in (w.start.saturating_sub(HALF_BANDWIDTH)..w.start).chain(w.end..(w.end + HALF_BANDWIDTH).min(n)) {
+            if !held.contains(&d) {
+                kdx[d] +=
+                    (d.saturating_sub(HALF_BANDWIDTH)..(d + HALF_BANDWIDTH + 1).min(n)).filter(|j| w.contains(j)).map(|j| k.get(d, j) * dx[j]).sum::<f64>();
+            }
+        }
     }
     kdx
 }
@@ -1037,4 +1162,116 @@ pub(super) struct LateralSystem {
     pub(super) width: Vec<f64>,
     pub(super) tol: f64,
     pub(super) x: Vec<f64>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reproducible numbers in [−½, ½) (a linear congruential generator).
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
+
+    #[test]
+    fn active_windows_cover_the_residual_with_its_margins() {
+        let (nodes, m) = (1000, ACTIVE_MARGIN);
+        let mut r = vec![0.0; nodes * DOF];
+        // Nodes 100 and 130 (closer than two margins: one run), 600 alone,
+        // 700 under the threshold.
+        r[100 * DOF + 1] = 2.0;
+        r[130 * DOF] = -2.0;
+        r[600 * DOF + 3] = 5.0;
+        r[700 * DOF] = 0.5;
+        assert_eq!(active_windows(&r, 1.0), vec![(100 - m) * DOF..(131 + m) * DOF, (600 - m) * DOF..(601 + m) * DOF]);
+        // Nothing above the threshold, or most of the string: all of it.
+        assert_eq!(active_windows(&r, 10.0), std::iter::once(0..nodes * DOF).collect::<Vec<_>>());
+        assert_eq!(active_windows(&vec![2.0; nodes * DOF], 1.0), std::iter::once(0..nodes * DOF).collect::<Vec<_>>());
+        // At the ends the margins stop at the string's.
+        let mut ends = vec![0.0; nodes * DOF];
+        ends[0] = 2.0;
+        ends[(nodes - 1) * DOF] = 2.0;
+        assert_eq!(active_windows(&ends, 1.0), vec![0..(m + 1) * DOF, (nodes - 1 - m) * DOF..nodes * DOF]);
+        // Two runs whose margins leave fewer than ACTIVE_GAP nodes held
+        // between them are one; one node more apart, two.
+        let apart = |gap: usize| {
+            let mut r = vec![0.0; nodes * DOF];
+            let second = 200 + 2 * m + 1 + gap;
+            r[200 * DOF] = 2.0;
+            r[second * DOF] = 2.0;
+            (active_windows(&r, 1.0), second)
+        };
+        let (joined, second) = apart(ACTIVE_GAP);
+        assert_eq!(joined, vec![(200 - m) * DOF..(second + m + 1) * DOF]);
+        let (split, second) = apart(ACTIVE_GAP + 1);
+        assert_eq!(split, vec![(200 - m) * DOF..(201 + m) * DOF, (second - m) * DOF..(second + m + 1) * DOF]);
+    }
+
+    /// A step on windows of the unknowns solves the Newton matrix's block on
+    /// each (LU and L D Lᵀ alike, to 10⁻¹²), and the K Δx worked out from it
+    /// is K's product with that step everywhere (10⁻¹² of its largest
+    /// entry), the rows beside each window and between two windows closer
+    /// than the band included.
+    #[test]
+    fn a_step_within_windows_solves_their_blocks_and_knows_its_stiffness_product() {
+        let nodes = 300;
+        let n = nodes * DOF;
+        let mut rnd = uniform(3);
+        // Symmetric, diagonally dominant, with the lateral system's band.
+        let mut k = Matrix::zeros(n);
+        for i in 0..n {
+            for j in i..(i + HALF_BANDWIDTH + 1).min(n) {
+                let v = if i == j { 20.0 + rnd() } else { rnd() };
+                k.add(i, j, v);
+                if i != j {
+                    k.add(j, i, v);
+                }
+            }
+        }
+        // Wall tangents (symmetric, positive) at every third node, a pseudo-time diagonal, the ends held.
+        let tangents: Vec<NodeTangent> = (0..nodes)
+            .map(|i| {
+                let b = 0.5 * rnd();
+                (i % 3 == 0).then(|| [3.0 + rnd(), b, b, 3.0 + rnd()])
+            })
+            .collect();
+        let inertia: Vec<f64> = (0..n).map(|_| 1.0 + rnd()).collect();
+        let held = [0, 2, n - DOF, n - DOF + 2];
+        let newton = NewtonMatrix { k: &k, k_scale: 1.0, tangents: &tangents, diagonal: Some((&inertia, 0.5)), held: &held };
+        let mut r: Vec<f64> = (0..n).map(|_| rnd()).collect();
+        for &d in &held {
+            r[d] = 0.0;
+        }
+        // The first window holds the top's held unknowns; the last two are one node apart.
+        let windows = [0..40 * DOF, 120 * DOF..180 * DOF, 181 * DOF..240 * DOF];
+        let entry = |i: usize, c: usize| {
+            let mut column = vec![0.0; 3 * HALF_BANDWIDTH + 1];
+            newton.column(c, &mut column);
+            Matrix::row_in_column(i, c).map_or(0.0, |at| column[at])
+        };
+        let mut dx = vec![0.0; n];
+        for w in &windows {
+            let mut by_lu = r[w.clone()].to_vec();
+            assert!(newton.solve_within(w.clone(), Matrix::zeros(1), &mut by_lu).is_some());
+            let mut by_ldlt = r[w.clone()].to_vec();
+            assert!(newton.solve_symmetric_within(w.clone(), &mut SymmetricFactors::zeros(1), &mut by_ldlt));
+            for (a, b) in by_lu.iter().zip(&by_ldlt) {
+                assert!((a - b).abs() <= 1e-12 * a.abs().max(1e-3), "LU {a} against L D Lᵀ {b}");
+            }
+            for i in w.clone() {
+                let row: f64 = w.clone().filter(|&j| j.abs_diff(i) <= HALF_BANDWIDTH).map(|j| entry(i, j) * by_lu[j - w.start]).sum();
+                assert!((row - r[i]).abs() < 1e-12, "row {i} of the block: {row} against {}", r[i]);
+            }
+            dx[w.clone()].copy_from_slice(&by_lu);
+        }
+        let kdx = stiffness_times_step(&k, &r, &dx, &tangents, Some((&inertia, 0.5)), &held, &windows);
+        let product = k.mul(&dx);
+        let scale = product.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (i, (a, b)) in kdx.iter().zip(&product).enumerate() {
+            assert!((a - b).abs() <= 1e-12 * scale, "row {i}: {a} against K Δx {b}");
+        }
+    }
 }
