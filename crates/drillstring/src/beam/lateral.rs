@@ -331,8 +331,11 @@ const ACTIVE_COVER: f64 = 0.7;
 /// a short held run between two moving ones pins the beam there.
 const ACTIVE_GAP: usize = 2 * ACTIVE_MARGIN;
 
-/// The share of the residual a step on windows must leave for the next
-/// to be taken on windows again; above it the next is on the whole string.
+/// The share of the largest residual a step on windows must leave for the
+/// next to be taken on windows again: one that lowers it by less (it
+/// creeps: the correction is longer than the windows) is followed by one
+/// on the whole string. One that raises it is not: contacts are switching,
+/// and a step on the whole string does no better there.
 const ACTIVE_PROGRESS: f64 = 0.5;
 
 impl LateralProblem {
@@ -781,9 +784,9 @@ impl LateralProblem {
             let mut monotone = false;
             let mut best_merit = f64::INFINITY;
             let mut symmetric = conservative;
-            // A step on windows that did not halve the residual: the next
-            // is taken on the whole string (the correction it leaves is
-            // the long one the windows cut through).
+            // A step on windows that lowered the residual by less than
+            // half, or was refused: the next is taken on the whole string
+            // (ACTIVE_PROGRESS).
             let mut whole_next = false;
             // Pipe that does not rotate: the softest stage of a staged solve
             // may take longer (SOFTEST_STAGE_FACTOR).
@@ -903,7 +906,7 @@ impl LateralProblem {
                 recent_merits.push(m0);
                 let res_before = res;
                 res = norm_inf(&r_trial);
-                whole_next = windowed && res > ACTIVE_PROGRESS * res_before;
+                whole_next = windowed && res > ACTIVE_PROGRESS * res_before && res <= res_before;
                 r = r_trial;
                 e0 = e1;
             }
@@ -1048,11 +1051,13 @@ impl NewtonMatrix<'_> {
             |c, column| {
                 let c = c + start;
                 self.column(c, column);
-                // Rows outside the range: only near its ends.
-                for (i, v) in column.iter_mut().enumerate() {
-                    let row = (c + i).checked_sub(2 * HALF_BANDWIDTH);
-                    if row.is_none_or(|row| row < start || row >= end) {
-                        *v = 0.0;
+                // Rows outside the range: only within the band of its ends.
+                if c < start + HALF_BANDWIDTH || c + HALF_BANDWIDTH >= end {
+                    for (i, v) in column.iter_mut().enumerate() {
+                        let row = (c + i).checked_sub(2 * HALF_BANDWIDTH);
+                        if row.is_none_or(|row| row < start || row >= end) {
+                            *v = 0.0;
+                        }
                     }
                 }
             },
