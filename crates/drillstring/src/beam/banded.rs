@@ -429,12 +429,12 @@ impl<const KL: usize> BandedCholesky<KL> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     /// Reproducible numbers in [−½, ½) from `seed` (a linear congruential
     /// generator: the tests' matrices are the same at every run).
-    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+    pub(in crate::beam) fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
         move || {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5

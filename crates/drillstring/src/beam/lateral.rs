@@ -1172,14 +1172,7 @@ pub(super) struct LateralSystem {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Reproducible numbers in [−½, ½) (a linear congruential generator).
-    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
-        move || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        }
-    }
+    use crate::beam::banded::tests::uniform;
 
     #[test]
     fn active_windows_cover_the_residual_with_its_margins() {
