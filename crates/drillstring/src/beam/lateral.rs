@@ -644,17 +644,23 @@ impl LateralProblem {
 
     /// [`LateralProblem::residual`] with K x given.
     pub(super) fn residual_with(&self, kx: &[f64], f: &[f64], wall: &Wall, x: &[f64], held: &[usize]) -> (Vec<f64>, f64) {
+        let mut r = vec![0.0; x.len()];
+        let energy = self.residual_on(0..self.nodes(), kx, f, wall, x, held, &mut r);
+        (r, energy)
+    }
+
+    /// The rows of [`LateralProblem::residual`] of the `nodes` alone
+    /// written into `r` (the others left as they are), and their share of
+    /// the energy, J.
+    #[allow(clippy::too_many_arguments)]
+    fn residual_on(&self, nodes: Range<usize>, kx: &[f64], f: &[f64], wall: &Wall, x: &[f64], held: &[usize], r: &mut [f64]) -> f64 {
+        let rows = nodes.start * DOF..nodes.end * DOF;
         let mut energy = 0.0;
-        let mut r: Vec<f64> = f
-            .iter()
-            .zip(kx)
-            .zip(x)
-            .map(|((fi, kxi), xi)| {
-                energy += 0.5 * xi * kxi - fi * xi;
-                fi - kxi
-            })
-            .collect();
-        for i in 0..self.nodes() {
+        for (((ri, fi), kxi), xi) in r[rows.clone()].iter_mut().zip(&f[rows.clone()]).zip(&kx[rows.clone()]).zip(&x[rows.clone()]) {
+            energy += 0.5 * xi * kxi - fi * xi;
+            *ri = fi - kxi;
+        }
+        for i in nodes {
             // A node off the wall stores nothing in it.
             if let Some(c) = self.contact(wall, x, i) {
                 energy += wall_energy(c.offset - self.clearance[i], wall.penalty[i], wall.width[i]);
@@ -664,25 +670,31 @@ impl LateralProblem {
                 r[i * DOF + 2] += -push * n2 - mu * push * n1;
             }
         }
-        for &d in held {
+        for &d in held.iter().filter(|d| rows.contains(d)) {
             r[d] = 0.0;
         }
-        (r, energy)
+        energy
     }
 
     /// The wall's tangent W = −∂f_wall/∂x at `x` per node: the normal
     /// push's (see `Contact::normal_tangent`) and, for rotating pipe, its
     /// friction's μ R times it.
     pub(super) fn wall_tangents(&self, wall: &Wall, x: &[f64]) -> Vec<NodeTangent> {
-        (0..self.nodes())
-            .map(|i| {
-                self.contact(wall, x, i).map(|c| {
-                    let (a, b, d) = c.normal_tangent();
-                    let mu = c.friction;
-                    [a - mu * b, b - mu * d, b + mu * a, d + mu * b]
-                })
-            })
-            .collect()
+        self.wall_tangents_on(std::slice::from_ref(&(0..self.nodes())), wall, x)
+    }
+
+    /// [`LateralProblem::wall_tangents`] on the `runs` of nodes alone, None
+    /// elsewhere.
+    fn wall_tangents_on(&self, runs: &[Range<usize>], wall: &Wall, x: &[f64]) -> Vec<NodeTangent> {
+        let mut tangents = vec![None; self.nodes()];
+        for i in runs.iter().flat_map(|run| run.clone()) {
+            tangents[i] = self.contact(wall, x, i).map(|c| {
+                let (a, b, d) = c.normal_tangent();
+                let mu = c.friction;
+                [a - mu * b, b - mu * d, b + mu * a, d + mu * b]
+            });
+        }
+        tangents
     }
 
     /// Per element: whether it lies in a run of compressed elements that
@@ -716,8 +728,10 @@ impl LateralProblem {
 
     /// Δxᵀ J_f Δx of the rotating pipe's friction tangent J_f = −μ R M at
     /// `x` (M the normal push's tangent, R = [0 1; −1 0]), N·m.
-    fn friction_form(&self, wall: &Wall, x: &[f64], dx: &[f64]) -> f64 {
-        (0..self.nodes())
+    /// Only the `runs` of nodes are summed (Δx is zero elsewhere).
+    fn friction_form(&self, wall: &Wall, x: &[f64], dx: &[f64], runs: &[Range<usize>]) -> f64 {
+        runs.iter()
+            .flat_map(|run| run.clone())
             .filter_map(|i| self.contact(wall, x, i).filter(|c| c.friction != 0.0).map(|c| (i, c)))
             .map(|(i, c)| {
                 let (a, b, d) = c.normal_tangent();
@@ -755,7 +769,7 @@ impl LateralProblem {
         let n = x.len();
         let load_scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
         let inertia: Vec<f64> = (0..n).map(|d| k.get(d, d).abs()).collect();
-        let norm_inf = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let norm_inf = largest_magnitude;
         let merit = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
         let mut iterations = 0;
         let mut res = f64::INFINITY;
@@ -778,6 +792,8 @@ impl LateralProblem {
             let mut kx = k.mul(x);
             let (mut r, mut e0) = self.residual_with(&kx, f, &stage_wall, x, held);
             res = norm_inf(&r);
+            // Σ r², carried from step to step.
+            let mut m_r = merit(&r);
             let stage_start = iterations;
             recent_merits.clear();
             // Rotating pipe: the non-monotone test, until the iterates cycle.
@@ -802,7 +818,7 @@ impl LateralProblem {
                 // such near-repeats on their way (the plan's 222 kN rotary
                 // drilling no longer converged with the rule there).
                 if !conservative && stable_column {
-                    let m_now = merit(&r);
+                    let m_now = m_r;
                     if m_now < best_merit {
                         best_merit = m_now;
                         monotone = false;
@@ -811,13 +827,17 @@ impl LateralProblem {
                     }
                 }
                 let pseudo_inertia = (dt < PSEUDO_TIME_NEWTON).then(|| (inertia.as_slice(), 1.0 / dt));
-                let tangents = self.wall_tangents(&stage_wall, x);
-                let newton = NewtonMatrix { k, k_scale: 1.0, tangents: &tangents, diagonal: pseudo_inertia, held };
                 // The step is taken where the residual is (ACTIVE_SHARE),
-                // the rest of the string held.
+                // the rest of the string held: the tangents, the residual
+                // and the energy are worked out again only where it moves
+                // the string, and K's band beside it.
                 let windows = if whole_next { std::iter::once(0..n).collect() } else { active_windows(&r, ACTIVE_SHARE * stage_tol) };
                 let windowed = windows.len() != 1 || windows[0] != (0..n);
                 whole_next = windowed;
+                let moved: Vec<Range<usize>> = windows.iter().map(|w| w.start / DOF..w.end / DOF).collect();
+                let reached = reached_nodes(&moved, n / DOF);
+                let tangents = self.wall_tangents_on(&moved, &stage_wall, x);
+                let newton = NewtonMatrix { k, k_scale: 1.0, tangents: &tangents, diagonal: pseudo_inertia, held };
                 let mut dx = if windowed { vec![0.0; n] } else { r.clone() };
                 let mut singular = false;
                 for w in &windows {
@@ -856,8 +876,9 @@ impl LateralProblem {
                 // whole rᵀΔx is kept (that was found the better guide
                 // where compression and friction mix, on bottom).
 
-                let descent: f64 = r.iter().zip(&dx).map(|(a, b)| a * b).sum::<f64>()
-                    - if stable_column && !conservative { self.friction_form(&stage_wall, x, &dx) } else { 0.0 };
+                // (Δx is zero outside the windows.)
+                let descent: f64 = windows.iter().flat_map(|w| w.clone()).map(|i| r[i] * dx[i]).sum::<f64>()
+                    - if stable_column && !conservative { self.friction_form(&stage_wall, x, &dx, &moved) } else { 0.0 };
                 if descent.is_nan() {
                     dt *= 0.1;
                     continue;
@@ -875,7 +896,15 @@ impl LateralProblem {
                 // contacts that switch: capping that growth there cut
                 // steps and cost the example's locked slackoff's lateral
                 // solves about twice the steps (docs/stiff-string.md).
-                let m0 = merit(&r);
+                let m0 = m_r;
+                // On windows, Σ r² of the rows a step leaves as they are.
+                let unreached_merit: f64 = if windowed {
+                    let bounds: Vec<usize> =
+                        std::iter::once(0).chain(reached.iter().flat_map(|run| [run.start * DOF, run.end * DOF])).chain(std::iter::once(n)).collect();
+                    bounds.chunks_exact(2).map(|gap| merit(&r[gap[0]..gap[1]])).sum()
+                } else {
+                    0.0
+                };
                 // Rotating pipe: the residual is judged against the largest
                 // of the stage's last few (non-monotone, Grippo,
                 // Lampariello & Lucidi 1986), so that a step may pass
@@ -883,20 +912,44 @@ impl LateralProblem {
                 // unsymmetric tangent leads into.
                 let m_ref = if conservative || monotone { m0 } else { recent_merits.iter().rev().take(NONMONOTONE_WINDOW).fold(m0, |a, &b| a.max(b)) };
                 let kdx = stiffness_times_step(k, &r, &dx, &tangents, pseudo_inertia, held, &windows);
+                // The energy of the nodes a step reaches, at x (their rows
+                // of r written again, to the same values).
+                let reached_energy: f64 =
+                    if windowed { reached.iter().map(|run| self.residual_on(run.clone(), &kx, f, &stage_wall, x, held, &mut r)).sum() } else { e0 };
+                // x, K x, r and the energy at x + s Δx.
+                let trial_at = |step: f64| {
+                    if !windowed {
+                        let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
+                        let kx_trial: Vec<f64> = kx.iter().zip(&kdx).map(|(a, d)| a + step * d).collect();
+                        let (r_trial, e1) = self.residual_with(&kx_trial, f, &stage_wall, &trial, held);
+                        return (trial, kx_trial, r_trial, e1);
+                    }
+                    let (mut trial, mut kx_trial, mut r_trial) = (x.clone(), kx.clone(), r.clone());
+                    for i in windows.iter().flat_map(|w| w.clone()) {
+                        trial[i] = x[i] + step * dx[i];
+                    }
+                    for i in reached.iter().flat_map(|run| run.start * DOF..run.end * DOF) {
+                        kx_trial[i] = kx[i] + step * kdx[i];
+                    }
+                    let energy: f64 = reached.iter().map(|run| self.residual_on(run.clone(), &kx_trial, f, &stage_wall, &trial, held, &mut r_trial)).sum();
+                    (trial, kx_trial, r_trial, e0 - reached_energy + energy)
+                };
                 let mut step = 1.0;
                 let mut accepted = None;
                 for _ in 0..if descends { LINE_SEARCH_HALVINGS } else { 1 } {
-                    let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
-                    let kx_trial: Vec<f64> = kx.iter().zip(&kdx).map(|(a, d)| a + step * d).collect();
-                    let (r_trial, e1) = self.residual_with(&kx_trial, f, &stage_wall, &trial, held);
-                    let m1 = merit(&r_trial);
+                    let (trial, kx_trial, r_trial, e1) = trial_at(step);
+                    let m1 = if windowed {
+                        unreached_merit + reached.iter().map(|run| merit(&r_trial[run.start * DOF..run.end * DOF])).sum::<f64>()
+                    } else {
+                        merit(&r_trial)
+                    };
                     if m1.is_finite() && (m1 < m_ref || (descends && (conservative || m1 < RESIDUAL_GROWTH * m0) && e1 <= e0 - 1e-4 * step * descent)) {
-                        accepted = Some((trial, kx_trial, r_trial, e1));
+                        accepted = Some((trial, kx_trial, r_trial, e1, m1));
                         break;
                     }
                     step *= 0.5;
                 }
-                let Some((trial, kx_trial, r_trial, e1)) = accepted else {
+                let Some((trial, kx_trial, r_trial, e1, m1)) = accepted else {
                     dt *= 0.1;
                     continue;
                 };
@@ -909,6 +962,7 @@ impl LateralProblem {
                 whole_next = windowed && res > ACTIVE_PROGRESS * res_before && res <= res_before;
                 r = r_trial;
                 e0 = e1;
+                m_r = m1;
             }
             let gives_up = match shortfall {
                 StageShortfall::Continue => false,
@@ -949,6 +1003,36 @@ fn active_windows(r: &[f64], threshold: f64) -> Vec<Range<usize>> {
         return std::iter::once(0..r.len()).collect();
     }
     runs.into_iter().map(|w| w.start * DOF..w.end * DOF).collect()
+}
+
+/// max |vᵢ| (the order of a maximum does not change it: four running at
+/// once, for the vector units).
+fn largest_magnitude(v: &[f64]) -> f64 {
+    let mut lanes = [0.0f64; 4];
+    let chunks = v.chunks_exact(4);
+    let tail = chunks.remainder().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for chunk in chunks {
+        for (lane, x) in lanes.iter_mut().zip(chunk) {
+            *lane = lane.max(x.abs());
+        }
+    }
+    lanes.iter().fold(tail, |m, &l| m.max(l))
+}
+
+/// The nodes whose residual a step on the `moved` runs of nodes changes:
+/// each run and the two nodes beside it (K's band, [`HALF_BANDWIDTH`]
+/// unknowns), merged where they meet, within the string's `nodes`.
+fn reached_nodes(moved: &[Range<usize>], nodes: usize) -> Vec<Range<usize>> {
+    let beside = HALF_BANDWIDTH.div_ceil(DOF);
+    let mut reached: Vec<Range<usize>> = Vec::new();
+    for run in moved {
+        let (from, to) = (run.start.saturating_sub(beside), (run.end + beside).min(nodes));
+        match reached.last_mut() {
+            Some(last) if from <= last.end => last.end = last.end.max(to),
+            _ => reached.push(from..to),
+        }
+    }
+    reached
 }
 
 /// The wall's penalty stiffness (N/m) and smoothing width (m) per node.
@@ -1206,6 +1290,24 @@ mod tests {
         assert_eq!(joined, vec![(200 - m) * DOF..(second + m + 1) * DOF]);
         let (split, second) = apart(ACTIVE_GAP + 1);
         assert_eq!(split, vec![(200 - m) * DOF..(201 + m) * DOF, (second - m) * DOF..(second + m + 1) * DOF]);
+    }
+
+    #[test]
+    fn a_windowed_step_reaches_two_nodes_beside_its_windows_and_the_largest_residual_is_any_orders() {
+        // K's band (5 unknowns) reaches into the second node beside a run.
+        assert_eq!(HALF_BANDWIDTH.div_ceil(DOF), 2);
+        assert_eq!(reached_nodes(&[0..10, 40..50, 53..60, 98..100], 100), vec![0..12, 38..62, 96..100]);
+        assert_eq!(reached_nodes(&[0..100], 100), vec![0..100]);
+        // Against the plain fold, on lengths with and without a tail, with
+        // the largest entry at every place.
+        for len in [0, 1, 3, 4, 5, 17, 64] {
+            for at in 0..len {
+                let mut v: Vec<f64> = (0..len).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+                v[at] = -100.0 - at as f64;
+                assert_eq!(largest_magnitude(&v), v.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+            }
+        }
+        assert_eq!(largest_magnitude(&[]), 0.0);
     }
 
     /// A step on windows of the unknowns solves the Newton matrix's block on
