@@ -1297,7 +1297,7 @@ mod tests {
         // K's band (5 unknowns) reaches into the second node beside a run.
         assert_eq!(HALF_BANDWIDTH.div_ceil(DOF), 2);
         assert_eq!(reached_nodes(&[0..10, 40..50, 53..60, 98..100], 100), vec![0..12, 38..62, 96..100]);
-        assert_eq!(reached_nodes(&[0..100], 100), vec![0..100]);
+        assert_eq!(reached_nodes(std::slice::from_ref(&(0..100)), 100), std::iter::once(0..100).collect::<Vec<_>>());
         // Against the plain fold, on lengths with and without a tail, with
         // the largest entry at every place.
         for len in [0, 1, 3, 4, 5, 17, 64] {
