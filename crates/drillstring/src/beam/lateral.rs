@@ -327,15 +327,16 @@ const ACTIVE_MARGIN: usize = 50;
 /// it ([`active_windows`]).
 const ACTIVE_COVER: f64 = 0.7;
 
-/// Nodes between two windows below which they are one ([`active_windows`]):
-/// a short held run between two moving ones pins the beam there.
-const ACTIVE_GAP: usize = 2 * ACTIVE_MARGIN;
+/// Nodes either side of each node with a residual in the wider windows of
+/// the step after one that crept ([`ACTIVE_PROGRESS`]).
+const WIDE_MARGIN: usize = 4 * ACTIVE_MARGIN;
 
 /// The share of the largest residual a step on windows must leave for the
-/// next to be taken on windows again: one that lowers it by less (it
-/// creeps: the correction is longer than the windows) is followed by one
-/// on the whole string. One that raises it is not: contacts are switching,
-/// and a step on the whole string does no better there.
+/// next to be taken on windows of the same margin again: one that lowers
+/// it by less (it creeps: the correction is longer than the windows) is
+/// followed by one on windows of [`WIDE_MARGIN`], and if that creeps too,
+/// by one on the whole string. One that raises it is not: contacts are
+/// switching, and a step on the whole string does no better there.
 const ACTIVE_PROGRESS: f64 = 0.5;
 
 impl LateralProblem {
@@ -801,9 +802,11 @@ impl LateralProblem {
             let mut best_merit = f64::INFINITY;
             let mut symmetric = conservative;
             // A step on windows that lowered the residual by less than
-            // half, or was refused: the next is taken on the whole string
+            // half: the next is taken on wider windows, and after a wide
+            // one that did the same, or a refused one, on the whole string
             // (ACTIVE_PROGRESS).
             let mut whole_next = false;
+            let mut wide_next = false;
             // Pipe that does not rotate: the softest stage of a staged solve
             // may take longer (SOFTEST_STAGE_FACTOR).
             let stage_budget = if conservative && stage == stages && stages > 0 { max_iterations.saturating_mul(SOFTEST_STAGE_FACTOR) } else { max_iterations };
@@ -831,7 +834,12 @@ impl LateralProblem {
                 // the rest of the string held: the tangents, the residual
                 // and the energy are worked out again only where it moves
                 // the string, and K's band beside it.
-                let windows = if whole_next { std::iter::once(0..n).collect() } else { active_windows(&r, ACTIVE_SHARE * stage_tol) };
+                let wide = std::mem::take(&mut wide_next);
+                let windows = match (whole_next, wide) {
+                    (true, false) => std::iter::once(0..n).collect(),
+                    (_, true) => active_windows(&r, ACTIVE_SHARE * stage_tol, WIDE_MARGIN),
+                    (false, false) => active_windows(&r, ACTIVE_SHARE * stage_tol, ACTIVE_MARGIN),
+                };
                 let windowed = windows.len() != 1 || windows[0] != (0..n);
                 whole_next = windowed;
                 let moved: Vec<Range<usize>> = windows.iter().map(|w| w.start / DOF..w.end / DOF).collect();
@@ -960,6 +968,7 @@ impl LateralProblem {
                 let res_before = res;
                 res = norm_inf(&r_trial);
                 whole_next = windowed && res > ACTIVE_PROGRESS * res_before && res <= res_before;
+                wide_next = whole_next && !wide;
                 r = r_trial;
                 e0 = e1;
                 m_r = m1;
@@ -978,22 +987,24 @@ impl LateralProblem {
 }
 
 /// The runs of nodes where a Newton step is taken: each node with a
-/// residual above `threshold` (N or N·m) and [`ACTIVE_MARGIN`] nodes on
-/// either side, as ranges of unknowns; the whole string when they cover
+/// residual above `threshold` (N or N·m) and `margin` nodes on either side
+/// ([`ACTIVE_MARGIN`], [`WIDE_MARGIN`]), two runs fewer than twice the
+/// margin apart joined (a short held run between two moving ones pins the
+/// beam there), as ranges of unknowns; the whole string when they cover
 /// more than [`ACTIVE_COVER`] of it (or nothing passes), where the one
 /// factorisation costs less than the bookkeeping saves. The beam's
 /// influence falls off within a few spans of pipe on either side of a
 /// load (over a few metres between contacts; at most a joint or two in
 /// free buckled runs), so that the string beyond the margin, where the
 /// balance already holds, barely moves with the step.
-fn active_windows(r: &[f64], threshold: f64) -> Vec<Range<usize>> {
+fn active_windows(r: &[f64], threshold: f64, margin: usize) -> Vec<Range<usize>> {
     let nodes = r.len() / DOF;
     let mut runs: Vec<Range<usize>> = Vec::new();
     for (i, node) in r.chunks_exact(DOF).enumerate() {
         if node.iter().any(|v| v.abs() > threshold) {
-            let (from, to) = (i.saturating_sub(ACTIVE_MARGIN), (i + ACTIVE_MARGIN + 1).min(nodes));
+            let (from, to) = (i.saturating_sub(margin), (i + margin + 1).min(nodes));
             match runs.last_mut() {
-                Some(last) if from <= last.end + ACTIVE_GAP => last.end = to,
+                Some(last) if from <= last.end + 2 * margin => last.end = to,
                 _ => runs.push(from..to),
             }
         }
@@ -1268,28 +1279,34 @@ mod tests {
         r[130 * DOF] = -2.0;
         r[600 * DOF + 3] = 5.0;
         r[700 * DOF] = 0.5;
-        assert_eq!(active_windows(&r, 1.0), vec![(100 - m) * DOF..(131 + m) * DOF, (600 - m) * DOF..(601 + m) * DOF]);
+        assert_eq!(active_windows(&r, 1.0, m), vec![(100 - m) * DOF..(131 + m) * DOF, (600 - m) * DOF..(601 + m) * DOF]);
         // Nothing above the threshold, or most of the string: all of it.
-        assert_eq!(active_windows(&r, 10.0), std::iter::once(0..nodes * DOF).collect::<Vec<_>>());
-        assert_eq!(active_windows(&vec![2.0; nodes * DOF], 1.0), std::iter::once(0..nodes * DOF).collect::<Vec<_>>());
+        assert_eq!(active_windows(&r, 10.0, m), std::iter::once(0..nodes * DOF).collect::<Vec<_>>());
+        assert_eq!(active_windows(&vec![2.0; nodes * DOF], 1.0, m), std::iter::once(0..nodes * DOF).collect::<Vec<_>>());
         // At the ends the margins stop at the string's.
         let mut ends = vec![0.0; nodes * DOF];
         ends[0] = 2.0;
         ends[(nodes - 1) * DOF] = 2.0;
-        assert_eq!(active_windows(&ends, 1.0), vec![0..(m + 1) * DOF, (nodes - 1 - m) * DOF..nodes * DOF]);
-        // Two runs whose margins leave fewer than ACTIVE_GAP nodes held
+        assert_eq!(active_windows(&ends, 1.0, m), vec![0..(m + 1) * DOF, (nodes - 1 - m) * DOF..nodes * DOF]);
+        // Two runs whose margins leave at most twice the margin held
         // between them are one; one node more apart, two.
         let apart = |gap: usize| {
             let mut r = vec![0.0; nodes * DOF];
             let second = 200 + 2 * m + 1 + gap;
             r[200 * DOF] = 2.0;
             r[second * DOF] = 2.0;
-            (active_windows(&r, 1.0), second)
+            (active_windows(&r, 1.0, m), second)
         };
-        let (joined, second) = apart(ACTIVE_GAP);
+        let (joined, second) = apart(2 * m);
         assert_eq!(joined, vec![(200 - m) * DOF..(second + m + 1) * DOF]);
-        let (split, second) = apart(ACTIVE_GAP + 1);
+        let (split, second) = apart(2 * m + 1);
         assert_eq!(split, vec![(200 - m) * DOF..(201 + m) * DOF, (second - m) * DOF..(second + m + 1) * DOF]);
+        // The wider windows: one spike, WIDE_MARGIN either side; the first
+        // case's spikes then cover more than ACTIVE_COVER: the whole string.
+        let mut spike = vec![0.0; nodes * DOF];
+        spike[500 * DOF] = 2.0;
+        assert_eq!(active_windows(&spike, 1.0, WIDE_MARGIN), vec![(500 - WIDE_MARGIN) * DOF..(501 + WIDE_MARGIN) * DOF]);
+        assert_eq!(active_windows(&r, 1.0, WIDE_MARGIN), std::iter::once(0..nodes * DOF).collect::<Vec<_>>());
     }
 
     #[test]
