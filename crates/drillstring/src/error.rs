@@ -2,6 +2,8 @@
 
 use thiserror::Error;
 
+use crate::beam::StiffResult;
+
 /// Why a model could not be built or solved.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ModelError {
@@ -40,6 +42,11 @@ pub enum ModelError {
         item: String,
         /// How it locked.
         message: String,
+        /// The stiff string's last converged lateral solution, under the
+        /// tension whose next iterate proved the lock-up (not a balance:
+        /// `solver.converged` is false), for a neighbouring case to start
+        /// from; None from the other models.
+        last_iterate: Option<Box<StiffResult>>,
     },
     /// A solver stopped without converging; the message carries its report
     /// (iterations, residual, penetration).

@@ -130,7 +130,8 @@ pub const STIFF_DEPTH_CHAIN: usize = 8;
 /// the same pair's solution at the last depth, and keeps the climb if that
 /// one does (buckled pipe's balances with the climb are reached from some
 /// starts and missed from others); a started solve that does not converge
-/// is tried once more cold. Moving down (trip in,
+/// is tried once more cold; a pair found locked starts the next depth
+/// from its lock-up's last iterate. Moving down (trip in,
 /// reaming, drilling), a pair with no lower factors than one found locked
 /// at the same depth is locked without a solve (the drag grows with the
 /// friction). `progress` is called once per finished point.
@@ -232,8 +233,16 @@ pub fn run_stiff(
                     previous = Some((r, *friction));
                     Some(s)
                 }
-                Err(ModelError::Locked { .. }) => {
+                Err(ModelError::Locked { last_iterate, .. }) => {
                     locked_at = *friction;
+                    // The next depth's lock-up is proved from the last
+                    // iterate of this one (its tension carried along the
+                    // string), not cold again: the example's slackoff
+                    // chart every 100 ft, the same verdicts and hookloads,
+                    // 10–14 % less time (docs/stiff-string.md).
+                    if let Some(iterate) = last_iterate {
+                        last_depth[f] = Some(*iterate);
+                    }
                     Some(LOCKED)
                 }
                 Err(ModelError::NotConverged { message, .. }) => {
@@ -252,7 +261,8 @@ pub fn run_stiff(
     let task = |&(o, run): &(usize, &[f64])| -> Result<StiffSchedule, ModelError> {
         let load = &schedule.operations[o];
         let mut out = StiffSchedule::default();
-        // Each friction pair's solution at the last depth where it had one.
+        // Each friction pair's solution at the last depth where it had one,
+        // or the last iterate of its lock-up there.
         let mut last_depth: Vec<Option<StiffResult>> = vec![None; frictions.len()];
         for &d in run {
             depth_points(d, o, load, &mut last_depth, &mut out)?;

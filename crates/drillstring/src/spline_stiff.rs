@@ -158,6 +158,7 @@ pub fn solve(traj: &dyn Trajectory, mesh: &Mesh, load: &LoadCase, block_weight: 
         return Err(ModelError::Locked {
             item: "spline stiff-string solve".into(),
             message: format!("the wall's friction holds the string (the hookload would be {:.1} kN: the surface would have to push)", hookload / 1e3),
+            last_iterate: None,
         });
     }
     Ok(SplineStiffResult { hookload, surface_torque: nodes[0].torque, nodes, residual, iterations, converged })

@@ -169,3 +169,50 @@ fn stiff_schedule_chained_depth_to_depth_gives_the_cold_solves_answers() {
     }
     eprintln!("largest relative difference, chained vs cold: {largest:.2e}");
 }
+
+#[test]
+fn a_lock_ups_last_iterate_starts_a_neighbouring_depth() {
+    // The well and pipe above, tripped in under 0.5/0.6: locked at 2,500 m
+    // (drag about 0.6 × 250 N/m × 1,500 m against 130 kN of vertical
+    // weight). The lock-up carries the last converged lateral solution it
+    // was proved from (not a balance: `solver.converged` false). Started
+    // from it, the bit 30 m deeper is locked too, as its cold solve finds,
+    // in fewer lateral steps (the schedule's use: measured 211 against
+    // 678); the bit 1,100 m shallower, the nearest of every 100 m that
+    // moves, reaches the cold solve's hookload from it within 10⁻⁶ of the
+    // string's weight (its lateral start the iterate's; the tension, which
+    // would be on the compressed side of a shallower case, the soft
+    // string's).
+    use drillstring::beam::{Route, StiffOptions, StiffResult, StiffStringModel};
+    let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 2540.0, 30.0).unwrap();
+    let traj = MinCurve::new(&survey);
+    let (string, hole, fluid) = (dp_string(2540.0), open_hole(2540.0, 0.3), Fluid::uniform(1150.0));
+    let model_at = |bit: f64| {
+        let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions::default()).unwrap();
+        for e in &mut mesh.elements {
+            let m = if e.cased { 0.5 } else { 0.6 };
+            (e.mu_axial, e.mu_rotational) = (m, m);
+        }
+        StiffStringModel::new(&traj, &mesh).unwrap()
+    };
+    let (options, trip_in) = (StiffOptions::default(), LoadCase::trip_in(0.3));
+    let model = model_at(2500.0);
+    let Err(ModelError::Locked { last_iterate: Some(iterate), .. }) = model.solve(&trip_in, &options) else { panic!("2,500 m should lock") };
+    assert!(!iterate.solver.converged);
+    assert_eq!(iterate.nodes.len(), model.len() + 1);
+    let deeper = model_at(2530.0);
+    let steps = |r: Result<StiffResult, ModelError>| match r {
+        Err(ModelError::Locked { last_iterate: Some(i), .. }) => i.solver.lateral_iterations + i.solver.coarse_iterations,
+        other => panic!("should lock, got {:?}", other.map(|r| r.hookload)),
+    };
+    let cold_steps = steps(deeper.solve(&trip_in, &options));
+    let started_steps = steps(deeper.solve_from(&trip_in, &options, Route::Direct, Some(&iterate)));
+    eprintln!("the lock-up 30 m deeper: {cold_steps} lateral steps cold, {started_steps} from the last iterate");
+    assert!(started_steps < cold_steps);
+    let shallower = model_at(1400.0);
+    let cold = shallower.solve(&trip_in, &options).unwrap();
+    let from_iterate = shallower.solve_from(&trip_in, &options, Route::Direct, Some(&iterate)).unwrap();
+    assert!(cold.hookload > 0.0);
+    let weight: f64 = shallower.element_mass().iter().sum::<f64>() * 9.81;
+    assert!((from_iterate.hookload - cold.hookload).abs() < 1e-6 * weight, "{} against {} N", from_iterate.hookload, cold.hookload);
+}

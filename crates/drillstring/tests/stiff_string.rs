@@ -850,3 +850,48 @@ fn another_depths_wall_forces_carried_along_the_string_land_on_its_tool_joints()
     assert!(within as f64 >= 0.95 * compared as f64, "{within} of {compared} joints within 1 %");
     eprintln!("{within} of {compared} joints carry their force at the shallower depth within 1 %");
 }
+
+#[test]
+fn another_depths_tension_carried_along_the_string_adds_the_pipe_above_without_friction() {
+    // The pick-up at 1,800 m above, its tension carried to the beam with
+    // the bit 7.3 m deeper (`tension_along_the_string`, the start a
+    // lock-up's last iterate gives the next depth): at every node the
+    // shallower string also had at its distance from the bit, its tension
+    // there (to 10⁻⁹ of the top tension: linear interpolation between
+    // nodes that coincide); above, along the 7.3 m added at surface
+    // (vertical there), the tension at the first node it reaches plus the
+    // weight of the pipe above that node — the
+    // rise of the deeper string's own frictionless tension over it (a
+    // pick-up with no friction: the buoyed weight below each node), to
+    // 10⁻⁹.
+    let (traj, string, hole, fluid) = jointed_test_well();
+    let mo = MeshOptions::default();
+    let (shallow, deep) = (1800.0, 1807.3);
+    let shallow_mesh = Mesh::build(&traj, &string, &hole, &fluid, shallow, &mo).unwrap();
+    let mut deep_mesh = Mesh::build(&traj, &string, &hole, &fluid, deep, &mo).unwrap();
+    let first = StiffStringModel::new(&traj, &shallow_mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
+    let model = StiffStringModel::new(&traj, &deep_mesh).unwrap();
+    let carried = model.tension_along_the_string(&first);
+    let mds = model.node_md();
+    assert_eq!(carried.len(), mds.len());
+    let top = first.nodes[0].effective_tension;
+    let shift = deep - shallow;
+    let mut matched = 0;
+    for (md, t) in mds.iter().zip(&carried) {
+        if let Some(q) = first.nodes.iter().find(|q| (q.md - (md - shift)).abs() < 1e-9) {
+            assert!((t - q.effective_tension).abs() < 1e-9 * top, "MD {md}: {t} against {} N", q.effective_tension);
+            matched += 1;
+        }
+    }
+    assert!(matched as f64 > 0.9 * first.nodes.len() as f64, "{matched} of {} nodes coincide", first.nodes.len());
+    for e in &mut deep_mesh.elements {
+        (e.mu_axial, e.mu_rotational) = (0.0, 0.0);
+    }
+    let frictionless = StiffStringModel::new(&traj, &deep_mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
+    // The first node the shallower string reaches, and the pipe above it.
+    let reached = mds.partition_point(|&md| md < shift - 1e-9);
+    assert!(mds[reached] - shift < 1.0, "a node within a metre below the shallower string's top");
+    let added = frictionless.nodes[0].effective_tension - frictionless.nodes[reached].effective_tension;
+    assert!(added > 7.0 * 200.0, "the weight of 7.3 m of pipe or more, {added} N");
+    assert!((carried[0] - (carried[reached] + added)).abs() < 1e-9 * top, "{} against {} N", carried[0], carried[reached] + added);
+}

@@ -1087,7 +1087,18 @@ impl StiffStringModel {
             // string, marched with this case's friction (the soft string's
             // tension leaves out what the beam's contacts add, buckled
             // pipe's above all).
-            march(&self.wall_forces_along_the_string(p), &mut tension, &mut torque);
+            // A lock-up's last iterate (not a balance) at a shallower bit:
+            // its tension, carried along the string, is on the less
+            // compressed side of this deeper case's iterates (the drag
+            // grows as the string goes deeper), and starts them; from a
+            // deeper bit it would be on the compressed side, and the
+            // soft string's tension stays.
+            let shallower = self.nodes.last().zip(p.nodes.last()).is_some_and(|(a, b)| b.md <= a.md);
+            if p.solver.converged {
+                march(&self.wall_forces_along_the_string(p), &mut tension, &mut torque);
+            } else if shallower {
+                tension = self.tension_along_the_string(p);
+            }
         }
         // A start interpolated from another beam (the coarse one's, or
         // another bit depth's) is rough: its contacts are not this beam's.
@@ -1166,12 +1177,13 @@ impl StiffStringModel {
                 *t = b + 0.5 * (*t - b);
             }
         }
-        let locked = |hookload: f64, outer: usize| ModelError::Locked {
+        let locked = |hookload: f64, outer: usize, last_iterate: StiffResult| ModelError::Locked {
             item: "stiff-string solve".into(),
             message: format!(
                 "the wall's friction holds the string (the hookload would fall to {:.1} kN after {outer} outer iterations: the surface would have to push)",
                 hookload / 1e3
             ),
+            last_iterate: Some(Box::new(last_iterate)),
         };
         while report.outer_iterations < options.max_iterations {
             report.outer_iterations += 1;
@@ -1231,7 +1243,7 @@ impl StiffStringModel {
             // balance's residual is concave in the compression and each
             // Newton step stops short of the balance (docs/stiff-string.md).
             if load.axial_speed < 0.0 && t_new[0] + options.block_weight < 0.0 {
-                return Err(locked(t_new[0] + options.block_weight, report.outer_iterations));
+                return Err(locked(t_new[0] + options.block_weight, report.outer_iterations, self.result(&sol, &tension, &m_new, report, options)));
             }
             report.axial_change = t_new.iter().zip(&tension).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
             torque = m_new;
@@ -1267,7 +1279,7 @@ impl StiffStringModel {
             // Newton's target is on that side too: moving down, a target
             // that needs the surface to push is a lock-up.
             if load.axial_speed < 0.0 && target[0] + options.block_weight < 0.0 {
-                return Err(locked(target[0] + options.block_weight, report.outer_iterations));
+                return Err(locked(target[0] + options.block_weight, report.outer_iterations, self.result(&sol, &base, &torque, report, options)));
             }
             let change = largest_change(&target, &base);
             if std::mem::take(&mut halve_first_newton) {
@@ -1301,6 +1313,12 @@ impl StiffStringModel {
                 ),
             });
         }
+        Ok(self.result(&sol, &tension, &torque, report, options))
+    }
+
+    /// The outputs of the lateral solution `sol` under `tension` (N) and
+    /// `torque` (N·m) at every node, with the solver's `report`.
+    fn result(&self, sol: &LateralSolution, tension: &[f64], torque: &[f64], report: SolverReport, options: &StiffOptions) -> StiffResult {
         let nodes: Vec<StiffNode> = self
             .nodes
             .iter()
@@ -1347,8 +1365,8 @@ impl StiffStringModel {
                 (c, nodes[lo..hi].iter().map(|n| n.wall_force).sum())
             })
             .collect();
-        let buckled = self.buckled_runs(&sol, &tension);
-        Ok(StiffResult {
+        let buckled = self.buckled_runs(sol, tension);
+        StiffResult {
             nodes,
             hookload: tension[0] + options.block_weight,
             surface_torque: torque[0],
@@ -1356,33 +1374,63 @@ impl StiffStringModel {
             joints,
             buckled,
             solver: report,
-        })
+        }
     }
 
     /// `other`'s wall force at each of this beam's nodes, N: its force per
     /// length at the same distance from the bit (between its nodes, linear
-    /// in MD) over the node's share of length. Another bit depth's string is
-    /// this one moved along the hole, so its tool joints, which carry most
-    /// of the contact, fall on this beam's; taken at the same MD they would
+    /// in MD) over the node's share of length; zero where `other` does not
+    /// reach. Another bit depth's string is this one moved along the hole,
+    /// so its tool joints, which carry most of the contact, fall on this
+    /// beam's; taken at the same MD they would
     /// fall on pipe bodies (the example's slackoff over eight depths from
     /// 17,700 ft, each pair started from its own last depth: 197 full-beam
     /// steps a solve by the distance from the bit, 484 at the same MD, 243
     /// from the soft string's tension; its pick-up chart every 100 ft,
     /// each pair from the last: 41,148 steps against 46,641).
     pub fn wall_forces_along_the_string(&self, other: &StiffResult) -> Vec<f64> {
+        self.along_the_string(other, |q| q.wall_force_per_length)
+            .into_iter()
+            .enumerate()
+            .map(|(k, per_length)| per_length.map_or(0.0, |f| f * self.tributary_length(k)))
+            .collect()
+    }
+
+    /// `other`'s effective tension at each of this beam's nodes, N: at the
+    /// same distance from the bit (between its nodes, linear in MD); above
+    /// `other`'s top, where this string is longer, its top tension and the
+    /// weight of the pipe added above it, without friction.
+    pub fn tension_along_the_string(&self, other: &StiffResult) -> Vec<f64> {
+        let carried = self.along_the_string(other, |q| q.effective_tension);
+        let mut tension = vec![other.nodes.last().map_or(0.0, |q| q.effective_tension); self.nodes.len()];
+        for k in (0..self.nodes.len()).rev() {
+            tension[k] = match (carried[k], tension.get(k + 1)) {
+                (Some(t), _) => t,
+                (None, Some(&below)) => below + self.elements[k].w * (self.nodes[k + 1].tvd - self.nodes[k].tvd),
+                (None, None) => tension[k],
+            };
+        }
+        tension
+    }
+
+    /// `value` of `other`'s nodes at each of this beam's nodes, at the same
+    /// distance from the bit, linear in MD between `other`'s nodes; None
+    /// where `other` does not reach (above its top, or below its bit).
+    fn along_the_string(&self, other: &StiffResult, value: impl Fn(&StiffNode) -> f64) -> Vec<Option<f64>> {
         let q = &other.nodes;
-        let (Some(bit), Some(other_bit)) = (self.nodes.last(), q.last()) else { return vec![0.0; self.nodes.len()] };
+        let (Some(bit), Some(other_bit)) = (self.nodes.last(), q.last()) else { return vec![None; self.nodes.len()] };
         let shift = bit.md - other_bit.md;
-        (0..self.nodes.len())
-            .map(|k| {
-                let md = self.nodes[k].md - shift;
+        self.nodes
+            .iter()
+            .map(|node| {
+                let md = node.md - shift;
                 let j = q.partition_point(|a| a.md <= md);
                 if j == 0 || j >= q.len() {
-                    return if j == q.len() && (md - other_bit.md).abs() < 1e-9 { other_bit.wall_force } else { 0.0 };
+                    return (j == q.len() && (md - other_bit.md).abs() < 1e-9).then(|| value(other_bit));
                 }
                 let (a, b) = (&q[j - 1], &q[j]);
                 let s = if b.md > a.md { (md - a.md) / (b.md - a.md) } else { 0.0 };
-                (a.wall_force_per_length + s * (b.wall_force_per_length - a.wall_force_per_length)) * self.tributary_length(k)
+                Some(value(a) + s * (value(b) - value(a)))
             })
             .collect()
     }
