@@ -269,7 +269,11 @@ pub fn run_stiff(
         }
         Ok(out)
     };
-    let results: Vec<StiffSchedule> = tasks.par_iter().map(task).collect::<Result<_, _>>()?;
+    // The deepest runs first: they take the longest (buckled pipe near
+    // lock-up, the longest beam), and the shallow ones then fill the cores
+    // to the end instead of one deep run left on one core.
+    let mut results: Vec<StiffSchedule> = tasks.par_iter().rev().map(task).collect::<Result<_, _>>()?;
+    results.reverse();
     let mut all = StiffSchedule::default();
     for r in results {
         all.points.extend(r.points);
