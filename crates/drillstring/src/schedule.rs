@@ -159,6 +159,8 @@ pub fn run_stiff(
     let depth_points = |d: f64, o: usize, load: &LoadCase, last_depth: &mut [Option<StiffResult>], out: &mut StiffSchedule| -> Result<(), ModelError> {
         let mut previous: Option<(StiffResult, Option<FrictionOverride>)> = None;
         let mut mesh = Mesh::build(traj, string, hole, fluid, d, mesh_options)?;
+        // The beam's geometry, built once a depth; each pair sets its friction on it.
+        let mut beam: Option<StiffStringModel> = None;
         // Moving down, the drag grows with the friction: a string locked
         // under one pair is locked under every pair with no lower factor.
         let mut locked_at: Option<FrictionOverride> = None;
@@ -176,7 +178,13 @@ pub fn run_stiff(
                     (e.mu_axial, e.mu_rotational) = (m, m);
                 }
             }
-            let model = StiffStringModel::new(traj, &mesh)?;
+            let model = match &beam {
+                Some(b) => b.with_friction_of(&mesh)?,
+                None => StiffStringModel::new(traj, &mesh)?,
+            };
+            if beam.is_none() {
+                beam = Some(model.clone());
+            }
             // A converged pair with no higher factors may prove this one
             // locked at once (`StiffStringModel::locked_beyond`).
             let raised = |p: &Option<FrictionOverride>| matches!((p, friction), (Some(p), Some(fr)) if fr.cased >= p.cased && fr.open >= p.open);

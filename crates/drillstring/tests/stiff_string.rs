@@ -895,3 +895,36 @@ fn another_depths_tension_carried_along_the_string_adds_the_pipe_above_without_f
     assert!(added > 7.0 * 200.0, "the weight of 7.3 m of pipe or more, {added} N");
     assert!((carried[0] - (carried[reached] + added)).abs() < 1e-9 * top, "{} against {} N", carried[0], carried[reached] + added);
 }
+
+#[test]
+fn a_beam_given_other_friction_factors_is_the_beam_built_with_them() {
+    // The jointed test well at 1,800 m, its beam built under 0.2 cased /
+    // 0.3 open, then given 0.35 / 0.15 (`with_friction_of`, a schedule's
+    // next friction pair on the same geometry): the same nodes' factors as
+    // a beam built under 0.35 / 0.15, and the same slackoff and rotating
+    // answers, every output of every node to the last bit. Another bit
+    // depth's mesh is refused.
+    let (traj, string, hole, fluid) = jointed_test_well();
+    let mo = MeshOptions::default();
+    let mesh_with = |cased: f64, open: f64, bit: f64| {
+        let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &mo).unwrap();
+        for e in &mut mesh.elements {
+            let m = if e.cased { cased } else { open };
+            (e.mu_axial, e.mu_rotational) = (m, m);
+        }
+        mesh
+    };
+    let first = StiffStringModel::new(&traj, &mesh_with(0.2, 0.3, 1800.0)).unwrap();
+    let other = mesh_with(0.35, 0.15, 1800.0);
+    let given = first.with_friction_of(&other).unwrap();
+    let built = StiffStringModel::new(&traj, &other).unwrap();
+    assert_eq!(given.node_mu_rotational(), built.node_mu_rotational());
+    assert_ne!(given.node_mu_rotational(), first.node_mu_rotational());
+    let options = StiffOptions::default();
+    for load in [LoadCase::trip_in(0.3), LoadCase::rotate_off_bottom(60.0)] {
+        // (Printed, as the end nodes' contact angles are NaN: none.)
+        let (a, b) = (given.solve(&load, &options).unwrap(), built.solve(&load, &options).unwrap());
+        assert!(format!("{a:?}") == format!("{b:?}"), "{:?}: {} against {} N", load.kind, a.hookload, b.hookload);
+    }
+    assert!(matches!(first.with_friction_of(&mesh_with(0.35, 0.15, 1500.0)), Err(ModelError::Invalid { .. })));
+}

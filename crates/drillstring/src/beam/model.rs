@@ -325,6 +325,17 @@ pub struct StiffStringModel {
     /// The same beam on fewer nodes, whose solution starts a cold solve
     /// (see [`StiffStringModel::coarsened`]).
     coarse: Option<Box<StiffStringModel>>,
+    /// Each node's friction source: the mesh elements under the beam
+    /// elements beside it (one twice at the string's ends), and the mesh's
+    /// element count (see [`StiffStringModel::with_friction_of`]).
+    friction_sources: (Vec<[usize; 2]>, usize),
+}
+
+/// A node's friction factors (axial, rotational): the larger of its two
+/// `sources`' (mesh elements beside it).
+fn node_friction(mesh: &Mesh, sources: [usize; 2]) -> (f64, f64) {
+    let (a, b) = (&mesh.elements[sources[0]], &mesh.elements[sources[1]]);
+    (a.mu_axial.max(b.mu_axial), a.mu_rotational.max(b.mu_rotational))
 }
 
 /// Where the stabilisers' blades touch the wall: (MD, blade OD), m, one
@@ -514,8 +525,9 @@ impl StiffStringModel {
         // Nodes: geometry, the rotation-minimising frame carried from node
         // to node by double reflection (Wang et al. 2008), and the clearance
         // of the largest diameter touching there.
-        let bit_shank = mesh.elements.iter().rev().find(|e| mesh.components[e.component].spec.kind != ComponentKind::Bit);
+        let bit_shank = mesh.elements.iter().rposition(|e| mesh.components[e.component].spec.kind != ComponentKind::Bit);
         let mut nodes: Vec<BeamNode> = Vec::with_capacity(beam_mds.len());
+        let mut friction_sources: Vec<[usize; 2]> = Vec::with_capacity(beam_mds.len());
         for (i, &md) in beam_mds.iter().enumerate() {
             let p = traj.point_at(md, Side::Below)?;
             let t = p.tangent;
@@ -543,23 +555,28 @@ impl StiffStringModel {
             };
             let mid_of = |k: usize| 0.5 * (beam_mds[k] + beam_mds[k + 1]);
             let adjacent: Vec<usize> = [i.checked_sub(1), (i + 1 < beam_mds.len()).then_some(i)].into_iter().flatten().collect();
-            let (mut clearance, mut radius, mut mu_a, mut mu_r) = (f64::INFINITY, 0.0f64, 0.0f64, 0.0f64);
-            for &k in &adjacent {
+            let (mut clearance, mut radius) = (f64::INFINITY, 0.0f64);
+            let mut sources = [0usize; 2];
+            for (source, &k) in sources.iter_mut().zip(&adjacent) {
                 // The bit touches the wall at its face, the held end (a
                 // centred, moment-free gauge bit): its body's elements take
                 // the clearance of the component above it, or a gauge bit
                 // would clamp the string over its length.
-                let e = &mesh.elements[mesh_element(mid_of(k))];
-                let e = if mesh.components[e.component].spec.kind == ComponentKind::Bit { bit_shank.unwrap_or(e) } else { e };
+                let j = mesh_element(mid_of(k));
+                *source = if mesh.components[mesh.elements[j].component].spec.kind == ComponentKind::Bit { bit_shank.unwrap_or(j) } else { j };
+                let e = &mesh.elements[*source];
                 let c = &mesh.components[e.component];
                 let od = if elements[k].tool_joint { c.spec.tool_joint.map_or(c.spec.od, |tj| tj.od) } else { c.spec.od };
                 let hole = 2.0 * e.clearance + c.contact_od;
                 let od = blade_nodes.iter().find(|&&(j, _)| j == i).map_or(od, |&(_, blade)| od.max(blade));
                 clearance = clearance.min((hole - od) / 2.0);
                 radius = radius.max(od / 2.0);
-                mu_a = mu_a.max(e.mu_axial);
-                mu_r = mu_r.max(e.mu_rotational);
             }
+            if adjacent.len() == 1 {
+                sources[1] = sources[0];
+            }
+            let (mu_axial, mu_rotational) = node_friction(mesh, sources);
+            friction_sources.push(sources);
             nodes.push(BeamNode {
                 md,
                 position: p.position.vec(),
@@ -569,15 +586,49 @@ impl StiffStringModel {
                 e2,
                 clearance: clearance.max(0.0),
                 contact_radius: radius,
-                mu_axial: mu_a,
-                mu_rotational: mu_r,
+                mu_axial,
+                mu_rotational,
                 inside_pressure: mesh.fluid.inside_pressure(p.position.tvd),
                 outside_pressure: mesh.fluid.annulus_pressure(p.position.tvd),
             });
         }
-        let mut model = StiffStringModel { connections, nodes, elements, coarse: None };
+        let mut model = StiffStringModel { connections, nodes, elements, coarse: None, friction_sources: (friction_sources, mesh.elements.len()) };
         model.coarse = model.coarsened(COARSE_SPACING).map(Box::new);
         Ok(model)
+    }
+
+    /// This beam under the friction factors of `mesh`: the mesh it was
+    /// built from with other factors (its elements' `mu_axial` and
+    /// `mu_rotational`; nothing else of it is read). Each node's factors
+    /// are set again as [`StiffStringModel::new`] sets them and the coarse
+    /// beam is made again; the geometry, the hardest part to build (the
+    /// trajectory queried at every node), is kept — a trip schedule's
+    /// friction pairs at one bit depth share it.
+    pub fn with_friction_of(&self, mesh: &Mesh) -> Result<StiffStringModel, ModelError> {
+        let (sources, elements) = &self.friction_sources;
+        if mesh.elements.len() != *elements {
+            return Err(ModelError::Invalid {
+                item: "mesh".into(),
+                message: format!("has {} elements, the beam was built from {elements}: not the same mesh", mesh.elements.len()),
+            });
+        }
+        let mut model = self.clone_without_coarse();
+        for (node, &source) in model.nodes.iter_mut().zip(sources) {
+            (node.mu_axial, node.mu_rotational) = node_friction(mesh, source);
+        }
+        model.coarse = model.coarsened(COARSE_SPACING).map(Box::new);
+        Ok(model)
+    }
+
+    /// A copy of this beam without its coarse beam.
+    fn clone_without_coarse(&self) -> StiffStringModel {
+        StiffStringModel {
+            connections: self.connections.clone(),
+            nodes: self.nodes.clone(),
+            elements: self.elements.clone(),
+            coarse: None,
+            friction_sources: self.friction_sources.clone(),
+        }
     }
 
     /// The beam on a subset of its nodes, for a first solve that starts the
@@ -618,7 +669,8 @@ impl StiffStringModel {
             })
             .collect();
         let nodes = keep.iter().map(|&i| self.nodes[i]).collect();
-        Some(StiffStringModel { connections: self.connections.clone(), nodes, elements, coarse: None })
+        let sources = keep.iter().map(|&i| self.friction_sources.0[i]).collect();
+        Some(StiffStringModel { connections: self.connections.clone(), nodes, elements, coarse: None, friction_sources: (sources, self.friction_sources.1) })
     }
 
     /// `previous`'s offsets and slopes in the hole's frame at this model's
