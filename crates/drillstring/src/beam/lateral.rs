@@ -784,6 +784,8 @@ impl LateralProblem {
         // The last factors' storage (LU's, L D Lᵀ's), filled again at the
         // next step.
         let mut spare: Option<Matrix> = None;
+        // A windowed step's trial points, written where it reaches.
+        let mut mirror = TrialMirror::default();
         let mut symmetric_spare: Option<SymmetricFactors> = None;
         for stage in (0..=stages).rev() {
             let soft = 10f64.powi(-(stage as i32));
@@ -791,6 +793,7 @@ impl LateralProblem {
             let stage_wall = Wall { penalty: &stage_penalty, width: wall.width };
             let stage_tol = if stage == 0 { tol } else { tol.max(STAGE_TOLERANCE * load_scale) };
             let mut kx = k.mul(x);
+            mirror.stale = true;
             let (mut r, mut e0) = self.residual_with(&kx, f, &stage_wall, x, held);
             res = norm_inf(&r);
             // Σ r², carried from step to step.
@@ -924,52 +927,65 @@ impl LateralProblem {
                 // of r written again, to the same values).
                 let reached_energy: f64 =
                     if windowed { reached.iter().map(|run| self.residual_on(run.clone(), &kx, f, &stage_wall, x, held, &mut r)).sum() } else { e0 };
-                // x, K x, r and the energy at x + s Δx.
-                let trial_at = |step: f64| {
+                // The rows a windowed step's trial points differ from x, K x
+                // and r in.
+                let reached_rows = || reached.iter().map(|run| run.start * DOF..run.end * DOF);
+                if windowed {
+                    mirror.sync(x, &kx, &r);
+                }
+                // x + s Δx, K x and r there, and the energy: on the whole
+                // string new vectors; on windows into the mirror, where
+                // they reach.
+                let trial_at = |step: f64, mirror: &mut TrialMirror| {
                     if !windowed {
                         let trial: Vec<f64> = x.iter().zip(&dx).map(|(a, d)| a + step * d).collect();
                         let kx_trial: Vec<f64> = kx.iter().zip(&kdx).map(|(a, d)| a + step * d).collect();
                         let (r_trial, e1) = self.residual_with(&kx_trial, f, &stage_wall, &trial, held);
-                        return (trial, kx_trial, r_trial, e1);
+                        (mirror.x, mirror.kx, mirror.r) = (trial, kx_trial, r_trial);
+                        return (e1, merit(&mirror.r));
                     }
-                    let (mut trial, mut kx_trial, mut r_trial) = (x.clone(), kx.clone(), r.clone());
                     for i in windows.iter().flat_map(|w| w.clone()) {
-                        trial[i] = x[i] + step * dx[i];
+                        mirror.x[i] = x[i] + step * dx[i];
                     }
-                    for i in reached.iter().flat_map(|run| run.start * DOF..run.end * DOF) {
-                        kx_trial[i] = kx[i] + step * kdx[i];
+                    for i in reached_rows().flatten() {
+                        mirror.kx[i] = kx[i] + step * kdx[i];
                     }
-                    let energy: f64 = reached.iter().map(|run| self.residual_on(run.clone(), &kx_trial, f, &stage_wall, &trial, held, &mut r_trial)).sum();
-                    (trial, kx_trial, r_trial, e0 - reached_energy + energy)
+                    let energy: f64 = reached.iter().map(|run| self.residual_on(run.clone(), &mirror.kx, f, &stage_wall, &mirror.x, held, &mut mirror.r)).sum();
+                    (e0 - reached_energy + energy, unreached_merit + reached_rows().map(|rows| merit(&mirror.r[rows])).sum::<f64>())
                 };
                 let mut step = 1.0;
                 let mut accepted = None;
                 for _ in 0..if descends { LINE_SEARCH_HALVINGS } else { 1 } {
-                    let (trial, kx_trial, r_trial, e1) = trial_at(step);
-                    let m1 = if windowed {
-                        unreached_merit + reached.iter().map(|run| merit(&r_trial[run.start * DOF..run.end * DOF])).sum::<f64>()
-                    } else {
-                        merit(&r_trial)
-                    };
+                    let (e1, m1) = trial_at(step, &mut mirror);
                     if m1.is_finite() && (m1 < m_ref || (descends && (conservative || m1 < RESIDUAL_GROWTH * m0) && e1 <= e0 - 1e-4 * step * descent)) {
-                        accepted = Some((trial, kx_trial, r_trial, e1, m1));
+                        accepted = Some((e1, m1));
                         break;
                     }
                     step *= 0.5;
                 }
-                let Some((trial, kx_trial, r_trial, e1, m1)) = accepted else {
+                let Some((e1, m1)) = accepted else {
+                    if windowed {
+                        mirror.restore(x, &kx, &r, reached_rows());
+                    } else {
+                        mirror.stale = true;
+                    }
                     dt *= 0.1;
                     continue;
                 };
                 dt = if step == 1.0 { (dt * 10.0).min(PSEUDO_TIME_NEWTON) } else { dt * step.max(0.1) };
-                *x = trial;
-                kx = kx_trial;
+                std::mem::swap(x, &mut mirror.x);
+                std::mem::swap(&mut kx, &mut mirror.kx);
+                std::mem::swap(&mut r, &mut mirror.r);
+                if windowed {
+                    mirror.restore(x, &kx, &r, reached_rows());
+                } else {
+                    mirror.stale = true;
+                }
                 recent_merits.push(m0);
                 let res_before = res;
-                res = norm_inf(&r_trial);
+                res = norm_inf(&r);
                 whole_next = windowed && res > ACTIVE_PROGRESS * res_before && res <= res_before;
                 wide_next = whole_next && !wide;
-                r = r_trial;
                 e0 = e1;
                 m_r = m1;
             }
@@ -983,6 +999,42 @@ impl LateralProblem {
             }
         }
         (iterations, res)
+    }
+}
+
+/// Copies of a lateral solve's x, K x and r that the line search of a
+/// step on windows writes its trial points into: equal to them outside
+/// the rows the step reaches, so that a trial is written, and undone, on
+/// those rows alone (a copy of the whole string a trial cost as much as
+/// the windowed factorisation).
+#[derive(Default)]
+struct TrialMirror {
+    x: Vec<f64>,
+    kx: Vec<f64>,
+    r: Vec<f64>,
+    /// Whether x, K x or r changed elsewhere since the mirror was last
+    /// made equal to them.
+    stale: bool,
+}
+
+impl TrialMirror {
+    /// Made equal to `x`, `kx` and `r` if it is stale.
+    fn sync(&mut self, x: &[f64], kx: &[f64], r: &[f64]) {
+        if std::mem::take(&mut self.stale) || self.x.len() != x.len() {
+            for (copy, of) in [(&mut self.x, x), (&mut self.kx, kx), (&mut self.r, r)] {
+                copy.clear();
+                copy.extend_from_slice(of);
+            }
+        }
+    }
+
+    /// Made equal to `x`, `kx` and `r` again on the `rows` a trial wrote.
+    fn restore(&mut self, x: &[f64], kx: &[f64], r: &[f64], rows: impl Iterator<Item = Range<usize>>) {
+        for rows in rows {
+            self.x[rows.clone()].copy_from_slice(&x[rows.clone()]);
+            self.kx[rows.clone()].copy_from_slice(&kx[rows.clone()]);
+            self.r[rows.clone()].copy_from_slice(&r[rows]);
+        }
     }
 }
 
