@@ -216,3 +216,36 @@ fn a_lock_ups_last_iterate_starts_a_neighbouring_depth() {
     let weight: f64 = shallower.element_mass().iter().sum::<f64>() * 9.81;
     assert!((from_iterate.hookload - cold.hookload).abs() < 1e-6 * weight, "{} against {} N", from_iterate.hookload, cold.hookload);
 }
+
+#[test]
+fn rotating_pipe_started_from_another_friction_pairs_balance_reaches_the_cold_solves() {
+    // The build-and-lateral well above at 2,000 m, rotated off bottom and
+    // rotary drilled at 60 kN, solved under 0.2/0.25 from the balance under
+    // 0.1/0.15 on the same beam (a broomstick's next pair: the first
+    // lateral solve stiffens the wall from 10⁻² of it, `SAME_BEAM_STAGES`,
+    // not 10⁻⁴) and cold: the same hookload and surface torque within
+    // 10⁻⁶ (the outer iteration's and the lateral solve's tolerances).
+    use drillstring::beam::{Route, StiffOptions, StiffStringModel};
+    let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 2540.0, 30.0).unwrap();
+    let traj = MinCurve::new(&survey);
+    let (string, hole, fluid) = (dp_string(2540.0), open_hole(2540.0, 0.3), Fluid::uniform(1150.0));
+    let model_at = |cased: f64, open: f64| {
+        let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, 2000.0, &MeshOptions::default()).unwrap();
+        for e in &mut mesh.elements {
+            let m = if e.cased { cased } else { open };
+            (e.mu_axial, e.mu_rotational) = (m, m);
+        }
+        StiffStringModel::new(&traj, &mesh).unwrap()
+    };
+    let options = StiffOptions::default();
+    let (low, high) = (model_at(0.1, 0.15), model_at(0.2, 0.25));
+    for load in [LoadCase::rotate_off_bottom(80.0), LoadCase::rotary_drilling(60e3, 3e3, 80.0, 0.005)] {
+        let neighbour = low.solve(&load, &options).unwrap();
+        let started = high.solve_from(&load, &options, Route::Direct, Some(&neighbour)).unwrap();
+        let cold = high.solve(&load, &options).unwrap();
+        assert_eq!(started.solver.wall_climbing, cold.solver.wall_climbing);
+        assert!(rel(started.hookload, cold.hookload) < 1e-6, "{:?}: {} against {} N", load.kind, started.hookload, cold.hookload);
+        assert!(rel(started.surface_torque, cold.surface_torque) < 1e-6, "{:?}: {} against {} N·m", load.kind, started.surface_torque, cold.surface_torque);
+        assert!(started.surface_torque > neighbour.surface_torque);
+    }
+}

@@ -68,6 +68,10 @@ pub struct LateralOptions {
     /// converge within its iterations (default: the next, stiffer stage
     /// takes over from where it stands).
     pub stage_shortfall: StageShortfall,
+    /// Stages by which a staged solve stiffens the wall, ×10 each, to its
+    /// final penalty (default 4: from 10⁻⁴ of it, soft enough for a start
+    /// far from the balance to find which nodes touch).
+    pub stiffening_stages: usize,
 }
 
 /// What a lateral solve does when a stage of the wall's stiffening runs out
@@ -88,7 +92,13 @@ pub enum StageShortfall {
 
 impl Default for LateralOptions {
     fn default() -> Self {
-        LateralOptions { penalty_factor: 1e4, tolerance: 1e-9, max_iterations: 200, stage_shortfall: StageShortfall::Continue }
+        LateralOptions {
+            penalty_factor: 1e4,
+            tolerance: 1e-9,
+            max_iterations: 200,
+            stage_shortfall: StageShortfall::Continue,
+            stiffening_stages: STIFFENING_STAGES,
+        }
     }
 }
 
@@ -228,7 +238,8 @@ pub(super) type Factors = BandedLu<HALF_BANDWIDTH, HALF_BANDWIDTH>;
 /// The L D Lᵀ factors of a symmetric positive definite [`Matrix`].
 pub(super) type SymmetricFactors = BandedCholesky<HALF_BANDWIDTH>;
 
-/// Steps by which the wall is stiffened to its final penalty (×10 each).
+/// Steps by which the wall is stiffened to its final penalty (×10 each),
+/// by default ([`LateralOptions::stiffening_stages`]).
 const STIFFENING_STAGES: usize = 4;
 
 /// Multiple of a stage's iterations that the softest stage of a staged
@@ -478,12 +489,13 @@ impl LateralProblem {
         let x0 = sys.x.clone();
         // A rough start is no rest state: its pseudo-time starts longer.
         let first_dt = if start.is_some() && !near { ROUGH_PSEUDO_TIME_START } else { PSEUDO_TIME_START };
-        for &(stages, dt, budget) in warm.iter().chain(&[(STIFFENING_STAGES, first_dt, usize::MAX)]) {
+        let staged = options.stiffening_stages;
+        for &(stages, dt, budget) in warm.iter().chain(&[(staged, first_dt, usize::MAX)]) {
             sys.x.clone_from(&x0);
             let (its, res) =
                 self.relax(&sys.k, &sys.f, &wall, &held, &mut sys.x, stages, dt, sys.tol, options.max_iterations.min(budget), options.stage_shortfall);
             iterations += its;
-            if res <= sys.tol || stages == STIFFENING_STAGES {
+            if res <= sys.tol || stages == staged {
                 return self.finish(&sys, iterations, res);
             }
         }

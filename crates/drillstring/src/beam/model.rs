@@ -89,6 +89,17 @@ const LONGER_STAGE_FACTOR: usize = 5;
 /// smallest, m (half a joint: the pipe body's, at a tool joint).
 const BODY_REACH: f64 = 5.0;
 
+/// Stages of the wall's stiffening (from 10⁻² of it, against the default
+/// 10⁻⁴) for the first lateral solve of a staged solve started from this
+/// beam's own solution of another friction pair — rotating pipe's, whose
+/// climb differs from pair to pair, and pipe in tension's: the contacts
+/// are nearly that solution's, and the softest stages, which let the pipe
+/// sink into the wall to find them, only cost steps. The example's rotary
+/// drilling every 100 ft: 37.2 → 30.6 s of CPU at 3 stages, 25.9 s at 2
+/// (at 1, the chart every 1,000 ft 3.8 → 4.4 s); its one point that fell
+/// back to no climb (4,968 m, μ 0.25/0.30) now keeps it.
+const SAME_BEAM_STAGES: usize = 2;
+
 /// Largest node spacing of the coarse model that starts a cold solve, m
 /// (about three nodes a joint of pipe: the tool joints' ends and one
 /// between).
@@ -1172,6 +1183,10 @@ impl StiffStringModel {
         // 11,727 → 8,511 steps, the same answers to 10⁻⁸).
         let compressing = load.wob > 0.0 || load.axial_speed < 0.0;
         let mut start_is_near = same_beam.is_some() && compressing && load.rpm == 0.0;
+        // A staged solve from this beam's own solution (another friction
+        // pair's) need not find which nodes touch: its first lateral solve
+        // stiffens the wall from SAME_BEAM_STAGES.
+        let from_this_beam = same_beam.is_some();
         let scale = self.elements.iter().map(|e| e.w.abs() * e.length).sum::<f64>().max(1.0);
         let mut start: Option<Vec<NodeState>> = previous.map(|p| self.interpolated_states(p));
         let mut report = SolverReport {
@@ -1243,6 +1258,9 @@ impl StiffStringModel {
             let lateral = first_lateral.filter(|_| report.outer_iterations == 1).unwrap_or(&options.lateral);
             let sol = match route {
                 Route::Direct => match start.as_deref() {
+                    Some(rough) if !start_is_near && from_this_beam && report.outer_iterations == 1 => {
+                        problem.solve_from_rough(rough, &LateralOptions { stiffening_stages: SAME_BEAM_STAGES, ..*lateral })
+                    }
                     Some(rough) if !start_is_near => problem.solve_from_rough(rough, lateral),
                     near => problem.solve(near, lateral),
                 },
