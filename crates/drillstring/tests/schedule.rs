@@ -76,6 +76,21 @@ fn stiff_schedule_takes_a_lock_up_to_every_higher_friction_pair() {
     assert!(matches!(direct, Err(ModelError::Locked { .. })), "{direct:?}");
 }
 
+/// The beam of plain 5-in pipe in the build-and-lateral well of the tests
+/// below (kicked off at 500 m, 5°/30 m to horizontal, open hole to
+/// 2,540 m), the bit at `bit` m, under friction `cased` / `open`.
+fn lateral_well_beam(bit: f64, cased: f64, open: f64) -> drillstring::beam::StiffStringModel {
+    let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 2540.0, 30.0).unwrap();
+    let traj = MinCurve::new(&survey);
+    let (string, hole, fluid) = (dp_string(2540.0), open_hole(2540.0, 0.3), Fluid::uniform(1150.0));
+    let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions::default()).unwrap();
+    for e in &mut mesh.elements {
+        let m = if e.cased { cased } else { open };
+        (e.mu_axial, e.mu_rotational) = (m, m);
+    }
+    drillstring::beam::StiffStringModel::new(&traj, &mesh).unwrap()
+}
+
 #[test]
 fn a_balance_under_less_friction_proves_a_lock_up_the_direct_solve_finds() {
     // The well and pipe above, tripped in. The balance under 0.1/0.1 is
@@ -84,18 +99,8 @@ fn a_balance_under_less_friction_proves_a_lock_up_the_direct_solve_finds() {
     // locked, as the direct solve finds; under 0.15/0.15, which moves, the
     // step proves nothing (no false lock-up); rotating pipe's lateral
     // balance holds its friction, so no proof is drawn for it.
-    use drillstring::beam::{Route, StiffOptions, StiffStringModel};
-    let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 2540.0, 30.0).unwrap();
-    let traj = MinCurve::new(&survey);
-    let (string, hole, fluid) = (dp_string(2540.0), open_hole(2540.0, 0.3), Fluid::uniform(1150.0));
-    let model_at = |cased: f64, open: f64| {
-        let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, 2500.0, &MeshOptions::default()).unwrap();
-        for e in &mut mesh.elements {
-            let m = if e.cased { cased } else { open };
-            (e.mu_axial, e.mu_rotational) = (m, m);
-        }
-        StiffStringModel::new(&traj, &mesh).unwrap()
-    };
+    use drillstring::beam::{Route, StiffOptions};
+    let model_at = |cased: f64, open: f64| lateral_well_beam(2500.0, cased, open);
     let options = StiffOptions::default();
     let trip_in = LoadCase::trip_in(0.3);
     let neighbour = model_at(0.1, 0.1).solve(&trip_in, &options).unwrap();
@@ -183,18 +188,8 @@ fn a_lock_ups_last_iterate_starts_a_neighbouring_depth() {
     // string's weight (its lateral start the iterate's; the tension, which
     // would be on the compressed side of a shallower case, the soft
     // string's).
-    use drillstring::beam::{Route, StiffOptions, StiffResult, StiffStringModel};
-    let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 2540.0, 30.0).unwrap();
-    let traj = MinCurve::new(&survey);
-    let (string, hole, fluid) = (dp_string(2540.0), open_hole(2540.0, 0.3), Fluid::uniform(1150.0));
-    let model_at = |bit: f64| {
-        let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, bit, &MeshOptions::default()).unwrap();
-        for e in &mut mesh.elements {
-            let m = if e.cased { 0.5 } else { 0.6 };
-            (e.mu_axial, e.mu_rotational) = (m, m);
-        }
-        StiffStringModel::new(&traj, &mesh).unwrap()
-    };
+    use drillstring::beam::{Route, StiffOptions, StiffResult};
+    let model_at = |bit: f64| lateral_well_beam(bit, 0.5, 0.6);
     let (options, trip_in) = (StiffOptions::default(), LoadCase::trip_in(0.3));
     let model = model_at(2500.0);
     let Err(ModelError::Locked { last_iterate: Some(iterate), .. }) = model.solve(&trip_in, &options) else { panic!("2,500 m should lock") };
@@ -225,18 +220,8 @@ fn rotating_pipe_started_from_another_friction_pairs_balance_reaches_the_cold_so
     // lateral solve stiffens the wall from 10⁻² of it, `SAME_BEAM_STAGES`,
     // not 10⁻⁴) and cold: the same hookload and surface torque within
     // 10⁻⁶ (the outer iteration's and the lateral solve's tolerances).
-    use drillstring::beam::{Route, StiffOptions, StiffStringModel};
-    let survey = builders::build_hold(500.0, 5f64.to_radians() / 30.0, std::f64::consts::FRAC_PI_2, 0.0, 2540.0, 30.0).unwrap();
-    let traj = MinCurve::new(&survey);
-    let (string, hole, fluid) = (dp_string(2540.0), open_hole(2540.0, 0.3), Fluid::uniform(1150.0));
-    let model_at = |cased: f64, open: f64| {
-        let mut mesh = Mesh::build(&traj, &string, &hole, &fluid, 2000.0, &MeshOptions::default()).unwrap();
-        for e in &mut mesh.elements {
-            let m = if e.cased { cased } else { open };
-            (e.mu_axial, e.mu_rotational) = (m, m);
-        }
-        StiffStringModel::new(&traj, &mesh).unwrap()
-    };
+    use drillstring::beam::{Route, StiffOptions};
+    let model_at = |cased: f64, open: f64| lateral_well_beam(2000.0, cased, open);
     let options = StiffOptions::default();
     let (low, high) = (model_at(0.1, 0.15), model_at(0.2, 0.25));
     for load in [LoadCase::rotate_off_bottom(80.0), LoadCase::rotary_drilling(60e3, 3e3, 80.0, 0.005)] {

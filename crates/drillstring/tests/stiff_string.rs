@@ -811,6 +811,19 @@ fn rotary_drilling_torque_is_smooth_in_bit_depth_on_the_extended_reach_example()
     assert!(result.reduced_climb.is_empty(), "{:?}", result.reduced_climb);
 }
 
+/// The jointed test well's pick-up solved with the bit at 1,800 m, the
+/// beam (and its mesh) with the bit 7.3 m deeper, and that shift, m.
+fn a_pick_up_and_the_beam_7_3_m_deeper() -> (StiffResult, StiffStringModel, Mesh, f64) {
+    let (traj, string, hole, fluid) = jointed_test_well();
+    let mo = MeshOptions::default();
+    let (shallow, deep) = (1800.0, 1807.3);
+    let shallow_mesh = Mesh::build(&traj, &string, &hole, &fluid, shallow, &mo).unwrap();
+    let deep_mesh = Mesh::build(&traj, &string, &hole, &fluid, deep, &mo).unwrap();
+    let first = StiffStringModel::new(&traj, &shallow_mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
+    let model = StiffStringModel::new(&traj, &deep_mesh).unwrap();
+    (first, model, deep_mesh, deep - shallow)
+}
+
 #[test]
 fn another_depths_wall_forces_carried_along_the_string_land_on_its_tool_joints() {
     // The two-route test well's jointed pipe picked up at 1,800 m, its wall
@@ -824,18 +837,11 @@ fn another_depths_wall_forces_carried_along_the_string_land_on_its_tool_joints()
     // where the two beams' elements differ, so the force per length is
     // spread over other shares of length). Taken at the same MD instead,
     // the forces would land on pipe bodies.
-    let (traj, string, hole, fluid) = jointed_test_well();
-    let mo = MeshOptions::default();
-    let (shallow, deep) = (1800.0, 1807.3);
-    let shallow_mesh = Mesh::build(&traj, &string, &hole, &fluid, shallow, &mo).unwrap();
-    let deep_mesh = Mesh::build(&traj, &string, &hole, &fluid, deep, &mo).unwrap();
-    let first = StiffStringModel::new(&traj, &shallow_mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
-    let model = StiffStringModel::new(&traj, &deep_mesh).unwrap();
+    let (first, model, deep_mesh, shift) = a_pick_up_and_the_beam_7_3_m_deeper();
     let carried = model.wall_forces_along_the_string(&first);
     let mds = model.node_md();
     assert_eq!(carried.len(), mds.len());
     let largest = first.joints.iter().map(|j| j.1).fold(0.0, f64::max);
-    let shift = deep - shallow;
     let (mut compared, mut within) = (0, 0);
     for &(c, half) in &tool_joints(&deep_mesh) {
         let Some(&(_, before)) = first.joints.iter().find(|j| (j.0 - (c - shift)).abs() < 1e-6) else { continue };
@@ -864,18 +870,11 @@ fn another_depths_tension_carried_along_the_string_adds_the_pipe_above_without_f
     // rise of the deeper string's own frictionless tension over it (a
     // pick-up with no friction: the buoyed weight below each node), to
     // 10⁻⁹.
-    let (traj, string, hole, fluid) = jointed_test_well();
-    let mo = MeshOptions::default();
-    let (shallow, deep) = (1800.0, 1807.3);
-    let shallow_mesh = Mesh::build(&traj, &string, &hole, &fluid, shallow, &mo).unwrap();
-    let mut deep_mesh = Mesh::build(&traj, &string, &hole, &fluid, deep, &mo).unwrap();
-    let first = StiffStringModel::new(&traj, &shallow_mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
-    let model = StiffStringModel::new(&traj, &deep_mesh).unwrap();
+    let (first, model, mut deep_mesh, shift) = a_pick_up_and_the_beam_7_3_m_deeper();
     let carried = model.tension_along_the_string(&first);
     let mds = model.node_md();
     assert_eq!(carried.len(), mds.len());
     let top = first.nodes[0].effective_tension;
-    let shift = deep - shallow;
     let mut matched = 0;
     for (md, t) in mds.iter().zip(&carried) {
         if let Some(q) = first.nodes.iter().find(|q| (q.md - (md - shift)).abs() < 1e-9) {
@@ -887,7 +886,7 @@ fn another_depths_tension_carried_along_the_string_adds_the_pipe_above_without_f
     for e in &mut deep_mesh.elements {
         (e.mu_axial, e.mu_rotational) = (0.0, 0.0);
     }
-    let frictionless = StiffStringModel::new(&traj, &deep_mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
+    let frictionless = StiffStringModel::new(&jointed_test_well().0, &deep_mesh).unwrap().solve(&LoadCase::trip_out(0.3), &StiffOptions::default()).unwrap();
     // The first node the shallower string reaches, and the pipe above it.
     let reached = mds.partition_point(|&md| md < shift - 1e-9);
     assert!(mds[reached] - shift < 1.0, "a node within a metre below the shallower string's top");
