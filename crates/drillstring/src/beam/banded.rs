@@ -323,13 +323,18 @@ impl<const KL: usize, const KU: usize> BandedLu<KL, KU> {
     }
 }
 
-/// The factors L D Lᵀ (L unit lower triangular, D diagonal and positive:
-/// Cholesky's without its square roots) of a symmetric positive definite
-/// banded matrix with `KL` sub-diagonals: only the lower band is kept,
-/// `KL + 1` entries a column against the `2 KL + KU + 1` of the LU's
-/// storage, and no pivots — about half the work and a third of the memory
-/// traffic of [`Banded::factor_columns_solving`] (the factorisations are
-/// bound by memory).
+/// The factors L D Lᵀ (L unit lower triangular, D diagonal: Cholesky's
+/// without its square roots, D allowed negative entries) of a symmetric
+/// banded matrix with `KL` sub-diagonals whose elimination needs no row
+/// exchange: only the lower band is kept, `KL + 1` entries a column
+/// against the `2 KL + KU + 1` of the LU's storage, and no pivots — about
+/// half the work and a third of the memory traffic of
+/// [`Banded::factor_columns_solving`] (the factorisations are bound by
+/// memory). A pivot is taken where the LU's threshold test would keep the
+/// diagonal ([`PIVOT_THRESHOLD`]): there the LU without the exchange is
+/// this factorisation (U = D Lᵀ), its multipliers bounded in the same way,
+/// so that a compressed beam's indefinite tangent is factorised as stably
+/// as by the LU, at the symmetric cost.
 #[derive(Debug, Clone)]
 pub struct BandedCholesky<const KL: usize> {
     n: usize,
@@ -358,10 +363,11 @@ impl<const KL: usize> BandedCholesky<KL> {
     /// c `fill(c, lower)` writes from its diagonal down (`KL + 1` entries,
     /// row c + i at `lower[i]`, zero past n), and solves A x = b in place,
     /// the forward half done as each column is factorised. False, with `b`
-    /// and the storage left partly worked, when a pivot is not positive (A
-    /// is not positive definite, or singular to working precision, as a
-    /// pivot under 10⁻¹⁴ of the largest before it is taken): the caller
-    /// falls back to LU.
+    /// and the storage left partly worked, when a pivot fails the LU's
+    /// threshold test (below [`PIVOT_THRESHOLD`] of the largest entry
+    /// under it: the LU would exchange rows there) or vanishes (under
+    /// 10⁻¹⁴ of the largest pivot before it in magnitude, or NaN): the
+    /// caller falls back to LU.
     pub fn factor_columns_solving(&mut self, mut fill: impl FnMut(usize, &mut [f64]), b: &mut [f64]) -> bool {
         let (n, ld) = (self.n, Self::LD);
         let mut scale = f64::MIN_POSITIVE;
@@ -375,11 +381,25 @@ impl<const KL: usize> BandedCholesky<KL> {
             let (left, right) = self.data.split_at_mut((j + 1) * ld);
             let col = &mut left[j * ld..];
             let pivot = col[0];
+            // The LU's threshold test on the matrix scaled symmetrically
+            // to a unit diagonal (the beam's unknowns mix offsets and
+            // slopes, whose rows differ in scale): a²ᵢⱼ τ² ≤ |dⱼ aᵢᵢ|, with
+            // aᵢᵢ the diagonals of the trailing block.
+            // (Every row tested: the test has no branch to predict; in
+            // the interior, on runs of known length.)
+            let rows = (n - 1 - j).min(KL);
+            let passes = |a: f64, d: f64| (PIVOT_THRESHOLD * a).powi(2) <= (pivot * d).abs();
+            let stable = if rows == KL {
+                let diagonals: [f64; KL] = std::array::from_fn(|i| right[i * ld]);
+                col[1..=KL].iter().zip(&diagonals).fold(true, |stable, (&a, &d)| stable & passes(a, d))
+            } else {
+                (0..rows).fold(true, |stable, i| stable & passes(col[1 + i], right[i * ld]))
+            };
             // (NaN refused as well.)
-            if pivot.is_nan() || pivot <= 1e-14 * scale {
+            if !(stable && pivot.abs() > 1e-14 * scale) {
                 return false;
             }
-            scale = scale.max(pivot);
+            scale = scale.max(pivot.abs());
             let inverse = 1.0 / pivot;
             // A = L D Lᵀ: column j's entries below the diagonal u, its
             // multipliers u / d; the diagonal's place keeps 1 / d.
@@ -392,7 +412,6 @@ impl<const KL: usize> BandedCholesky<KL> {
                 *v = *li;
             }
             let bj = b[j];
-            let rows = (n - 1 - j).min(KL);
             subtract_scaled::<KL>(&mut b[j + 1..j + 1 + rows], &l[..rows], bj);
             b[j] = bj * inverse;
             // The trailing block's lower triangle: column j + 1 + k, rows
@@ -415,14 +434,19 @@ impl<const KL: usize> BandedCholesky<KL> {
                 }
             }
         }
-        // Lᵀ x = D⁻¹ y (already scaled), by columns of Lᵀ (rows of L: each
-        // x_j, once known, taken from the KL unknowns above it), so that
-        // each unknown waits on one product, not on a sum of KL.
-        for j in (1..n).rev() {
-            let xj = b[j];
-            for i in 1..=KL.min(j) {
-                b[j - i] -= self.data[(j - i) * ld + i] * xj;
-            }
+        // Lᵀ x = D⁻¹ y (already scaled): x_j = y_j − Σᵢ L(j + i, j) x_{j+i},
+        // column j of L contiguous, the KL unknowns below j kept at hand
+        // (nearest first). The sum over all but the nearest does not wait
+        // on it, so that each unknown waits on one product and one
+        // subtraction, not on a sum of KL or a store and reload of b.
+        let mut later = [0.0f64; KL];
+        for j in (0..n).rev() {
+            let below: &[f64; KL] = self.data[j * ld + 1..j * ld + 1 + KL].try_into().expect("a column holds KL entries below its diagonal");
+            let farther: f64 = below.iter().zip(&later).skip(1).map(|(l, x)| l * x).sum();
+            let xj = (b[j] - farther) - below[0] * later[0];
+            b[j] = xj;
+            later.copy_within(0..KL - 1, 1);
+            later[0] = xj;
         }
         true
     }
@@ -513,10 +537,12 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn cholesky_solves_a_positive_definite_system_and_refuses_an_indefinite_one() {
-        // A symmetric, diagonally dominant (so positive definite) banded
-        // matrix: x → A x → Cholesky solve → x, against the LU's x. Then
-        // one diagonal made negative: refused.
+    fn ldlt_solves_definite_and_indefinite_systems_and_refuses_where_lu_exchanges_rows() {
+        // A symmetric, diagonally dominant banded matrix: x → A x → L D Lᵀ
+        // solve → x, against the LU's x; then with every tenth diagonal
+        // made negative (indefinite, still dominant: the LU keeps every
+        // diagonal, and so does L D Lᵀ); then with a weak diagonal beside
+        // a strong off-diagonal entry, where the LU exchanges rows: refused.
         let n = 200;
         let lower_of = |a: &Banded<5, 5>, c: usize, lower: &mut [f64]| {
             for (i, v) in lower.iter_mut().enumerate() {
@@ -534,16 +560,30 @@ pub(super) mod tests {
             a.add(i, i, 6.0 + rnd());
         }
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos()).collect();
-        let mut b = a.mul(&x);
-        let mut by_lu = b.clone();
         let mut chol = BandedCholesky::<5>::zeros(n);
-        assert!(chol.factor_columns_solving(|c, lower| lower_of(&a, c, lower), &mut b));
-        a.clone().factor().expect("non-singular").solve(&mut by_lu);
-        let err = x.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
-        let apart = by_lu.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
-        assert!(err < 1e-12 && apart < 1e-12, "max error {err}, {apart} from LU");
-        let d = a.get(100, 100);
-        a.add(100, 100, -2.0 * d);
+        let solves_as_lu = |a: &Banded<5, 5>, chol: &mut BandedCholesky<5>| {
+            let mut b = a.mul(&x);
+            let mut by_lu = b.clone();
+            assert!(chol.factor_columns_solving(|c, lower| lower_of(a, c, lower), &mut b));
+            let lu = a.clone().factor().expect("non-singular");
+            assert!(lu.pivots.iter().enumerate().all(|(j, p)| j == *p), "the LU should keep its diagonal");
+            lu.solve(&mut by_lu);
+            let err = x.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+            let apart = by_lu.iter().zip(&b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+            assert!(err < 1e-12 && apart < 1e-12, "max error {err}, {apart} from LU");
+        };
+        solves_as_lu(&a, &mut chol);
+        for i in (5..n).step_by(10) {
+            let d = a.get(i, i);
+            a.add(i, i, -2.0 * d);
+        }
+        solves_as_lu(&a, &mut chol);
+        assert!((0..n).any(|j| chol.data[j * 6] < 0.0), "D should have negative entries");
+        a.add(100, 100, 1e-3 - a.get(100, 100));
+        a.add(101, 100, 40.0);
+        a.add(100, 101, 40.0);
+        let lu = a.clone().factor().expect("non-singular");
+        assert!(lu.pivots.iter().enumerate().any(|(j, p)| j != *p), "the LU should exchange rows");
         let mut b = a.mul(&x);
         assert!(!chol.factor_columns_solving(|c, lower| lower_of(&a, c, lower), &mut b));
     }

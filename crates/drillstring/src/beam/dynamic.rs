@@ -304,7 +304,7 @@ impl LateralStepper {
             }
             let inertia = (1.0 - am) / (beta * dt * dt) + damping * (1.0 - af) * gamma / (beta * dt);
             let storage = self.factored.take().map_or_else(|| Matrix::zeros(n), Factors::into_storage);
-            let newton = NewtonMatrix { k: &k, k_scale: 1.0 - af, tangents: &tangents, diagonal: Some((&self.mass, inertia)), held: &held };
+            let newton = NewtonMatrix::new(&k, 1.0 - af, &tangents, Some((&self.mass, inertia)), &held);
             let Some(lu) = newton.solve(storage, &mut r) else { break };
             if self.backtracking {
                 backtrack = Some((x1.clone(), r.clone(), merit, 1.0));

@@ -235,7 +235,7 @@ pub(super) type Matrix = Banded<HALF_BANDWIDTH, HALF_BANDWIDTH>;
 /// The LU factors of a [`Matrix`].
 pub(super) type Factors = BandedLu<HALF_BANDWIDTH, HALF_BANDWIDTH>;
 
-/// The L D Lᵀ factors of a symmetric positive definite [`Matrix`].
+/// The L D Lᵀ factors of a symmetric [`Matrix`] (D of either sign).
 pub(super) type SymmetricFactors = BandedCholesky<HALF_BANDWIDTH>;
 
 /// Steps by which the wall is stiffened to its final penalty (×10 each),
@@ -815,7 +815,6 @@ impl LateralProblem {
             // Rotating pipe: the non-monotone test, until the iterates cycle.
             let mut monotone = false;
             let mut best_merit = f64::INFINITY;
-            let mut symmetric = conservative;
             // A step on windows that lowered the residual by less than
             // half: the next is taken on wider windows, and after a wide
             // one that did the same, or a refused one, on the whole string
@@ -860,20 +859,23 @@ impl LateralProblem {
                 let moved: Vec<Range<usize>> = windows.iter().map(|w| w.start / DOF..w.end / DOF).collect();
                 let reached = reached_nodes(&moved, n / DOF);
                 let tangents = self.wall_tangents_on(&moved, &stage_wall, x);
-                let newton = NewtonMatrix { k, k_scale: 1.0, tangents: &tangents, diagonal: pseudo_inertia, held };
+                let newton = NewtonMatrix::new(k, 1.0, &tangents, pseudo_inertia, held);
                 let mut dx = if windowed { vec![0.0; n] } else { r.clone() };
                 let mut singular = false;
                 for w in &windows {
                     dx[w.clone()].copy_from_slice(&r[w.clone()]);
                     // Pipe that does not rotate has a symmetric tangent:
-                    // L D Lᵀ while it stays positive definite (once it is
-                    // not, compression has made it indefinite: LU for the
-                    // rest of the stage).
-                    let by_ldlt = symmetric
+                    // L D Lᵀ, indefinite under compression as well, where
+                    // its pivots pass the LU's threshold test; where one
+                    // does not (a buckling mode's near-singular pivot),
+                    // this step's LU with its row exchanges. The example's
+                    // locked slackoff: 41 of about 1,800 factorisations
+                    // (before, the first indefinite pivot sent the rest of
+                    // the stage to LU: 1,530 of them).
+                    let by_ldlt = conservative
                         && newton.solve_symmetric_within(w.clone(), symmetric_spare.get_or_insert_with(|| SymmetricFactors::zeros(n)), &mut dx[w.clone()]);
                     if !by_ldlt {
-                        if symmetric {
-                            symmetric = false;
+                        if conservative {
                             dx[w.clone()].copy_from_slice(&r[w.clone()]);
                         }
                         let storage = spare.take().unwrap_or_else(|| Matrix::zeros(n));
@@ -1127,14 +1129,26 @@ pub(super) type NodeTangent = Option<[f64; 4]>;
 /// column at a time (column `c` into `column`, laid out as
 /// [`Banded::column`]), for a factorisation to read as it reaches it.
 pub(super) struct NewtonMatrix<'a> {
-    pub(super) k: &'a Matrix,
-    pub(super) k_scale: f64,
-    pub(super) tangents: &'a [NodeTangent],
-    pub(super) diagonal: Option<(&'a [f64], f64)>,
-    pub(super) held: &'a [usize],
+    k: &'a Matrix,
+    k_scale: f64,
+    tangents: &'a [NodeTangent],
+    diagonal: Option<(&'a [f64], f64)>,
+    held: &'a [usize],
+    /// The columns strictly between these two reach no held unknown
+    /// (the held are the ends': the rest of the string skips them).
+    free_columns: (usize, usize),
 }
 
-impl NewtonMatrix<'_> {
+impl<'a> NewtonMatrix<'a> {
+    /// The matrix `k_scale` K + the `tangents` + s·m on the diagonal when
+    /// `diagonal` gives (m, s), the `held` unknowns fixed.
+    pub(super) fn new(k: &'a Matrix, k_scale: f64, tangents: &'a [NodeTangent], diagonal: Option<(&'a [f64], f64)>, held: &'a [usize]) -> Self {
+        let middle = k.n() / 2;
+        let low = held.iter().filter(|&&d| d < middle).map(|&d| d + HALF_BANDWIDTH).max().unwrap_or(0);
+        let high = held.iter().filter(|&&d| d >= middle).map(|&d| d.saturating_sub(HALF_BANDWIDTH)).min().unwrap_or(usize::MAX);
+        NewtonMatrix { k, k_scale, tangents, diagonal, held, free_columns: (low, high) }
+    }
+
     /// Writes column `c`: all of its band, laid out as [`Banded::column`].
     fn column(&self, c: usize, column: &mut [f64]) {
         column.copy_from_slice(self.k.column(c));
@@ -1147,14 +1161,22 @@ impl NewtonMatrix<'_> {
     fn lower_column(&self, c: usize, column: &mut [f64]) {
         let diagonal = Matrix::row_in_column(c, c).expect("the diagonal is in the band");
         let rows = column.len().min(self.k.n() - c);
-        column[..rows].copy_from_slice(&self.k.column(c)[diagonal..diagonal + rows]);
-        column[rows..].fill(0.0);
+        let band = &self.k.column(c)[diagonal..];
+        // The interior's column whole, its length known (no call to copy).
+        match (<&mut [f64; HALF_BANDWIDTH + 1]>::try_from(&mut *column), <&[f64; HALF_BANDWIDTH + 1]>::try_from(&band[..band.len().min(HALF_BANDWIDTH + 1)])) {
+            (Ok(to), Ok(from)) if rows == HALF_BANDWIDTH + 1 => *to = *from,
+            _ => {
+                column[..rows].copy_from_slice(&band[..rows]);
+                column[rows..].fill(0.0);
+            }
+        }
         self.complete(c, column, |i| (i >= c && i - c < rows).then(|| i - c));
     }
 
     /// Adds the tangents and the diagonal to column `c` of K, already in
     /// `column` (row i at `at(i)`, None outside it), and holds the `held`
     /// unknowns.
+    #[inline(always)]
     fn complete(&self, c: usize, column: &mut [f64], at: impl Fn(usize) -> Option<usize>) {
         if self.k_scale != 1.0 {
             column.iter_mut().for_each(|v| *v *= self.k_scale);
@@ -1164,21 +1186,27 @@ impl NewtonMatrix<'_> {
                 column[r] += v;
             }
         };
-        if let Some(t) = self.tangents[c / DOF] {
-            match c % DOF {
-                0 => {
+        // Only the offsets' columns carry a wall tangent.
+        match c % DOF {
+            0 => {
+                if let Some(t) = self.tangents[c / DOF] {
                     add(c, t[0]);
                     add(c + 2, t[2]);
                 }
-                2 => {
+            }
+            2 => {
+                if let Some(t) = self.tangents[c / DOF] {
                     add(c - 2, t[1]);
                     add(c, t[3]);
                 }
-                _ => {}
             }
+            _ => {}
         }
         if let Some((m, s)) = self.diagonal {
             add(c, m[c] * s);
+        }
+        if c > self.free_columns.0 && c < self.free_columns.1 {
+            return;
         }
         let diagonal = at(c).expect("the diagonal is in the column");
         // A held unknown (the ends') reaches only the columns of its band.
@@ -1226,7 +1254,8 @@ impl NewtonMatrix<'_> {
 
     /// Solves it for `rhs` in place by L D Lᵀ into `storage`, when the
     /// matrix is symmetric (no rotating pipe's friction in the tangents):
-    /// false when it is not positive definite (`rhs` is then spoilt).
+    /// false where the elimination would need a row exchange
+    /// ([`BandedCholesky::factor_columns_solving`]; `rhs` is then spoilt).
     /// On the unknowns `range` alone, as [`NewtonMatrix::solve_within`].
     pub(super) fn solve_symmetric_within(&self, range: Range<usize>, storage: &mut SymmetricFactors, rhs: &mut [f64]) -> bool {
         let (start, end) = (range.start, range.end);
@@ -1421,7 +1450,7 @@ mod tests {
             .collect();
         let inertia: Vec<f64> = (0..n).map(|_| 1.0 + rnd()).collect();
         let held = [0, 2, n - DOF, n - DOF + 2];
-        let newton = NewtonMatrix { k: &k, k_scale: 1.0, tangents: &tangents, diagonal: Some((&inertia, 0.5)), held: &held };
+        let newton = NewtonMatrix::new(&k, 1.0, &tangents, Some((&inertia, 0.5)), &held);
         let mut r: Vec<f64> = (0..n).map(|_| rnd()).collect();
         for &d in &held {
             r[d] = 0.0;
