@@ -312,6 +312,27 @@ impl<const KL: usize, const KU: usize> BandedLu<KL, KU> {
     fn back_substitute(&self, b: &mut [f64]) {
         let (n, ld, kv, upper) = (self.a.n, Banded::<KL, KU>::LD, Banded::<KL, KU>::KV, self.upper);
         let data = &self.a.data;
+        // Without fill-in (no row exchanged): by rows of U, x_j = (b_j −
+        // Σᵢ U(j, j + i) x_{j+i}) / U(j, j), the KU unknowns below j kept at
+        // hand (nearest first); the sum over all but the nearest, and the
+        // nearest's coefficient over the pivot, do not wait on it, so that
+        // each unknown waits on one product and one subtraction, not on a
+        // store and reload of b (the column form below).
+        if upper == KU && KU > 0 {
+            let mut later = [0.0f64; KU];
+            for j in (0..n).rev() {
+                let inverse = self.inverse_pivots[j];
+                // U(j, j + 1 + i) sits in column j + 1 + i at row KV − 1 − i
+                // of its storage (past n: none).
+                let row: [f64; KU] = std::array::from_fn(|i| data.get((j + i + 1) * ld + kv - i - 1).copied().unwrap_or(0.0));
+                let farther: f64 = row.iter().zip(&later).skip(1).map(|(u, x)| u * x).sum();
+                let xj = (b[j] - farther) * inverse - (row[0] * inverse) * later[0];
+                b[j] = xj;
+                later.copy_within(0..KU - 1, 1);
+                later[0] = xj;
+            }
+            return;
+        }
         // U: column j's entries above the diagonal, also contiguous.
         for j in (0..n).rev() {
             b[j] *= self.inverse_pivots[j];
