@@ -411,8 +411,8 @@ impl<const KL: usize> BandedCholesky<KL> {
             let rows = (n - 1 - j).min(KL);
             let passes = |a: f64, d: f64| (PIVOT_THRESHOLD * a).powi(2) <= (pivot * d).abs();
             let stable = if rows == KL {
-                let diagonals: [f64; KL] = std::array::from_fn(|i| right[i * ld]);
-                col[1..=KL].iter().zip(&diagonals).fold(true, |stable, (&a, &d)| stable & passes(a, d))
+                let trailing = &right[..KL * ld];
+                col[1..=KL].iter().enumerate().fold(true, |stable, (i, &a)| stable & passes(a, trailing[i * ld]))
             } else {
                 (0..rows).fold(true, |stable, i| stable & passes(col[1 + i], right[i * ld]))
             };

@@ -1158,6 +1158,7 @@ impl<'a> NewtonMatrix<'a> {
     /// Writes the diagonal and the entries below it of column `c`, row
     /// c + i at `column[i]` (zero past the matrix): all that a symmetric
     /// factorisation reads.
+    #[inline(always)]
     fn lower_column(&self, c: usize, column: &mut [f64]) {
         let diagonal = Matrix::row_in_column(c, c).expect("the diagonal is in the band");
         let rows = column.len().min(self.k.n() - c);
