@@ -88,6 +88,12 @@ pub enum StageShortfall {
     /// from a straight start and may settle only in the next stage (the
     /// coarse beam's cold start on bottom).
     GiveUpPastTheSoftest,
+    /// The solve gives up at a stage past the softest that ends with a
+    /// larger residual than the stage before it ended with (the stiffer
+    /// wall only pushed it further from a balance); one that ran out
+    /// nearer to it is followed by the next (the coarse beam's cold start
+    /// of pipe moving down without rotating).
+    GiveUpWhenWorse,
 }
 
 impl Default for LateralOptions {
@@ -799,6 +805,8 @@ impl LateralProblem {
         // A windowed step's trial points, written where it reaches.
         let mut mirror = TrialMirror::default();
         let mut symmetric_spare: Option<SymmetricFactors> = None;
+        // The residual the last stage ended with (GiveUpWhenWorse).
+        let mut last_stage_res = f64::INFINITY;
         for stage in (0..=stages).rev() {
             let soft = 10f64.powi(-(stage as i32));
             let stage_penalty: Vec<f64> = wall.penalty.iter().map(|p| p * soft).collect();
@@ -1007,10 +1015,12 @@ impl LateralProblem {
                 StageShortfall::Continue => false,
                 StageShortfall::GiveUp => true,
                 StageShortfall::GiveUpPastTheSoftest => stage < stages,
+                StageShortfall::GiveUpWhenWorse => stage < stages && res > last_stage_res,
             };
             if gives_up && res > stage_tol {
                 break;
             }
+            last_stage_res = res;
         }
         (iterations, res)
     }

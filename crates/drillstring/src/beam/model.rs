@@ -1067,10 +1067,23 @@ impl StiffStringModel {
                     // wasted steps on the example's rotary drilling) give up
                     // at their first stage that does not converge; off
                     // bottom a stage that runs out is often followed by
-                    // ones that converge (the rotating trips' coarse starts).
+                    // ones that converge (the rotating trips' coarse starts)
+                    // — for pipe moving down without rotating only when it
+                    // ran out nearer a balance than the stage before: the
+                    // example's slackoff at 14,000, 20,000 and 22,840 ft
+                    // then ends its failing coarse attempt after 196 or 240
+                    // steps instead of 376 or 420, the same answers (at
+                    // 18,000 ft it ran out at 761 N, then at 143 N, then
+                    // went through).
                     lateral: LateralOptions {
                         max_iterations: options.lateral.max_iterations.min(COARSE_STAGE_BUDGET),
-                        stage_shortfall: if load.wob > 0.0 { StageShortfall::GiveUp } else { StageShortfall::Continue },
+                        stage_shortfall: if load.wob > 0.0 {
+                            StageShortfall::GiveUp
+                        } else if load.axial_speed < 0.0 && load.rpm == 0.0 {
+                            StageShortfall::GiveUpWhenWorse
+                        } else {
+                            StageShortfall::Continue
+                        },
                         ..options.lateral
                     },
                     // Only a start: its outer iteration need not reach
